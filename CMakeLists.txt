@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_dqn VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options ---------------------------------------------------------------
+option(OMPL_DQN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OMPL_DQN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
+option(OMPL_DQN_BUILD_DEMOS "Build the ompl_dqn command-line tool and example programs" ON)
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# Installed programs find the installed libraries.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+# ---- dependencies (all from Debian 12) --------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(octomap 1.9 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+include(OmplTarget)  # find_package(ompl) + the ompl::ompl target it lacks
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# Warnings for our own targets only.
+add_library(ompl_dqn_warnings INTERFACE)
+target_compile_options(ompl_dqn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# ---- libraries -------------------------------------------------------------
+add_subdirectory(maps)
+add_subdirectory(plugin)
+
+if(OMPL_DQN_BUILD_DEMOS)
+  add_subdirectory(demos)
+endif()
+if(OMPL_DQN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+if(OMPL_DQN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+# ---- install + export: find_package(ompl_dqn) ------------------------------
+include(CMakePackageConfigHelpers)
+install(EXPORT ompl_dqnTargets NAMESPACE ompl_dqn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_dqn)
+configure_package_config_file(cmake/ompl_dqnConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/ompl_dqnConfig.cmake"
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_dqn)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ompl_dqnConfigVersion.cmake"
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ompl_dqnConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/ompl_dqnConfigVersion.cmake"
+              cmake/OmplTarget.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_dqn)

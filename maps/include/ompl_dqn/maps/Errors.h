@@ -1,0 +1,41 @@
+#pragma once
+/// \file Errors.h
+/// \brief The exceptions that map readers, writers and generators throw.
+
+#include <stdexcept>
+#include <string>
+
+namespace ompl_dqn::maps {
+
+/// \brief Base of every error raised by ompl_dqn::maps.
+class MapError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// \brief A file could not be opened, read or written. The message names the file and the reason.
+class FileError : public MapError {
+ public:
+  /// \brief Error on \p file: \p reason.
+  FileError(const std::string& file, const std::string& reason);
+};
+
+/// \brief A file was read but its contents are malformed.
+///
+/// The message has the form `FILE:LINE: what` (or `FILE: byte OFFSET: what`, or `FILE: what`
+/// when no position is known).
+class FormatError : public MapError {
+ public:
+  /// \brief No position known.
+  FormatError(const std::string& file, const std::string& what);
+  /// \brief Position given as a line number (1-based) when \p isLine, else as a byte offset.
+  FormatError(const std::string& file, std::size_t position, bool isLine, const std::string& what);
+};
+
+/// \brief A request was made that no map can satisfy (bad option values, no solvable world found).
+class InvalidArgument : public MapError {
+ public:
+  using MapError::MapError;
+};
+
+}  // namespace ompl_dqn::maps

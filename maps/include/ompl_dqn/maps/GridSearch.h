@@ -1,0 +1,94 @@
+#pragma once
+/// \file GridSearch.h
+/// \brief Dijkstra and A* on the 8-connected, no-corner-cutting grid: the ground truth for
+/// solvability and optimal length.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "ompl_dqn/maps/OccupancyGrid.h"
+
+namespace ompl_dqn::maps {
+
+/// \brief sqrt(2), the cost of a diagonal move in cells.
+inline constexpr double kSqrt2 = 1.41421356237309504880;
+
+/// \brief The 8 moves in the order N, NE, E, SE, S, SW, W, NW (N is +y, north up).
+inline constexpr int kMoveDx[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+/// \brief y steps of the 8 moves, same order as kMoveDx.
+inline constexpr int kMoveDy[8] = {1, 1, 0, -1, -1, -1, 0, 1};
+
+/// \brief True when the move from free cell \p from by (dx, dy) is allowed: the target is free and, for a
+/// diagonal, both orthogonal neighbours are free (no corner cutting).
+bool moveAllowed(const OccupancyGrid& grid, Cell from, int dx, int dy);
+
+/// \brief Octile distance between two cells: the optimal length on an empty grid.
+inline double octileDistance(Cell a, Cell b) {
+  const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+  const int lo = dx < dy ? dx : dy, hi = dx < dy ? dy : dx;
+  return (hi - lo) + kSqrt2 * lo;
+}
+
+/// \brief Outcome of a search.
+enum class SearchStatus {
+  Solved,        ///< A path was found; it is optimal (for A*, with weight 1).
+  NoPath,        ///< Start and goal are not connected.
+  InvalidStart,  ///< Start out of bounds or not free.
+  InvalidGoal,   ///< Goal out of bounds or not free.
+  Stopped,       ///< The stop callback asked to stop.
+};
+
+/// \brief Result of a search.
+struct SearchResult {
+  SearchStatus status{SearchStatus::NoPath};  ///< What happened.
+  double length{0.0};                         ///< Path length in cells (Solved only).
+  std::vector<Cell> path;                     ///< Start to goal inclusive (Solved only).
+  std::size_t expansions{0};                  ///< Cells taken from the open list.
+  /// \brief status == Solved.
+  bool solved() const { return status == SearchStatus::Solved; }
+};
+
+/// \brief Dijkstra and A* with reusable buffers, so repeated queries allocate nothing.
+///
+/// Not thread-safe; use one instance per thread. The grid must outlive the calls that use it.
+class GridSearch {
+ public:
+  /// \brief Polled every 1024 expansions; returning true stops the search with Stopped.
+  using StopFn = std::function<bool()>;
+
+  /// \brief Dijkstra from \p start to \p goal.
+  SearchResult dijkstra(const OccupancyGrid& grid, Cell start, Cell goal, const StopFn& stop = {});
+  /// \brief A* with the octile heuristic multiplied by \p weight (1: optimal; > 1: weighted A*,
+  /// at most weight x optimal).
+  SearchResult astar(const OccupancyGrid& grid, Cell start, Cell goal, double weight = 1.0,
+                     const StopFn& stop = {});
+  /// \brief Optimal distance in cells from \p source to every cell (infinity where unreachable or blocked),
+  /// row-major. Empty when \p source is not free.
+  std::vector<double> distancesFrom(const OccupancyGrid& grid, Cell source);
+
+ private:
+  SearchResult run(const OccupancyGrid& grid, Cell start, Cell goal, double weight, const StopFn& stop);
+  void reset(std::size_t n);
+
+  std::vector<double> g_;
+  std::vector<std::int32_t> parent_;
+  std::vector<std::uint32_t> stamp_;  // g_/parent_ are valid where stamp_ == current_
+  std::vector<std::uint8_t> closed_;
+  std::uint32_t current_{0};
+  struct Entry {
+    double f;
+    double g;
+    std::int32_t index;
+  };
+  std::vector<Entry> heap_;
+};
+
+/// \brief One-shot Dijkstra (allocates its buffers).
+SearchResult dijkstra(const OccupancyGrid& grid, Cell start, Cell goal);
+/// \brief One-shot A* with the octile heuristic.
+SearchResult astar(const OccupancyGrid& grid, Cell start, Cell goal);
+
+}  // namespace ompl_dqn::maps

@@ -1,0 +1,158 @@
+#include "ompl_dqn/maps/Image.h"
+
+#include <cairo.h>
+
+#include <cctype>
+#include <fstream>
+#include <iterator>
+#include <memory>
+
+#include "ompl_dqn/maps/Errors.h"
+
+namespace ompl_dqn::maps {
+
+namespace {
+
+std::string readAll(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw FileError(file, "cannot open for reading");
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw FileError(file, "read error");
+  return data;
+}
+
+// Netpbm header and ASCII-raster tokenizer: whitespace and '#' comments between tokens.
+class PnmCursor {
+ public:
+  PnmCursor(const std::string& file, const std::string& data) : file_(file), data_(data) {}
+  void skipSpace() {
+    while (pos_ < data_.size()) {
+      const char c = data_[pos_];
+      if (c == '#') {
+        while (pos_ < data_.size() && data_[pos_] != '\n') ++pos_;
+      } else if (std::isspace(static_cast<unsigned char>(c))) {
+        ++pos_;
+      } else {
+        break;
+      }
+    }
+  }
+  long number(const char* what, long lo, long hi) {
+    skipSpace();
+    const std::size_t at = pos_;
+    long v = 0;
+    std::size_t digits = 0;
+    while (pos_ < data_.size() && std::isdigit(static_cast<unsigned char>(data_[pos_]))) {
+      if (v > hi) break;
+      v = v * 10 + (data_[pos_++] - '0');
+      ++digits;
+    }
+    if (at >= data_.size()) throw FormatError(file_, at, false, std::string("truncated: expected ") + what);
+    if (digits == 0) throw FormatError(file_, at, false, std::string("expected a number for ") + what);
+    if (v < lo || v > hi)
+      throw FormatError(file_, at, false,
+                        std::string(what) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
+  std::size_t pos() const { return pos_; }
+  void advance(std::size_t n) { pos_ += n; }
+
+ private:
+  const std::string& file_;
+  const std::string& data_;
+  std::size_t pos_{0};
+};
+
+Image readPnm(const std::string& file, const std::string& data) {
+  const char kind = data[1];
+  Image img;
+  img.channels = (kind == '3' || kind == '6') ? 3 : 1;
+  PnmCursor cur(file, data);
+  cur.advance(2);
+  img.width = static_cast<int>(cur.number("width", 1, 1 << 16));
+  img.height = static_cast<int>(cur.number("height", 1, 1 << 16));
+  const long maxval = cur.number("maxval", 1, 65535);
+  const std::size_t count = static_cast<std::size_t>(img.width) * img.height * img.channels;
+  img.pixels.resize(count);
+  const auto scale = [maxval](long v) { return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval); };
+  if (kind == '2' || kind == '3') {
+    for (std::size_t i = 0; i < count; ++i) img.pixels[i] = scale(cur.number("pixel value", 0, maxval));
+    return img;
+  }
+  // Binary raster: exactly one whitespace byte after maxval, then the samples.
+  if (cur.pos() >= data.size() || !std::isspace(static_cast<unsigned char>(data[cur.pos()])))
+    throw FormatError(file, cur.pos(), false, "expected one whitespace byte after maxval");
+  cur.advance(1);
+  const std::size_t bytesPer = maxval > 255 ? 2 : 1;
+  const std::size_t need = count * bytesPer;
+  if (data.size() - cur.pos() < need)
+    throw FormatError(file, data.size(), false,
+                      "truncated: pixel data needs " + std::to_string(need) + " bytes, file has " +
+                          std::to_string(data.size() - cur.pos()));
+  const auto* p = reinterpret_cast<const unsigned char*>(data.data() + cur.pos());
+  for (std::size_t i = 0; i < count; ++i) {
+    const long v = bytesPer == 2 ? (p[2 * i] << 8) | p[2 * i + 1] : p[i];
+    if (v > maxval) throw FormatError(file, cur.pos() + i * bytesPer, false, "sample exceeds maxval");
+    img.pixels[i] = scale(v);
+  }
+  return img;
+}
+
+Image readPng(const std::string& file) {
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> s(
+      cairo_image_surface_create_from_png(file.c_str()), &cairo_surface_destroy);
+  if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS)
+    throw FormatError(file, std::string("not a readable PNG: ") + cairo_status_to_string(cairo_surface_status(s.get())));
+  cairo_surface_flush(s.get());
+  Image img;
+  img.width = cairo_image_surface_get_width(s.get());
+  img.height = cairo_image_surface_get_height(s.get());
+  img.channels = 3;
+  img.pixels.resize(static_cast<std::size_t>(img.width) * img.height * 3);
+  const cairo_format_t fmt = cairo_image_surface_get_format(s.get());
+  const int stride = cairo_image_surface_get_stride(s.get());
+  const unsigned char* base = cairo_image_surface_get_data(s.get());
+  for (int r = 0; r < img.height; ++r)
+    for (int c = 0; c < img.width; ++c) {
+      std::uint8_t rgb[3] = {0, 0, 0};
+      if (fmt == CAIRO_FORMAT_ARGB32 || fmt == CAIRO_FORMAT_RGB24) {
+        const auto px = *reinterpret_cast<const std::uint32_t*>(base + r * stride + 4 * c);
+        const unsigned a = fmt == CAIRO_FORMAT_ARGB32 ? (px >> 24) & 0xff : 255;
+        for (int k = 0; k < 3; ++k) {
+          const unsigned v = (px >> (16 - 8 * k)) & 0xff;  // premultiplied by alpha
+          rgb[k] = static_cast<std::uint8_t>(a == 0 ? 0 : (v * 255 + a / 2) / a);
+        }
+      } else if (fmt == CAIRO_FORMAT_A8) {
+        rgb[0] = rgb[1] = rgb[2] = base[r * stride + c];
+      } else {
+        throw FormatError(file, "unsupported PNG pixel format");
+      }
+      for (int k = 0; k < 3; ++k) img.pixels[(static_cast<std::size_t>(r) * img.width + c) * 3 + k] = rgb[k];
+    }
+  return img;
+}
+
+}  // namespace
+
+Image readImage(const std::string& file) {
+  const std::string data = readAll(file);
+  if (data.size() >= 8 && data.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return readPng(file);
+  if (data.size() >= 2 && data[0] == 'P' && (data[1] == '2' || data[1] == '3' || data[1] == '5' || data[1] == '6'))
+    return readPnm(file, data);
+  throw FormatError(file, 0, false, "not a PGM (P2/P5), PPM (P3/P6) or PNG image (wrong magic)");
+}
+
+OccupancyGrid readImageMap(const std::string& file) {
+  const Image img = readImage(file);
+  OccupancyGrid grid(img.width, img.height);
+  for (int r = 0; r < img.height; ++r)
+    for (int c = 0; c < img.width; ++c) {
+      bool free = true;
+      for (int k = 0; k < img.channels; ++k)
+        free = free && img.pixels[(static_cast<std::size_t>(r) * img.width + c) * img.channels + k] > 127;
+      grid.set(c, img.height - 1 - r, free ? CellState::Free : CellState::Occupied);
+    }
+  return grid;
+}
+
+}  // namespace ompl_dqn::maps

@@ -1,0 +1,45 @@
+#include "ompl_dqn/maps/MapFile.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/Image.h"
+#include "ompl_dqn/maps/MovingAI.h"
+#include "ompl_dqn/maps/OmplGridText.h"
+#include "ompl_dqn/maps/RosMap.h"
+
+namespace ompl_dqn::maps {
+
+const char* supportedMapExtensions() { return ".bt .ot .yaml .yml .map .txt .pgm .ppm .png"; }
+
+LoadedMap loadMap(const std::string& file, const OctoMapProjection& projection) {
+  projection.validate();
+  std::string ext = std::filesystem::path(file).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  LoadedMap m;
+  if (ext == ".bt" || ext == ".ot") {
+    m.grid = readOctoMap(file, projection);
+    return m;  // projection already applied unknown handling and inflation
+  }
+  if (ext == ".yaml" || ext == ".yml") {
+    m.grid = readRosMap(file);
+  } else if (ext == ".map") {
+    m.grid = readMovingAIMap(file);
+  } else if (ext == ".txt") {
+    GridProblem p = readOmplGridText(file);
+    m.grid = std::move(p.grid);
+    m.start = p.start;
+    m.goal = p.goal;
+  } else if (ext == ".pgm" || ext == ".ppm" || ext == ".png") {
+    m.grid = readImageMap(file);
+  } else {
+    throw InvalidArgument(file + ": unknown map format '" + ext + "' (supported: " + supportedMapExtensions() + ")");
+  }
+  if (projection.unknownAsFree) replaceUnknown(m.grid, CellState::Free);
+  inflate(m.grid, projection.inflateRadius);
+  return m;
+}
+
+}  // namespace ompl_dqn::maps

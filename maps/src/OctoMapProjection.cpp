@@ -1,0 +1,147 @@
+#include "ompl_dqn/maps/OctoMapProjection.h"
+
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTree.h>
+#include <octomap/OcTreeStamped.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Errors.h"
+
+namespace ompl_dqn::maps {
+
+void OctoMapProjection::validate() const {
+  if (std::isnan(zmin) || std::isnan(zmax) || !(zmin < zmax))
+    throw InvalidArgument("OctoMap projection: z band must have zmin < zmax, got [" + std::to_string(zmin) + ", " +
+                          std::to_string(zmax) + ")");
+  if (!(inflateRadius >= 0.0) || !std::isfinite(inflateRadius))
+    throw InvalidArgument("OctoMap projection: inflation radius must be >= 0");
+}
+
+namespace {
+
+// Projects the leaves of any occupancy tree. Cells align with the tree's voxels: the grid's origin is the
+// lower corner of the tree's metric bounding box.
+template <typename Tree>
+OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapProjection& p) {
+  if (tree.size() == 0) throw FormatError(file, "the tree is empty");
+  const double res = tree.getResolution();
+  double minx, miny, minz, maxx, maxy, maxz;
+  tree.getMetricMin(minx, miny, minz);
+  tree.getMetricMax(maxx, maxy, maxz);
+  const int width = static_cast<int>(std::lround((maxx - minx) / res));
+  const int height = static_cast<int>(std::lround((maxy - miny) / res));
+  if (width <= 0 || height <= 0) throw FormatError(file, "the tree has an empty x/y extent");
+  OccupancyGrid grid(width, height, res, {minx, miny}, CellState::Unknown);
+  std::vector<std::uint8_t> occupied(grid.size(), 0), seen(grid.size(), 0);
+  const double eps = 1e-6 * res;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const double half = it.getSize() / 2.0;
+    const double z = it.getZ();
+    if (!(z + half > p.zmin + eps && z - half < p.zmax - eps)) continue;
+    const bool occ = tree.isNodeOccupied(*it);
+    const int x0 = static_cast<int>(std::lround((it.getX() - half - minx) / res));
+    const int y0 = static_cast<int>(std::lround((it.getY() - half - miny) / res));
+    const int n = static_cast<int>(std::lround(it.getSize() / res));
+    for (int y = std::max(0, y0); y < std::min(height, y0 + n); ++y)
+      for (int x = std::max(0, x0); x < std::min(width, x0 + n); ++x) {
+        const std::size_t i = grid.index(x, y);
+        seen[i] = 1;
+        occupied[i] |= static_cast<std::uint8_t>(occ);
+      }
+  }
+  const CellState unknown = p.unknownAsFree ? CellState::Free : CellState::Unknown;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    grid.set(grid.cellOf(i), occupied[i] ? CellState::Occupied : seen[i] ? CellState::Free : unknown);
+  inflate(grid, p.inflateRadius);
+  return grid;
+}
+
+}  // namespace
+
+OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection) {
+  projection.validate();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw FileError(file, "cannot open for reading");
+  const std::string ext = std::filesystem::path(file).extension().string();
+  std::string firstLine;
+  std::getline(in, firstLine);
+  in.seekg(0);
+  if (ext == ".bt") {
+    if (firstLine.rfind("# Octomap OcTree binary file", 0) != 0)
+      throw FormatError(file, 0, false, "not an OctoMap binary tree (expected '# Octomap OcTree binary file')");
+    octomap::OcTree tree(0.1);
+    // OctoMap's reader reports faults on stderr and returns false; a short read may also leave the
+    // stream failed while returning true. Both become one FormatError here.
+    std::ostringstream ignored;
+    std::streambuf* saved = std::cerr.rdbuf(ignored.rdbuf());
+    const bool ok = tree.readBinary(in);
+    std::cerr.rdbuf(saved);
+    if (!ok || in.fail())
+      throw FormatError(file, "corrupt or truncated OctoMap binary tree" +
+                                  (ignored.str().empty() ? std::string() : " (" + ignored.str().substr(0, 200) + ")"));
+    return project(tree, file, projection);
+  }
+  if (ext == ".ot") {
+    if (firstLine.rfind("# Octomap OcTree file", 0) != 0)
+      throw FormatError(file, 0, false, "not an OctoMap tree file (expected '# Octomap OcTree file')");
+    std::ostringstream ignored;
+    std::streambuf* saved = std::cerr.rdbuf(ignored.rdbuf());
+    std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
+    std::cerr.rdbuf(saved);
+    if (!tree || in.fail()) throw FormatError(file, "corrupt or truncated OctoMap tree file");
+    if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get())) return project(*t, file, projection);
+    if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get())) return project(*t, file, projection);
+    if (auto* t = dynamic_cast<octomap::OcTreeStamped*>(tree.get())) return project(*t, file, projection);
+    throw FormatError(file, "holds a " + tree->getTreeType() + ", which is not an occupancy tree");
+  }
+  throw InvalidArgument(file + ": OctoMap files end in .bt or .ot");
+}
+
+void writeOctoMap(const OccupancyGrid& grid, const std::string& file, const OctoMapExport& options) {
+  if (!(options.columnHeight > 0.0)) throw InvalidArgument("OctoMap export: column height must be positive");
+  const double res = grid.resolution();
+  octomap::OcTree tree(res);
+  const int layers = std::max(1, static_cast<int>(std::lround(options.columnHeight / res)));
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      const CellState s = grid.cells()[grid.index(x, y)];
+      if (s == CellState::Unknown) continue;
+      const WorldPoint c = grid.cellCenter({x, y});
+      for (int k = 0; k < layers; ++k) {
+        const octomap::point3d pt(static_cast<float>(c.x), static_cast<float>(c.y),
+                                  static_cast<float>(options.floorZ + (k + 0.5) * res));
+        octomap::OcTreeKey key;
+        if (!tree.coordToKeyChecked(pt, key))
+          throw InvalidArgument(file + ": the grid does not fit in an OctoMap tree of resolution " +
+                                std::to_string(res));
+        tree.updateNode(key, s == CellState::Occupied, true);
+      }
+    }
+  tree.updateInnerOccupancy();
+  writeFileAtomically(file, [&](std::ostream& out) {
+    if (!tree.writeBinary(out)) throw FileError(file, "OctoMap could not serialise the tree");
+  });
+}
+
+std::string findGeb079() {
+  std::vector<std::string> places;
+  if (const char* env = std::getenv("OMPL_DQN_OCTOMAP_DATA")) places.push_back(std::string(env) + "/geb079.bt");
+  places.push_back("/usr/share/doc/liboctomap-dev/examples/data/geb079.bt");
+  for (const auto& p : places)
+    if (std::filesystem::exists(p)) return p;
+  std::string looked;
+  for (const auto& p : places) looked += (looked.empty() ? "" : ", ") + p;
+  throw FileError("geb079.bt",
+                  "OctoMap's example scan was not found (looked in " + looked +
+                      "). It comes with Debian's liboctomap-dev: run scripts/install_deps.sh, or set "
+                      "OMPL_DQN_OCTOMAP_DATA to the folder that holds it.");
+}
+
+}  // namespace ompl_dqn::maps

@@ -1,0 +1,65 @@
+#pragma once
+// Line-oriented tokenizer shared by the text-format readers (not installed).
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ompl_dqn/maps/Errors.h"
+
+namespace ompl_dqn::maps::detail {
+
+/// Reads a whole text file into lines; throws FileError when it cannot be opened.
+inline std::vector<std::string> readLines(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw FileError(file, "cannot open for reading");
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  if (in.bad()) throw FileError(file, "read error");
+  return lines;
+}
+
+/// Splits on blanks and tabs.
+inline std::vector<std::string> splitWords(const std::string& line) {
+  std::istringstream s(line);
+  std::vector<std::string> words;
+  std::string w;
+  while (s >> w) words.push_back(w);
+  return words;
+}
+
+/// Parses a whole token as an int; throws FormatError naming \p what at \p line.
+inline int parseInt(const std::string& file, std::size_t line, const std::string& token, const std::string& what) {
+  std::size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(token, &used, 10);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != token.size() || v < -2147483647L || v > 2147483647L)
+    throw FormatError(file, line, true, "expected an integer for " + what + ", got '" + token + "'");
+  return static_cast<int>(v);
+}
+
+/// Parses a whole token as a finite double; throws FormatError naming \p what at \p line.
+inline double parseDouble(const std::string& file, std::size_t line, const std::string& token,
+                          const std::string& what) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(token, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != token.size() || !(v == v) || v == 1.0 / 0.0 || v == -1.0 / 0.0)
+    throw FormatError(file, line, true, "expected a number for " + what + ", got '" + token + "'");
+  return v;
+}
+
+}  // namespace ompl_dqn::maps::detail
