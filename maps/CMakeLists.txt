@@ -2,6 +2,7 @@ add_library(ompl_dqn_maps
   src/AtomicFile.cpp
   src/Errors.cpp
   src/GridSearch.cpp
+  src/GridSegment.cpp
   src/Image.cpp
   src/MapFile.cpp
   src/MovingAI.cpp

@@ -1,0 +1,119 @@
+#include "ompl_dqn/plugin/GridSearchPlanner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include "ompl_dqn/plugin/GridSetup.h"
+
+namespace ompl_dqn::plugin {
+
+namespace ob = ompl::base;
+
+GridSearchPlanner::GridSearchPlanner(const ob::SpaceInformationPtr& si, const std::string& name, double weight)
+    : ob::Planner(si, name), weight_(weight) {
+  specs_.approximateSolutions = false;
+  specs_.optimizingPaths = true;  // optimal on the grid
+  specs_.directed = false;
+  specs_.multithreaded = false;
+}
+
+void GridSearchPlanner::setup() {
+  ob::Planner::setup();
+  const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si_->getStateSpace().get());
+  if (space == nullptr || space->getDimension() != 2)
+    throw ompl::Exception(getName(), "needs a 2D RealVectorStateSpace");
+  if (gridChecker(*si_) == nullptr)
+    throw ompl::Exception(getName(),
+                          "needs the grid validity checker (use ompl_dqn::plugin::makeGridSetup or "
+                          "GridStateValidityChecker)");
+}
+
+ob::PlannerStatus GridSearchPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  lastPath_.clear();
+  const GridStateValidityChecker* checker = gridChecker(*si_);
+  if (checker == nullptr) {
+    OMPL_ERROR("%s: the validity checker is not a grid checker", getName().c_str());
+    return ob::PlannerStatus::ABORT;
+  }
+  const maps::OccupancyGrid& grid = checker->grid();
+  if (pdef_->getStartStateCount() == 0) {
+    OMPL_ERROR("%s: no start state", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+  if (goal == nullptr || !goal->canSample()) {
+    OMPL_ERROR("%s: the goal cannot be sampled", getName().c_str());
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  const ob::State* start = pdef_->getStartState(0);
+  ob::ScopedState<> goalState(si_);
+  goal->sampleGoal(goalState.get());
+  const maps::WorldPoint ws = toWorld(start), wg = toWorld(goalState.get());
+  const maps::Cell sc = grid.worldToCell(ws), gc = grid.worldToCell(wg);
+
+  const maps::SearchResult r =
+      weight_ > 0.0 ? search_.astar(grid, sc, gc, weight_, [&] { return ptc(); })
+                    : search_.dijkstra(grid, sc, gc, [&] { return ptc(); });
+  lastExpansions_ = r.expansions;
+  switch (r.status) {
+    case maps::SearchStatus::InvalidStart:
+      OMPL_ERROR("%s: the start state is outside the grid or on a blocked cell", getName().c_str());
+      return ob::PlannerStatus::INVALID_START;
+    case maps::SearchStatus::InvalidGoal:
+      OMPL_ERROR("%s: the goal state is outside the grid or on a blocked cell", getName().c_str());
+      return ob::PlannerStatus::INVALID_GOAL;
+    case maps::SearchStatus::Stopped:
+      return ob::PlannerStatus::TIMEOUT;
+    case maps::SearchStatus::NoPath:
+      OMPL_INFORM("%s: start and goal are not connected on the grid: no path exists", getName().c_str());
+      return ob::PlannerStatus::ABORT;
+    case maps::SearchStatus::Solved:
+      break;
+  }
+  // Exact start, the centres of the cells in between, exact goal. Every segment stays inside the
+  // 1 x 2 or 2 x 2 block of the two cells it joins, which the no-corner-cutting rule keeps free.
+  lastPath_.push_back(ws);
+  for (std::size_t i = 1; i + 1 < r.path.size(); ++i) lastPath_.push_back(grid.cellCenter(r.path[i]));
+  lastPath_.push_back(wg);
+  lastLength_ = r.length;
+  auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+  ob::ScopedState<> s(si_);
+  for (const maps::WorldPoint& p : lastPath_) {
+    s[0] = p.x;
+    s[1] = p.y;
+    path->append(s.get());
+  }
+  pdef_->addSolutionPath(path, false, 0.0, getName());
+  return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void GridSearchPlanner::clear() {
+  ob::Planner::clear();
+  lastPath_.clear();
+  lastExpansions_ = 0;
+  lastLength_ = 0.0;
+}
+
+void GridSearchPlanner::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  data.properties["expansions INTEGER"] = std::to_string(lastExpansions_);
+  data.properties["path cells INTEGER"] = std::to_string(lastPath_.size());
+  if (lastPath_.empty()) return;
+  data.properties["optimal length REAL"] = std::to_string(lastLength_);
+  ob::ScopedState<> s(si_);
+  std::vector<unsigned int> ids;
+  for (const maps::WorldPoint& p : lastPath_) {
+    s[0] = p.x;
+    s[1] = p.y;
+    ids.push_back(data.addVertex(ob::PlannerDataVertex(s.get())));
+  }
+  data.markStartState(data.getVertex(ids.front()).getState());
+  data.markGoalState(data.getVertex(ids.back()).getState());
+  for (std::size_t i = 1; i < ids.size(); ++i) data.addEdge(ids[i - 1], ids[i]);
+}
+
+}  // namespace ompl_dqn::plugin
