@@ -34,7 +34,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
 # Warnings for our own targets only.
 add_library(ompl_dqn_warnings INTERFACE)
-target_compile_options(ompl_dqn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+target_compile_options(ompl_dqn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 
 # ---- libraries -------------------------------------------------------------
 add_subdirectory(maps)

@@ -1,9 +1,11 @@
 add_library(ompl_dqn_plugin
+  src/GridBenchmark.cpp
   src/GridMotionValidator.cpp
   src/GridPlanners.cpp
   src/GridSearchPlanner.cpp
   src/GridSetup.cpp
-  src/GridStateValidityChecker.cpp)
+  src/GridStateValidityChecker.cpp
+  src/PlannerFactory.cpp)
 add_library(ompl_dqn::plugin ALIAS ompl_dqn_plugin)
 set_target_properties(ompl_dqn_plugin PROPERTIES EXPORT_NAME plugin OUTPUT_NAME ompl_dqn_plugin)
 target_include_directories(ompl_dqn_plugin PUBLIC

@@ -1,0 +1,238 @@
+// ompl_dqn benchmark: one OMPL Benchmark experiment over a map set, its log, database, summary and figures.
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "Cli.h"
+#include "Figures.h"
+#include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/MapFile.h"
+#include "ompl_dqn/maps/MovingAI.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+#include "ompl_dqn/maps/Render.h"
+#include "ompl_dqn/plugin/GridBenchmark.h"
+#include "ompl_dqn/plugin/PlannerFactory.h"
+
+namespace ompl_dqn::cli {
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// Random start/goal pairs on free cells, connected, at least minDistance cells apart (optimal length).
+std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::OccupancyGrid>& grid, std::size_t count,
+                                          double minDistance, maps::Rng& rng) {
+  std::vector<std::size_t> free;
+  for (std::size_t i = 0; i < grid->size(); ++i)
+    if (grid->cells()[i] == maps::CellState::Free) free.push_back(i);
+  if (free.size() < 2) throw maps::InvalidArgument("the map has fewer than two free cells");
+  maps::GridSearch search;
+  std::vector<plugin::GridQuery> out;
+  for (int attempt = 0; out.size() < count && attempt < 200 * static_cast<int>(count); ++attempt) {
+    const maps::Cell s = grid->cellOf(free[maps::uniformBelow(rng, free.size())]);
+    const std::vector<double> d = search.distancesFrom(*grid, s);
+    std::vector<std::size_t> far;
+    for (std::size_t i : free)
+      if (std::isfinite(d[i]) && d[i] >= minDistance) far.push_back(i);
+    if (far.empty()) continue;
+    const maps::Cell g = grid->cellOf(far[maps::uniformBelow(rng, far.size())]);
+    out.push_back({grid, s, g, "pair " + std::to_string(out.size())});
+  }
+  if (out.size() < count)
+    throw maps::InvalidArgument("found only " + std::to_string(out.size()) + " start/goal pairs at least " +
+                                std::to_string(minDistance) + " cells apart; lower --min-distance");
+  return out;
+}
+
+void runStatistics(const std::string& log, const std::string& db) {
+  const std::string tmp = db + ".tmp." + std::to_string(::getpid());
+  std::remove(tmp.c_str());
+  const std::string cmd = "ompl_benchmark_statistics '" + log + "' -d '" + tmp + "' > /dev/null";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::remove(tmp.c_str());
+    throw maps::FileError(db, "ompl_benchmark_statistics failed (exit " + std::to_string(rc) +
+                                  "); it comes with Debian's ompl-demos (scripts/install_deps.sh)");
+  }
+  if (std::rename(tmp.c_str(), db.c_str()) != 0) throw maps::FileError(db, "cannot rename the database into place");
+}
+
+}  // namespace
+
+int benchmarkCommand(const std::vector<std::string>& args) {
+  std::string plannerList;
+  for (const auto& p : plugin::plannerNames()) plannerList += (plannerList.empty() ? "" : ",") + p;
+  po::options_description maps("Map set (either --map or --random)");
+  maps.add_options()("map", po::value<std::string>(), "a map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
+      "scen", po::value<std::string>(), "MovingAI .scen: take start and goal from its lines")(
+      "scenarios", po::value<std::size_t>()->default_value(0), "use at most this many .scen lines (0: all)")(
+      "start", po::value<std::string>(), "start cell X,Y (with --goal; overrides the file's)")(
+      "goal", po::value<std::string>(), "goal cell X,Y")(
+      "pairs", po::value<std::size_t>()->default_value(20),
+      "otherwise: this many random connected start/goal pairs on free cells")(
+      "min-distance", po::value<double>(), "random pairs are at least this many cells apart (default: side / 4)")(
+      "random", po::value<int>(), "random worlds with this many obstacle cells (paper: 75 complex, 40 simple)")(
+      "maps", po::value<std::size_t>()->default_value(20), "number of random worlds")(
+      "size", po::value<int>()->default_value(20), "random worlds are SIZE x SIZE cells")(
+      "allow-unsolvable", po::bool_switch(), "keep random worlds whose start cannot reach the goal")(
+      "seed", po::value<std::uint64_t>()->default_value(1), "seed of the random worlds and pairs");
+  maps.add(projectionOptions());
+  po::options_description run("Benchmark");
+  run.add_options()("planners", po::value<std::string>()->default_value(plannerList), "comma-separated planners")(
+      "runs", po::value<unsigned>()->default_value(1), "runs of each planner on each query")(
+      "time", po::value<double>()->default_value(1.0), "time limit of a run, seconds")(
+      "memory", po::value<double>()->default_value(4096.0), "memory limit of a run, MB")(
+      "output", po::value<std::string>()->required(), "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")(
+      "title", po::value<std::string>(), "title of the summary and figures")(
+      "shard", po::value<std::string>(), "run only queries k with k % n == i, given as i/n");
+  maps.add(run);
+  po::variables_map vm;
+  if (!parse("benchmark",
+             "(--map FILE [--scen FILE] | --random N --maps K [--size W --seed S]) --planners A,B,... --runs R "
+             "--time T --output PREFIX [--shard i/n]",
+             maps, {}, args, vm))
+    return 0;
+
+  const bool haveMap = vm.count("map") > 0, haveRandom = vm.count("random") > 0;
+  if (haveMap == haveRandom) throw UsageError("give exactly one of --map FILE or --random N");
+  if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
+  if (vm.count("scen") && !haveMap) throw UsageError("--scen needs --map");
+  const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
+  maps::Rng rng(seed);
+  std::vector<plugin::GridQuery> queries;
+  std::string title;
+  if (haveRandom) {
+    maps::RandomWorldOptions o;
+    o.width = o.height = vm["size"].as<int>();
+    o.obstacles = vm["random"].as<int>();
+    o.solvableOnly = !vm["allow-unsolvable"].as<bool>();
+    try {
+      o.validate();
+    } catch (const maps::InvalidArgument& e) {
+      throw UsageError(std::string("--random/--size: ") + e.what());
+    }
+    const std::size_t k = vm["maps"].as<std::size_t>();
+    if (k == 0) throw UsageError("--maps must be at least 1");
+    for (std::size_t i = 0; i < k; ++i) {
+      maps::RandomWorld w = maps::generateRandomWorld(o, rng);
+      queries.push_back({std::make_shared<maps::OccupancyGrid>(std::move(w.grid)), w.start, w.goal,
+                         "world " + std::to_string(i)});
+    }
+    title = std::to_string(k) + " random " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+            " worlds, " + std::to_string(o.obstacles) + " obstacles, seed " + std::to_string(seed);
+  } else {
+    const std::string file = vm["map"].as<std::string>();
+    maps::LoadedMap m = maps::loadMap(file, projectionFrom(vm));
+    auto grid = std::make_shared<const maps::OccupancyGrid>(std::move(m.grid));
+    const std::string name = std::filesystem::path(file).filename().string();
+    if (vm.count("start")) {
+      queries.push_back({grid, parseCell("start", vm["start"].as<std::string>()),
+                         parseCell("goal", vm["goal"].as<std::string>()), name});
+    } else if (vm.count("scen")) {
+      const auto scen = maps::readMovingAIScenarios(vm["scen"].as<std::string>());
+      const std::size_t limit = vm["scenarios"].as<std::size_t>();
+      for (std::size_t i = 0; i < scen.size() && (limit == 0 || i < limit); ++i) {
+        if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
+          throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true, "scenario map size differs from the map's");
+        queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
+      }
+    } else if (m.start && m.goal) {
+      queries.push_back({grid, *m.start, *m.goal, name});
+    } else {
+      const double minDistance =
+          vm.count("min-distance") ? vm["min-distance"].as<double>() : std::max(grid->width(), grid->height()) / 4.0;
+      queries = randomPairs(grid, vm["pairs"].as<std::size_t>(), minDistance, rng);
+    }
+    title = name + ": " + std::to_string(queries.size()) + " queries";
+  }
+  if (vm.count("title")) title = vm["title"].as<std::string>();
+  if (vm.count("shard")) {
+    const auto [i, n] = parseShard(vm["shard"].as<std::string>());
+    std::vector<plugin::GridQuery> mine;
+    for (std::size_t k = 0; k < queries.size(); ++k)
+      if (k % n == i) mine.push_back(queries[k]);
+    if (mine.empty()) throw UsageError("--shard " + vm["shard"].as<std::string>() + " holds no query");
+    queries = std::move(mine);
+    title += " (shard " + vm["shard"].as<std::string>() + ")";
+  }
+
+  plugin::GridBenchmarkConfig config;
+  config.experimentName = title;
+  config.queries = queries;
+  config.planners = splitList(vm["planners"].as<std::string>());
+  config.runsPerQuery = vm["runs"].as<unsigned>();
+  config.timeLimit = vm["time"].as<double>();
+  config.memoryLimit = vm["memory"].as<double>();
+  config.progress = ::isatty(STDOUT_FILENO) != 0;
+  try {
+    config.validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+
+  const std::string prefix = vm["output"].as<std::string>();
+  const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir);
+  const std::string logTmp = prefix + ".log.tmp." + std::to_string(::getpid());
+  config.logFile = logTmp;
+  std::cerr << "benchmark: " << title << "; " << config.planners.size() << " planners x " << queries.size()
+            << " queries x " << config.runsPerQuery << " runs, " << config.timeLimit << " s limit\n";
+
+  // The first run of every planner on query 0 is drawn.
+  std::vector<maps::PathOverlay> paths;
+  const auto onPath = [&](const std::string& planner, std::size_t q, const std::vector<maps::WorldPoint>& pts) {
+    if (q != 0) return;
+    for (const auto& p : paths)
+      if (p.label.rfind(planner, 0) == 0) return;
+    for (std::size_t i = 0; i < config.planners.size(); ++i)
+      if (planner == config.planners[i] || planner.find(config.planners[i]) != std::string::npos) {
+        paths.push_back({pts, seriesColour(i), config.planners[i] + (pts.empty() ? " (failed)" : "")});
+        return;
+      }
+  };
+  plugin::GridBenchmarkResult result;
+  try {
+    result = plugin::runGridBenchmark(config, onPath);
+  } catch (...) {
+    std::remove(logTmp.c_str());
+    throw;
+  }
+  if (std::rename(logTmp.c_str(), (prefix + ".log").c_str()) != 0)
+    throw maps::FileError(prefix + ".log", "cannot rename the log into place");
+  runStatistics(prefix + ".log", prefix + ".db");
+
+  std::ostringstream md;
+  md << plugin::summaryMarkdown(title, result.summaries) << "\nMade by: `ompl_dqn benchmark";
+  for (const auto& a : args) md << ' ' << a;
+  md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string() << "_summary.png)\n![paths]("
+     << std::filesystem::path(prefix).filename().string() << "_paths.png)\n";
+  maps::writeFileAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });
+  writeBenchmarkFigure(prefix + "_summary.png", title, result.runs, config.planners);
+  maps::RenderOptions r;
+  r.paths = paths;
+  r.start = queries[0].start;
+  r.goal = queries[0].goal;
+  r.title = title + " - " + queries[0].label + ", first run of each planner";
+  maps::renderPng(*queries[0].grid, prefix + "_paths.png", r);
+
+  std::cout << plugin::summaryMarkdown(title, result.summaries) << "\nwrote " << prefix << ".log, " << prefix
+            << ".db, " << prefix << ".md, " << prefix << "_summary.png, " << prefix << "_paths.png\n";
+  return 0;
+}
+
+}  // namespace ompl_dqn::cli

@@ -1,0 +1,44 @@
+#pragma once
+// Shared pieces of the ompl_dqn subcommands: errors with exit codes, option parsing helpers.
+
+#include <boost/program_options.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ompl_dqn/maps/OccupancyGrid.h"
+#include "ompl_dqn/maps/OctoMapProjection.h"
+
+namespace ompl_dqn::cli {
+
+namespace po = boost::program_options;
+
+/// A bad command line: printed with the usage, exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses \p args against \p options (and positional \p positional); throws UsageError on any fault.
+/// Returns false when --help was given (the help has then been printed).
+bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,
+           const po::positional_options_description& positional, const std::vector<std::string>& args,
+           po::variables_map& vm);
+
+/// "X,Y" -> cell; throws UsageError naming \p option.
+maps::Cell parseCell(const std::string& option, const std::string& text);
+
+/// "i/n" with 0 <= i < n; throws UsageError.
+std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
+
+/// The OctoMap options shared by convert and benchmark (--zmin, --zmax, --unknown-free, --inflate).
+po::options_description projectionOptions();
+/// Reads them back; throws UsageError on an invalid band or radius.
+maps::OctoMapProjection projectionFrom(const po::variables_map& vm);
+
+/// Subcommands.
+int convertCommand(const std::vector<std::string>& args);
+int benchmarkCommand(const std::vector<std::string>& args);
+
+}  // namespace ompl_dqn::cli

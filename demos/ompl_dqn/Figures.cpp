@@ -1,0 +1,178 @@
+#include "Figures.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Errors.h"
+
+namespace ompl_dqn::cli {
+
+maps::Colour seriesColour(std::size_t i) {
+  static const maps::Colour palette[] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
+                                         {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
+                                         {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},    {0.74, 0.74, 0.13}};
+  return palette[i % (sizeof palette / sizeof palette[0])];
+}
+
+namespace {
+
+using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double align = 0.0, double size = 12) {
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, x - align * e.x_advance, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+void rotatedText(cairo_t* cr, double x, double y, const std::string& s) {
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, -M_PI / 2);
+  text(cr, 0, 0, s, 0.5);
+  cairo_restore(cr);
+}
+
+cairo_status_t toStream(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::ostream*>(closure);
+  out->write(reinterpret_cast<const char*>(data), length);
+  return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+}
+
+}  // namespace
+
+void writeBenchmarkFigure(const std::string& file, const std::string& title,
+                          const std::vector<plugin::RunRecord>& runs, const std::vector<std::string>& planners) {
+  const int n = static_cast<int>(planners.size());
+  const double panelW = std::max(320, 70 * n), panelH = 300, left = 70, top = 50, bottom = 90, gap = 90;
+  const int W = static_cast<int>(left + 2 * panelW + gap + 20), H = static_cast<int>(top + panelH + bottom);
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H), &cairo_surface_destroy);
+  Context ctx(cairo_create(surface.get()), &cairo_destroy);
+  cairo_t* cr = ctx.get();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, W / 2.0, 24, title, 0.5, 15);
+
+  std::vector<std::vector<double>> times(n);
+  std::vector<double> success(n, 0.0);
+  std::vector<int> count(n, 0);
+  for (const auto& r : runs)
+    for (int i = 0; i < n; ++i)
+      if (r.planner == planners[i]) {
+        times[i].push_back(std::max(r.time, 1e-6) * 1e3);
+        success[i] += r.success;
+        ++count[i];
+      }
+
+  const auto axes = [&](double x0, const std::string& ylabel) {
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    cairo_move_to(cr, x0, top);
+    cairo_line_to(cr, x0, top + panelH);
+    cairo_line_to(cr, x0 + panelW, top + panelH);
+    cairo_stroke(cr);
+    rotatedText(cr, x0 - 48, top + panelH / 2, ylabel);
+    const double slot = panelW / n;
+    for (int i = 0; i < n; ++i) {
+      cairo_save(cr);
+      cairo_translate(cr, x0 + slot * (i + 0.5) + 4, top + panelH + 8);
+      cairo_rotate(cr, M_PI / 5);
+      text(cr, 0, 0, planners[i], 0.0, 11);
+      cairo_restore(cr);
+    }
+    return slot;
+  };
+
+  // Panel 1: success rate.
+  double x0 = left;
+  double slot = axes(x0, "success (%)");
+  for (int v = 0; v <= 100; v += 25) {
+    const double y = top + panelH * (1 - v / 100.0);
+    cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    cairo_move_to(cr, x0, y);
+    cairo_line_to(cr, x0 + panelW, y);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    text(cr, x0 - 6, y + 4, std::to_string(v), 1.0, 10);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double rate = count[i] ? success[i] / count[i] : 0.0;
+    const maps::Colour c = seriesColour(i);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_rectangle(cr, x0 + slot * (i + 0.2), top + panelH * (1 - rate), slot * 0.6, panelH * rate);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    std::ostringstream s;
+    s.precision(3);
+    s << 100 * rate;
+    text(cr, x0 + slot * (i + 0.5), top + panelH * (1 - rate) - 4, s.str(), 0.5, 10);
+  }
+
+  // Panel 2: time box plots on a log axis.
+  x0 = left + panelW + gap;
+  slot = axes(x0, "time per run (ms, log)");
+  double lo = 1e9, hi = 1e-9;
+  for (const auto& t : times)
+    for (double v : t) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (lo > hi) lo = 1e-3, hi = 1.0;
+  const double dlo = std::floor(std::log10(lo)), dhi = std::max(dlo + 1, std::ceil(std::log10(hi)));
+  const auto ymap = [&](double v) { return top + panelH * (1 - (std::log10(v) - dlo) / (dhi - dlo)); };
+  for (double d = dlo; d <= dhi; d += 1) {
+    const double y = ymap(std::pow(10.0, d));
+    cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    cairo_move_to(cr, x0, y);
+    cairo_line_to(cr, x0 + panelW, y);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    std::ostringstream s;
+    s << std::pow(10.0, d);
+    text(cr, x0 - 6, y + 4, s.str(), 1.0, 10);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (times[i].empty()) continue;
+    const double q1 = quantile(times[i], 0.25), q2 = quantile(times[i], 0.5), q3 = quantile(times[i], 0.75);
+    const double w0 = quantile(times[i], 0.0), w1 = quantile(times[i], 1.0);
+    const double cx = x0 + slot * (i + 0.5), bw = slot * 0.5;
+    const maps::Colour c = seriesColour(i);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_rectangle(cr, cx - bw / 2, ymap(q3), bw, std::max(1.0, ymap(q1) - ymap(q3)));
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    cairo_move_to(cr, cx, ymap(w0));
+    cairo_line_to(cr, cx, ymap(q1));
+    cairo_move_to(cr, cx, ymap(q3));
+    cairo_line_to(cr, cx, ymap(w1));
+    cairo_stroke(cr);
+    cairo_set_line_width(cr, 2);
+    cairo_move_to(cr, cx - bw / 2, ymap(q2));
+    cairo_line_to(cr, cx + bw / 2, ymap(q2));
+    cairo_stroke(cr);
+  }
+  text(cr, x0 + panelW, top - 8, "box: quartiles, line: median, whiskers: min-max", 1.0, 10);
+
+  cairo_surface_flush(surface.get());
+  maps::writeFileAtomically(file, [&](std::ostream& out) {
+    if (cairo_surface_write_to_png_stream(surface.get(), &toStream, &out) != CAIRO_STATUS_SUCCESS)
+      throw maps::FileError(file, "cannot write PNG");
+  });
+}
+
+}  // namespace ompl_dqn::cli

@@ -1,0 +1,48 @@
+// ompl_dqn: the command-line tool. Each subcommand lives in its own file.
+
+#include <ompl/util/Console.h>
+
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "Cli.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: ompl_dqn COMMAND [OPTIONS]\n"
+    "\n"
+    "Commands:\n"
+    "  convert     convert a map (OctoMap .bt/.ot, ROS .yaml, MovingAI .map, OMPL .txt, .pgm/.ppm/.png)\n"
+    "              to ROS map_server PGM+YAML or a PNG picture\n"
+    "  benchmark   run an OMPL benchmark of RRT, RRTConnect, PRM, RRT*, GridDijkstra and GridAStar on a map\n"
+    "              set; writes the OMPL log, its SQLite database, a Markdown summary and figures\n"
+    "\n"
+    "Run 'ompl_dqn COMMAND --help' for the options of a command.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    (argc < 2 ? std::cerr : std::cout) << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  try {
+    if (command == "convert") return ompl_dqn::cli::convertCommand(args);
+    if (command == "benchmark") return ompl_dqn::cli::benchmarkCommand(args);
+    std::cerr << "ompl_dqn: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  } catch (const ompl_dqn::cli::UsageError& e) {
+    std::cerr << "ompl_dqn " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ompl_dqn " << command << ": " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,82 @@
+#pragma once
+/// \file GridBenchmark.h
+/// \brief One ompl::tools::Benchmark experiment over a set of grid queries, with a summary against the
+/// grid optimum.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ompl_dqn/maps/OccupancyGrid.h"
+
+namespace ompl_dqn::plugin {
+
+/// \brief One planning query: a map, a start and a goal cell.
+struct GridQuery {
+  std::shared_ptr<const maps::OccupancyGrid> grid;  ///< The map (every query of an experiment has the same extent).
+  maps::Cell start;                                 ///< Start cell.
+  maps::Cell goal;                                  ///< Goal cell.
+  std::string label;                                ///< Shown in logs, e.g. "world 3" or "scen line 12".
+};
+
+/// \brief What to run.
+struct GridBenchmarkConfig {
+  std::string experimentName{"ompl_dqn"};  ///< Experiment name in the log.
+  std::vector<GridQuery> queries;          ///< The map set.
+  std::vector<std::string> planners;       ///< Planner names (PlannerFactory.h).
+  unsigned runsPerQuery{1};                ///< Runs of each planner on each query.
+  double timeLimit{1.0};                   ///< Seconds a run.
+  double memoryLimit{4096.0};              ///< MB a run.
+  std::string logFile;                     ///< OMPL benchmark log to write ("" for none).
+  bool progress{false};                    ///< Show OMPL's progress display.
+  /// \brief Validates; throws std::invalid_argument naming the fault.
+  void validate() const;
+};
+
+/// \brief One run as this project reads it back from the benchmark.
+struct RunRecord {
+  std::string planner;        ///< Planner name.
+  std::size_t query{0};       ///< Index into GridBenchmarkConfig::queries.
+  bool success{false};        ///< Exact solution whose path OMPL found strictly correct.
+  bool solved{false};         ///< OMPL's "solved" (may be approximate).
+  bool strictlyCorrect{false};  ///< OMPL's "correct solution strict".
+  double time{0.0};           ///< Seconds.
+  double length{0.0};         ///< Solution length in metres (when solved).
+  double optimal{0.0};        ///< Grid-optimal length in metres (infinity when unsolvable).
+};
+
+/// \brief Per-planner summary.
+struct PlannerSummary {
+  std::string planner;            ///< Planner name.
+  std::size_t runs{0};            ///< Runs.
+  std::size_t successes{0};       ///< Successful runs (RunRecord::success).
+  std::size_t incorrectPaths{0};  ///< Exact solutions that OMPL did not find strictly correct.
+  double medianTime{0.0};         ///< Median time over all runs, seconds.
+  double medianLength{0.0};       ///< Median length over successes, metres (NaN when none).
+  double medianRatio{0.0};        ///< Median length / optimum over successes (NaN when none).
+};
+
+/// \brief Called after each run with the planner's solution path (world points; empty when unsolved).
+using PathCallback =
+    std::function<void(const std::string& planner, std::size_t query, const std::vector<maps::WorldPoint>& path)>;
+
+/// \brief What a benchmark produced.
+struct GridBenchmarkResult {
+  std::vector<RunRecord> runs;            ///< Every run, in the order run.
+  std::vector<PlannerSummary> summaries;  ///< One per planner, in config order.
+};
+
+/// \brief Runs the experiment: one OMPL Benchmark whose runs walk through the queries (the pre-run event
+/// installs query i / runsPerQuery for run i), so that one log holds the whole map set. Each run also
+/// records "query INTEGER", "optimal length REAL" (metres) and "length ratio REAL" in the log.
+GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const PathCallback& onPath = {});
+
+/// \brief Summaries of \p runs for \p planners (in that order).
+std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs, const std::vector<std::string>& planners);
+
+/// \brief A Markdown table of \p summaries with a heading line \p title.
+std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries);
+
+}  // namespace ompl_dqn::plugin

@@ -1,0 +1,195 @@
+#include "ompl_dqn/plugin/GridBenchmark.h"
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/plugin/GridSetup.h"
+#include "ompl_dqn/plugin/PlannerFactory.h"
+
+namespace ompl_dqn::plugin {
+
+namespace ob = ompl::base;
+namespace ot = ompl::tools;
+
+void GridBenchmarkConfig::validate() const {
+  if (queries.empty()) throw std::invalid_argument("benchmark: no queries");
+  if (planners.empty()) throw std::invalid_argument("benchmark: no planners");
+  if (runsPerQuery == 0) throw std::invalid_argument("benchmark: runs per query must be at least 1");
+  if (!(timeLimit > 0.0)) throw std::invalid_argument("benchmark: time limit must be positive");
+  if (!(memoryLimit > 0.0)) throw std::invalid_argument("benchmark: memory limit must be positive");
+  const maps::OccupancyGrid& g0 = *queries.front().grid;
+  for (const GridQuery& q : queries) {
+    if (!q.grid) throw std::invalid_argument("benchmark: query without a grid");
+    if (q.grid->width() != g0.width() || q.grid->height() != g0.height() ||
+        q.grid->resolution() != g0.resolution() || q.grid->origin().x != g0.origin().x ||
+        q.grid->origin().y != g0.origin().y)
+      throw std::invalid_argument("benchmark: every map of one experiment must have the same extent");
+    if (!q.grid->inBounds(q.start) || !q.grid->inBounds(q.goal))
+      throw std::invalid_argument("benchmark: start or goal outside the map in query '" + q.label + "'");
+  }
+  for (const std::string& p : planners) {
+    const auto names = plannerNames();
+    if (std::find(names.begin(), names.end(), p) == names.end())
+      throw std::invalid_argument("benchmark: unknown planner '" + p + "'");
+  }
+}
+
+namespace {
+
+bool flag(const ot::Benchmark::RunProperties& run, const std::string& key) {
+  const auto it = run.find(key);
+  return it != run.end() && (it->second == "1" || it->second == "true");
+}
+
+double real(const ot::Benchmark::RunProperties& run, const std::string& key, double fallback) {
+  const auto it = run.find(key);
+  if (it == run.end()) return fallback;
+  try {
+    return std::stod(it->second);
+  } catch (const std::exception&) {
+    return fallback;
+  }
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + n, v.end());
+  if (v.size() % 2 == 1) return v[n];
+  const double hi = v[n];
+  return (hi + *std::max_element(v.begin(), v.begin() + n)) / 2.0;
+}
+
+}  // namespace
+
+GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const PathCallback& onPath) {
+  config.validate();
+  const GridQuery& first = config.queries.front();
+  ompl::geometric::SimpleSetupPtr ss = makeGridSetup(first.grid, first.start, first.goal);
+  const ob::SpaceInformationPtr si = ss->getSpaceInformation();
+  auto checker = std::dynamic_pointer_cast<GridStateValidityChecker>(si->getStateValidityChecker());
+
+  // Grid-optimal lengths, the reference for every planner.
+  std::vector<double> optimal;
+  maps::GridSearch search;
+  for (const GridQuery& q : config.queries) {
+    const maps::SearchResult r = search.dijkstra(*q.grid, q.start, q.goal);
+    optimal.push_back(r.solved() ? r.length * q.grid->resolution() : std::numeric_limits<double>::infinity());
+  }
+
+  ot::Benchmark b(*ss, config.experimentName);
+  b.addExperimentParameter("queries", "INTEGER", std::to_string(config.queries.size()));
+  b.addExperimentParameter("runs_per_query", "INTEGER", std::to_string(config.runsPerQuery));
+  for (const std::string& name : config.planners) b.addPlanner(makePlanner(name, si));
+
+  // Run i of every planner solves query i / runsPerQuery.
+  std::map<const ob::Planner*, std::size_t> runIndex;
+  std::map<const ob::Planner*, std::size_t> currentQuery;
+  b.setPreRunEvent([&](const ob::PlannerPtr& planner) {
+    const std::size_t q = runIndex[planner.get()]++ / config.runsPerQuery;
+    currentQuery[planner.get()] = q;
+    const GridQuery& query = config.queries[q];
+    checker->setGrid(query.grid);
+    setGridStartAndGoal(*ss, query.start, query.goal);
+    planner->setProblemDefinition(ss->getProblemDefinition());
+    planner->clear();
+  });
+  b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
+    const std::size_t q = currentQuery[planner.get()];
+    run["query INTEGER"] = std::to_string(q);
+    run["optimal length REAL"] = std::isfinite(optimal[q]) ? std::to_string(optimal[q]) : "inf";
+    const bool exact = flag(run, "solved BOOLEAN") && !flag(run, "approximate solution BOOLEAN");
+    const double len = real(run, "solution length REAL", std::numeric_limits<double>::quiet_NaN());
+    if (exact && std::isfinite(optimal[q]) && optimal[q] > 0.0) run["length ratio REAL"] = std::to_string(len / optimal[q]);
+    if (onPath) {
+      std::vector<maps::WorldPoint> points;
+      const ob::ProblemDefinitionPtr& pdef = planner->getProblemDefinition();
+      if (exact && pdef->hasSolution())
+        if (auto* path = dynamic_cast<ompl::geometric::PathGeometric*>(pdef->getSolutionPath().get()))
+          for (std::size_t i = 0; i < path->getStateCount(); ++i) points.push_back(toWorld(path->getState(i)));
+      onPath(planner->getName(), q, points);
+    }
+  });
+
+  ot::Benchmark::Request req(config.timeLimit, config.memoryLimit,
+                             static_cast<unsigned>(config.queries.size() * config.runsPerQuery), 0.05,
+                             config.progress, false, false);
+  b.benchmark(req);
+  if (!config.logFile.empty() && !b.saveResultsToFile(config.logFile.c_str()))
+    throw std::runtime_error(config.logFile + ": cannot write the benchmark log");
+
+  GridBenchmarkResult result;
+  const ot::Benchmark::CompleteExperiment& exp = b.getRecordedExperimentData();
+  for (std::size_t p = 0; p < exp.planners.size(); ++p)
+    for (const ot::Benchmark::RunProperties& run : exp.planners[p].runs) {
+      RunRecord r;
+      r.planner = config.planners[p];
+      r.query = static_cast<std::size_t>(real(run, "query INTEGER", 0));
+      r.solved = flag(run, "solved BOOLEAN");
+      const bool exact = r.solved && !flag(run, "approximate solution BOOLEAN");
+      r.strictlyCorrect = flag(run, "correct solution strict BOOLEAN");
+      r.success = exact && r.strictlyCorrect;
+      r.time = real(run, "time REAL", config.timeLimit);
+      r.length = real(run, "solution length REAL", std::numeric_limits<double>::quiet_NaN());
+      r.optimal = optimal[std::min(r.query, optimal.size() - 1)];
+      result.runs.push_back(r);
+    }
+  result.summaries = summarize(result.runs, config.planners);
+  return result;
+}
+
+std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs, const std::vector<std::string>& planners) {
+  std::vector<PlannerSummary> out;
+  for (const std::string& name : planners) {
+    PlannerSummary s;
+    s.planner = name;
+    std::vector<double> times, lengths, ratios;
+    for (const RunRecord& r : runs) {
+      if (r.planner != name) continue;
+      ++s.runs;
+      times.push_back(r.time);
+      const bool exact = r.solved && std::isfinite(r.length);
+      if (exact && !r.strictlyCorrect) ++s.incorrectPaths;
+      if (!r.success) continue;
+      ++s.successes;
+      lengths.push_back(r.length);
+      if (std::isfinite(r.optimal) && r.optimal > 0.0) ratios.push_back(r.length / r.optimal);
+    }
+    s.medianTime = median(times);
+    s.medianLength = median(lengths);
+    s.medianRatio = median(ratios);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries) {
+  std::ostringstream md;
+  md << "### " << title << "\n\n"
+     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | incorrect paths |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|\n";
+  const auto num = [](double v, int digits) {
+    if (!std::isfinite(v)) return std::string("–");
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(digits) << v;
+    return s.str();
+  };
+  for (const PlannerSummary& s : summaries)
+    md << "| " << s.planner << " | " << s.runs << " | "
+       << num(s.runs ? 100.0 * s.successes / s.runs : std::nan(""), 1) << " % | " << num(1e3 * s.medianTime, 3)
+       << " | " << num(s.medianLength, 2) << " | " << num(s.medianRatio, 3) << " | " << s.incorrectPaths << " |\n";
+  md << "\nSuccess: an exact solution that OMPL's `correct solution strict` check accepts. Length / optimal: median "
+        "over successes of the solution length over the grid-optimal (8-connected, no corner cutting) length.\n";
+  return md.str();
+}
+
+}  // namespace ompl_dqn::plugin

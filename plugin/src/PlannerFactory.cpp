@@ -1,0 +1,29 @@
+#include "ompl_dqn/plugin/PlannerFactory.h"
+
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Exception.h>
+
+#include "ompl_dqn/plugin/GridAStar.h"
+#include "ompl_dqn/plugin/GridDijkstra.h"
+
+namespace ompl_dqn::plugin {
+
+std::vector<std::string> plannerNames() { return {"RRT", "RRTConnect", "PRM", "RRTstar", "GridDijkstra", "GridAStar"}; }
+
+ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si) {
+  namespace og = ompl::geometric;
+  if (name == "RRT") return std::make_shared<og::RRT>(si);
+  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
+  if (name == "PRM") return std::make_shared<og::PRM>(si);
+  if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
+  if (name == "GridDijkstra") return std::make_shared<GridDijkstra>(si);
+  if (name == "GridAStar") return std::make_shared<GridAStar>(si);
+  std::string known;
+  for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
+  throw ompl::Exception("makePlanner", "unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace ompl_dqn::plugin
