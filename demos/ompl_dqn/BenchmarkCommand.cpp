@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "Cli.h"
@@ -112,6 +114,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   if (haveMap == haveRandom) throw UsageError("give exactly one of --map FILE or --random N");
   if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
   if (vm.count("scen") && !haveMap) throw UsageError("--scen needs --map");
+  std::optional<std::pair<maps::Cell, maps::Cell>> endpoints;
+  if (vm.count("start"))
+    endpoints.emplace(parseCell("start", vm["start"].as<std::string>()), parseCell("goal", vm["goal"].as<std::string>()));
   const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
   maps::Rng rng(seed);
   std::vector<plugin::GridQuery> queries;
@@ -140,9 +145,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     maps::LoadedMap m = maps::loadMap(file, projectionFrom(vm));
     auto grid = std::make_shared<const maps::OccupancyGrid>(std::move(m.grid));
     const std::string name = std::filesystem::path(file).filename().string();
-    if (vm.count("start")) {
-      queries.push_back({grid, parseCell("start", vm["start"].as<std::string>()),
-                         parseCell("goal", vm["goal"].as<std::string>()), name});
+    if (endpoints) {
+      queries.push_back({grid, endpoints->first, endpoints->second, name});
     } else if (vm.count("scen")) {
       const auto scen = maps::readMovingAIScenarios(vm["scen"].as<std::string>());
       const std::size_t limit = vm["scenarios"].as<std::size_t>();
@@ -195,15 +199,13 @@ int benchmarkCommand(const std::vector<std::string>& args) {
 
   // The first run of every planner on query 0 is drawn.
   std::vector<maps::PathOverlay> paths;
+  std::vector<std::string> drawn;
   const auto onPath = [&](const std::string& planner, std::size_t q, const std::vector<maps::WorldPoint>& pts) {
-    if (q != 0) return;
-    for (const auto& p : paths)
-      if (p.label.rfind(planner, 0) == 0) return;
-    for (std::size_t i = 0; i < config.planners.size(); ++i)
-      if (planner == config.planners[i] || planner.find(config.planners[i]) != std::string::npos) {
-        paths.push_back({pts, seriesColour(i), config.planners[i] + (pts.empty() ? " (failed)" : "")});
-        return;
-      }
+    if (q != 0 || std::find(drawn.begin(), drawn.end(), planner) != drawn.end()) return;
+    drawn.push_back(planner);
+    const auto it = std::find(config.planners.begin(), config.planners.end(), planner);
+    const std::size_t i = static_cast<std::size_t>(it - config.planners.begin());
+    paths.push_back({pts, seriesColour(i), planner + (pts.empty() ? " (failed)" : "")});
   };
   plugin::GridBenchmarkResult result;
   try {

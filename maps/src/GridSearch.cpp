@@ -31,14 +31,13 @@ void GridSearch::reset(std::size_t n) {
   heap_.clear();
 }
 
-SearchResult GridSearch::run(const OccupancyGrid& grid, Cell start, Cell goal, double weight,
+SearchResult GridSearch::run(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight,
                              const StopFn& stop) {
   SearchResult result;
   if (!grid.isFree(start)) {
     result.status = SearchStatus::InvalidStart;
     return result;
   }
-  const bool toAll = !grid.inBounds(goal);  // distancesFrom() passes an out-of-bounds goal
   if (!toAll && !grid.isFree(goal)) {
     result.status = SearchStatus::InvalidGoal;
     return result;
@@ -108,17 +107,17 @@ SearchResult GridSearch::run(const OccupancyGrid& grid, Cell start, Cell goal, d
 }
 
 SearchResult GridSearch::dijkstra(const OccupancyGrid& grid, Cell start, Cell goal, const StopFn& stop) {
-  return run(grid, start, goal, 0.0, stop);
+  return run(grid, start, goal, false, 0.0, stop);
 }
 
 SearchResult GridSearch::astar(const OccupancyGrid& grid, Cell start, Cell goal, double weight,
                                const StopFn& stop) {
-  return run(grid, start, goal, weight, stop);
+  return run(grid, start, goal, false, weight, stop);
 }
 
 std::vector<double> GridSearch::distancesFrom(const OccupancyGrid& grid, Cell source) {
   if (!grid.isFree(source)) return {};
-  run(grid, source, Cell{-1, -1}, 0.0, {});
+  run(grid, source, source, true, 0.0, {});
   std::vector<double> d(grid.size(), kInf);
   for (std::size_t i = 0; i < d.size(); ++i)
     if (stamp_[i] == current_ && closed_[i]) d[i] = g_[i];

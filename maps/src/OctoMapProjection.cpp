@@ -91,6 +91,15 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
   if (ext == ".ot") {
     if (firstLine.rfind("# Octomap OcTree file", 0) != 0)
       throw FormatError(file, 0, false, "not an OctoMap tree file (expected '# Octomap OcTree file')");
+    // The header names the tree type ("id ColorOcTree"); refuse non-occupancy trees before OctoMap reads.
+    std::string line, id;
+    while (std::getline(in, line) && line != "data")
+      if (line.rfind("id ", 0) == 0) id = line.substr(3);
+    if (id != "OcTree" && id != "ColorOcTree" && id != "OcTreeStamped")
+      throw FormatError(file, id.empty() ? "no tree type ('id') in the header"
+                                         : "holds a " + id + ", which is not an occupancy tree");
+    in.clear();
+    in.seekg(0);
     std::ostringstream ignored;
     std::streambuf* saved = std::cerr.rdbuf(ignored.rdbuf());
     std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));

@@ -33,7 +33,7 @@ void GridSearchPlanner::setup() {
 
 ob::PlannerStatus GridSearchPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
-  lastPath_.clear();
+  lastPath_.reset();
   const GridStateValidityChecker* checker = gridChecker(*si_);
   if (checker == nullptr) {
     OMPL_ERROR("%s: the validity checker is not a grid checker", getName().c_str());
@@ -76,24 +76,25 @@ ob::PlannerStatus GridSearchPlanner::solve(const ob::PlannerTerminationCondition
   }
   // Exact start, the centres of the cells in between, exact goal. Every segment stays inside the
   // 1 x 2 or 2 x 2 block of the two cells it joins, which the no-corner-cutting rule keeps free.
-  lastPath_.push_back(ws);
-  for (std::size_t i = 1; i + 1 < r.path.size(); ++i) lastPath_.push_back(grid.cellCenter(r.path[i]));
-  lastPath_.push_back(wg);
-  lastLength_ = r.length;
   auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
   ob::ScopedState<> s(si_);
-  for (const maps::WorldPoint& p : lastPath_) {
+  const auto append = [&](maps::WorldPoint p) {
     s[0] = p.x;
     s[1] = p.y;
     path->append(s.get());
-  }
+  };
+  append(ws);
+  for (std::size_t i = 1; i + 1 < r.path.size(); ++i) append(grid.cellCenter(r.path[i]));
+  append(wg);
+  lastLength_ = r.length;
+  lastPath_ = path;
   pdef_->addSolutionPath(path, false, 0.0, getName());
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
 void GridSearchPlanner::clear() {
   ob::Planner::clear();
-  lastPath_.clear();
+  lastPath_.reset();
   lastExpansions_ = 0;
   lastLength_ = 0.0;
 }
@@ -101,18 +102,14 @@ void GridSearchPlanner::clear() {
 void GridSearchPlanner::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   data.properties["expansions INTEGER"] = std::to_string(lastExpansions_);
-  data.properties["path cells INTEGER"] = std::to_string(lastPath_.size());
-  if (lastPath_.empty()) return;
+  data.properties["path cells INTEGER"] = std::to_string(lastPath_ ? lastPath_->getStateCount() : 0);
+  if (!lastPath_) return;
   data.properties["optimal length REAL"] = std::to_string(lastLength_);
-  ob::ScopedState<> s(si_);
+  const std::vector<ob::State*>& states = lastPath_->getStates();
   std::vector<unsigned int> ids;
-  for (const maps::WorldPoint& p : lastPath_) {
-    s[0] = p.x;
-    s[1] = p.y;
-    ids.push_back(data.addVertex(ob::PlannerDataVertex(s.get())));
-  }
-  data.markStartState(data.getVertex(ids.front()).getState());
-  data.markGoalState(data.getVertex(ids.back()).getState());
+  for (const ob::State* st : states) ids.push_back(data.addVertex(ob::PlannerDataVertex(st)));
+  data.markStartState(states.front());
+  data.markGoalState(states.back());
   for (std::size_t i = 1; i < ids.size(); ++i) data.addEdge(ids[i - 1], ids[i]);
 }
 

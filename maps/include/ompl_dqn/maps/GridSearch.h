@@ -70,7 +70,8 @@ class GridSearch {
   std::vector<double> distancesFrom(const OccupancyGrid& grid, Cell source);
 
  private:
-  SearchResult run(const OccupancyGrid& grid, Cell start, Cell goal, double weight, const StopFn& stop);
+  // toAll: ignore goal and settle every reachable cell (distancesFrom).
+  SearchResult run(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight, const StopFn& stop);
   void reset(std::size_t n);
 
   std::vector<double> g_;

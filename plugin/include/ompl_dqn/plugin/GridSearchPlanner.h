@@ -3,6 +3,7 @@
 /// \brief The shared machinery of GridDijkstra and GridAStar: optimal search on the planning grid.
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <vector>
 
@@ -39,7 +40,7 @@ class GridSearchPlanner : public ompl::base::Planner {
 
  private:
   maps::GridSearch search_;
-  std::vector<maps::WorldPoint> lastPath_;
+  std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;  // its states back the PlannerData vertices
   std::size_t lastExpansions_{0};
   double lastLength_{0.0};
 };

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Exit codes and messages of the ompl_dqn command line: usage errors exit 2, bad files exit 1 with one line
+# naming the file, good runs exit 0 and write what they promise.
+set -u
+bin="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+expect() {  # expect CODE DESCRIPTION -- command...
+  local want=$1 what=$2
+  shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: $what: exit $got, expected $want"; cat "$tmp/err"; fails=$((fails + 1))
+  else
+    echo "ok: $what"
+  fi
+}
+expect_err_line() {  # the last command printed exactly one stderr line containing $1
+  if [ "$(wc -l <"$tmp/err")" -ne 1 ] || ! grep -q -- "$1" "$tmp/err"; then
+    echo "FAIL: expected one stderr line naming '$1', got:"; cat "$tmp/err"; fails=$((fails + 1))
+  fi
+}
+
+expect 2 "no command" -- "$bin"
+expect 0 "top-level help" -- "$bin" --help
+expect 2 "unknown command" -- "$bin" frobnicate
+for c in convert benchmark; do
+  expect 0 "$c --help" -- "$bin" $c --help
+  grep -q "usage: ompl_dqn $c" "$tmp/out" || { echo "FAIL: $c --help shows no usage"; fails=$((fails + 1)); }
+done
+expect 2 "convert without arguments" -- "$bin" convert
+expect 2 "convert with an unknown option" -- "$bin" convert a.map b.yaml --bogus
+expect 2 "convert to an unknown output type" -- "$bin" convert a.map b.jpg
+expect 2 "convert with an inverted z band" -- "$bin" convert a.bt b.png --zmin 2 --zmax 1
+expect 1 "convert a missing file" -- "$bin" convert "$tmp/missing.map" "$tmp/o.yaml"
+expect_err_line "missing.map"
+printf 'type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n' >"$tmp/bad.map"
+expect 1 "convert a malformed map" -- "$bin" convert "$tmp/bad.map" "$tmp/o.yaml"
+expect_err_line "bad.map:6"
+[ ! -e "$tmp/o.yaml" ] || { echo "FAIL: a failed convert left output"; fails=$((fails + 1)); }
+expect 2 "benchmark without a map set" -- "$bin" benchmark --output "$tmp/b"
+expect 2 "benchmark with a bad shard" -- "$bin" benchmark --random 40 --maps 2 --shard 3/2 --output "$tmp/b"
+expect 2 "benchmark with an unknown planner" -- "$bin" benchmark --random 40 --maps 2 --planners Foo --output "$tmp/b"
+expect 2 "benchmark with a bad start" -- "$bin" benchmark --map "$tmp/bad.map" --start 1 --goal 2,2 --output "$tmp/b"
+
+geb=/usr/share/doc/liboctomap-dev/examples/data/geb079.bt
+expect 0 "convert the real scan to PGM+YAML" -- "$bin" convert "$geb" "$tmp/geb.yaml" --zmin 0.2 --zmax 1.5
+[ -s "$tmp/geb.pgm" ] && [ -s "$tmp/geb.yaml" ] || { echo "FAIL: convert wrote no PGM+YAML"; fails=$((fails + 1)); }
+expect 0 "convert the PGM+YAML back to PNG" -- "$bin" convert "$tmp/geb.yaml" "$tmp/geb.png"
+expect 0 "benchmark two shards" -- "$bin" benchmark --random 75 --maps 4 --planners RRTConnect,GridAStar --runs 2 \
+  --time 0.5 --output "$tmp/s0" --shard 0/2
+expect 0 "benchmark the other shard" -- "$bin" benchmark --random 75 --maps 4 --planners RRTConnect,GridAStar \
+  --runs 2 --time 0.5 --output "$tmp/s1" --shard 1/2
+for f in s0.log s0.db s0.md s0_summary.png s0_paths.png; do
+  [ -s "$tmp/$f" ] || { echo "FAIL: benchmark did not write $f"; fails=$((fails + 1)); }
+done
+ompl_benchmark_statistics "$tmp/s0.log" "$tmp/s1.log" -d "$tmp/all.db" >/dev/null
+runs=$(sqlite3 "$tmp/all.db" "SELECT COUNT(*) FROM runs")
+[ "$runs" = 16 ] || { echo "FAIL: merged shards hold $runs runs, expected 16"; fails=$((fails + 1)); }
+grep -q "| GridAStar | 4 | 100.0 % |" "$tmp/s0.md" || { echo "FAIL: summary row"; cat "$tmp/s0.md"; fails=$((fails + 1)); }
+
+if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
+echo "all CLI checks passed"

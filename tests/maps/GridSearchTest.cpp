@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+
+using namespace ompl_dqn::maps;
+
+namespace {
+OccupancyGrid gridFrom(const std::vector<std::string>& rowsTopDown) {
+  const int h = static_cast<int>(rowsTopDown.size()), w = static_cast<int>(rowsTopDown[0].size());
+  OccupancyGrid g(w, h);
+  for (int r = 0; r < h; ++r)
+    for (int x = 0; x < w; ++x)
+      if (rowsTopDown[r][x] == '#') g.set(x, h - 1 - r, CellState::Occupied);
+  return g;
+}
+}  // namespace
+
+TEST(GridSearch, EmptyGridLengthsAreOctile) {
+  OccupancyGrid g(5, 5);
+  EXPECT_NEAR(dijkstra(g, {0, 0}, {4, 4}).length, 4 * kSqrt2, 1e-12);
+  EXPECT_NEAR(dijkstra(g, {0, 0}, {4, 2}).length, 2 + 2 * kSqrt2, 1e-12);
+  EXPECT_NEAR(dijkstra(g, {2, 2}, {2, 2}).length, 0.0, 1e-12);
+  const SearchResult r = dijkstra(g, {0, 0}, {4, 0});
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.path.size(), 5u);
+  EXPECT_EQ(r.path.front(), (Cell{0, 0}));
+  EXPECT_EQ(r.path.back(), (Cell{4, 0}));
+}
+
+TEST(GridSearch, NoCornerCutting) {
+  // One obstacle beside the diagonal: the diagonal move is forbidden, the detour costs 2, not sqrt(2).
+  OccupancyGrid g(2, 2);
+  g.set(1, 0, CellState::Occupied);
+  EXPECT_NEAR(dijkstra(g, {0, 0}, {1, 1}).length, 2.0, 1e-12);
+  // Two obstacles touching at a corner close the pinch completely.
+  g.set(0, 1, CellState::Occupied);
+  EXPECT_EQ(dijkstra(g, {0, 0}, {1, 1}).status, SearchStatus::NoPath);
+  EXPECT_EQ(astar(g, {0, 0}, {1, 1}).status, SearchStatus::NoPath);
+}
+
+TEST(GridSearch, CentreObstacleForcesTheLongWayRound) {
+  // 3 x 3 with the centre blocked: no diagonal move touches the centre's corner, so (0,0) -> (2,2) is 4.
+  OccupancyGrid g(3, 3);
+  g.set(1, 1, CellState::Occupied);
+  EXPECT_NEAR(dijkstra(g, {0, 0}, {2, 2}).length, 4.0, 1e-12);
+  // Without the corner rule it would be 2 + sqrt(2) (via (1,0) and (2,1)).
+}
+
+TEST(GridSearch, WallWithGap) {
+  const OccupancyGrid g = gridFrom({
+      "......",
+      "####.#",
+      "......",
+  });
+  // (0,2) top-left to (0,0) bottom-left through the gap at x = 4:
+  // (0,2) -> (3,2) is 3, (3,2) -> (4,1) diagonal is blocked by (3,1), so (4,2) -> (4,1) -> (4,0) straight,
+  // then back to (0,0): 4 + 1 + 1 + 4 = 10; (4,1) -> (3,0) diagonal is blocked by (3,1) too.
+  EXPECT_NEAR(dijkstra(g, {0, 2}, {0, 0}).length, 10.0, 1e-12);
+  EXPECT_NEAR(astar(g, {0, 2}, {0, 0}).length, 10.0, 1e-12);
+}
+
+TEST(GridSearch, InvalidEndpoints) {
+  OccupancyGrid g(3, 3);
+  g.set(0, 0, CellState::Occupied);
+  g.set(2, 2, CellState::Unknown);
+  EXPECT_EQ(dijkstra(g, {0, 0}, {1, 1}).status, SearchStatus::InvalidStart);
+  EXPECT_EQ(dijkstra(g, {1, 1}, {2, 2}).status, SearchStatus::InvalidGoal);
+  EXPECT_EQ(astar(g, {-1, 1}, {1, 1}).status, SearchStatus::InvalidStart);
+  EXPECT_EQ(astar(g, {1, 1}, {3, 1}).status, SearchStatus::InvalidGoal);
+}
+
+TEST(GridSearch, AStarEqualsDijkstraOnAThousandRandomWorlds) {
+  Rng rng(7);
+  GridSearch search;
+  int solvable = 0;
+  for (int i = 0; i < 1000; ++i) {
+    RandomWorldOptions o = i % 2 ? complexWorld() : simpleWorld();
+    const RandomWorld w = generateRandomWorld(o, rng);
+    const SearchResult d = search.dijkstra(w.grid, w.start, w.goal);
+    const SearchResult a = search.astar(w.grid, w.start, w.goal);
+    ASSERT_EQ(d.status, a.status) << "world " << i;
+    if (!d.solved()) continue;
+    ++solvable;
+    ASSERT_NEAR(d.length, a.length, 1e-9) << "world " << i;
+    EXPECT_LE(a.expansions, d.expansions);
+    // The path is made of allowed moves and its length adds up.
+    double len = 0.0;
+    for (std::size_t k = 1; k < a.path.size(); ++k) {
+      const int dx = a.path[k].x - a.path[k - 1].x, dy = a.path[k].y - a.path[k - 1].y;
+      ASSERT_TRUE(moveAllowed(w.grid, a.path[k - 1], dx, dy));
+      len += (dx != 0 && dy != 0) ? kSqrt2 : 1.0;
+    }
+    EXPECT_NEAR(len, a.length, 1e-9);
+  }
+  EXPECT_GT(solvable, 500);
+}
+
+TEST(GridSearch, DistancesFromMatchPointQueries) {
+  Rng rng(3);
+  const RandomWorld w = generateRandomWorld(complexWorld(), rng);
+  GridSearch search;
+  const std::vector<double> d = search.distancesFrom(w.grid, w.start);
+  ASSERT_EQ(d.size(), w.grid.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const SearchResult r = dijkstra(w.grid, w.start, w.grid.cellOf(i));
+    if (r.solved())
+      EXPECT_NEAR(d[i], r.length, 1e-9);
+    else
+      EXPECT_TRUE(std::isinf(d[i]));
+  }
+}
+
+TEST(GridSearch, StopCallbackStops) {
+  OccupancyGrid g(200, 200);
+  GridSearch search;
+  const SearchResult r = search.dijkstra(g, {0, 0}, {199, 199}, [] { return true; });
+  EXPECT_EQ(r.status, SearchStatus::Stopped);
+  EXPECT_EQ(r.expansions, 1024u);
+}

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/OccupancyGrid.h"
+
+using namespace ompl_dqn::maps;
+
+TEST(OccupancyGrid, WorldCellConversionFollowsTheConvention) {
+  OccupancyGrid g(4, 3, 0.5, {-1.0, 2.0});
+  EXPECT_EQ(g.worldToCell({-1.0, 2.0}), (Cell{0, 0}));
+  EXPECT_EQ(g.worldToCell({-0.51, 2.49}), (Cell{0, 0}));
+  EXPECT_EQ(g.worldToCell({-0.5, 2.5}), (Cell{1, 1}));
+  EXPECT_EQ(g.worldToCell({0.99, 3.49}), (Cell{3, 2}));
+  EXPECT_FALSE(g.inBounds(g.worldToCell({1.0, 3.0})));
+  EXPECT_FALSE(g.inBounds(g.worldToCell({-1.01, 2.0})));
+  EXPECT_DOUBLE_EQ(g.cellCenter({3, 2}).x, 0.75);
+  EXPECT_DOUBLE_EQ(g.cellCenter({3, 2}).y, 3.25);
+  EXPECT_DOUBLE_EQ(g.upperCorner().x, 1.0);
+  EXPECT_DOUBLE_EQ(g.upperCorner().y, 3.5);
+}
+
+TEST(OccupancyGrid, CheckedAccessAndFreeness) {
+  OccupancyGrid g(3, 2);
+  g.set(1, 1, CellState::Occupied);
+  g.set(2, 0, CellState::Unknown);
+  EXPECT_TRUE(g.isFree(0, 0));
+  EXPECT_FALSE(g.isFree(1, 1));
+  EXPECT_FALSE(g.isFree(2, 0));   // unknown is an obstacle
+  EXPECT_FALSE(g.isFree(-1, 0));  // out of bounds is an obstacle
+  EXPECT_FALSE(g.isFree(0, 2));
+  EXPECT_THROW(g.at(3, 0), std::out_of_range);
+  EXPECT_THROW(g.set(0, -1, CellState::Free), std::out_of_range);
+  EXPECT_EQ(g.count(CellState::Free), 4u);
+  EXPECT_THROW(OccupancyGrid(0, 3), InvalidArgument);
+  EXPECT_THROW(OccupancyGrid(3, 3, -1.0), InvalidArgument);
+}
+
+TEST(OccupancyGrid, OneCellChangeMakesGridsUnequal) {
+  OccupancyGrid a(5, 5, 0.1), b = a;
+  EXPECT_EQ(a, b);
+  b.set(4, 4, CellState::Occupied);
+  EXPECT_NE(a, b);
+  EXPECT_NE(a, OccupancyGrid(5, 5, 0.2));
+}
+
+TEST(OccupancyGrid, InflationByRadius) {
+  OccupancyGrid g(7, 7, 0.5);
+  g.set(3, 3, CellState::Occupied);
+  inflate(g, 1.0);  // 2 cells: the disk of radius 2 around (3, 3)
+  EXPECT_EQ(g.at(5, 3), CellState::Occupied);
+  EXPECT_EQ(g.at(3, 1), CellState::Occupied);
+  EXPECT_EQ(g.at(4, 4), CellState::Occupied);  // distance sqrt(2)
+  EXPECT_EQ(g.at(5, 4), CellState::Free);      // distance sqrt(5) > 2
+  EXPECT_EQ(g.at(6, 3), CellState::Free);
+  EXPECT_EQ(g.count(CellState::Occupied), 13u);
+}
