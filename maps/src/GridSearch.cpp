@@ -16,13 +16,24 @@ bool moveAllowed(const OccupancyGrid& grid, Cell from, int dx, int dy) {
   return true;
 }
 
-void GridSearch::reset(std::size_t n) {
+void GridSearch::reset(const OccupancyGrid& grid) {
+  // The grid is copied into a passability array with a one-cell blocked border, so that neighbours need
+  // no bounds checks: padded index (x + 1) + (y + 1) * (width + 2).
+  const int pw = grid.width() + 2, ph = grid.height() + 2;
+  const std::size_t n = static_cast<std::size_t>(pw) * ph;
   if (g_.size() != n) {
     g_.assign(n, kInf);
     parent_.assign(n, -1);
     stamp_.assign(n, 0);
     closed_.assign(n, 0);
+    free_.assign(n, 0);
     current_ = 0;
+  }
+  const CellState* cells = grid.cells().data();
+  for (int y = 0; y < grid.height(); ++y) {
+    std::uint8_t* row = free_.data() + static_cast<std::size_t>(y + 1) * pw + 1;
+    const CellState* src = cells + static_cast<std::size_t>(y) * grid.width();
+    for (int x = 0; x < grid.width(); ++x) row[x] = src[x] == CellState::Free;
   }
   if (++current_ == 0) {  // stamp wrapped: clear once every 2^32 searches
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -42,51 +53,64 @@ SearchResult GridSearch::run(const OccupancyGrid& grid, Cell start, Cell goal, b
     result.status = SearchStatus::InvalidGoal;
     return result;
   }
-  const int w = grid.width();
-  reset(grid.size());
-  const CellState* cells = grid.cells().data();
-  const auto h = [&](int i) { return toAll ? 0.0 : weight * octileDistance(grid.cellOf(i), goal); };
-  const auto cmp = [](const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
-  const auto touch = [&](int i) {
-    if (stamp_[i] != current_) {
-      stamp_[i] = current_;
-      g_[i] = kInf;
-      parent_[i] = -1;
-      closed_[i] = 0;
-    }
+  reset(grid);
+  const int pw = grid.width() + 2;
+  int offset[8];
+  for (int m = 0; m < 8; ++m) offset[m] = kMoveDx[m] + kMoveDy[m] * pw;
+  const auto pad = [pw](Cell c) { return (c.x + 1) + (c.y + 1) * pw; };
+  const auto h = [&](int x, int y) {
+    if (toAll || weight == 0.0) return 0.0;
+    const int dx = std::abs(x - goal.x), dy = std::abs(y - goal.y);
+    return weight * (dx < dy ? (dy - dx) + kSqrt2 * dx : (dx - dy) + kSqrt2 * dy);
   };
+  const auto cmp = [](const Entry& a, const Entry& b) { return a.f > b.f; };  // min-heap on f
+  const std::uint32_t now = current_;
+  double* g = g_.data();
+  std::int32_t* parent = parent_.data();
+  std::uint32_t* stamp = stamp_.data();
+  std::uint8_t* closed = closed_.data();
+  const std::uint8_t* free = free_.data();
 
-  const int s = static_cast<int>(grid.index(start.x, start.y));
-  const int t = toAll ? -1 : static_cast<int>(grid.index(goal.x, goal.y));
-  touch(s);
-  g_[s] = 0.0;
-  heap_.push_back({h(s), 0.0, s});
+  const int s = pad(start);
+  const int t = toAll ? -1 : pad(goal);
+  stamp[s] = now;
+  g[s] = 0.0;
+  parent[s] = -1;
+  closed[s] = 0;
+  heap_.push_back({h(start.x, start.y), s});
+  bool reached = false;
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
     const Entry e = heap_.back();
     heap_.pop_back();
-    if (closed_[e.index] || e.g > g_[e.index]) continue;
-    closed_[e.index] = 1;
+    if (closed[e.index]) continue;  // a stale duplicate
+    closed[e.index] = 1;
     ++result.expansions;
-    if (e.index == t) break;
+    if (e.index == t) {
+      reached = true;
+      break;
+    }
     if (stop && (result.expansions & 1023u) == 0 && stop()) {
       result.status = SearchStatus::Stopped;
       return result;
     }
-    const int x = e.index % w, y = e.index / w;
+    const int x = e.index % pw - 1, y = e.index / pw - 1;
     for (int m = 0; m < 8; ++m) {
-      const int nx = x + kMoveDx[m], ny = y + kMoveDy[m];
-      if (!grid.inBounds(nx, ny) || cells[grid.index(nx, ny)] != CellState::Free) continue;
-      if ((m & 1) && (cells[grid.index(nx, y)] != CellState::Free || cells[grid.index(x, ny)] != CellState::Free))
+      const int n = e.index + offset[m];
+      if (!free[n]) continue;
+      if ((m & 1) && (!free[e.index + kMoveDx[m]] || !free[e.index + kMoveDy[m] * pw])) continue;  // corner
+      if (stamp[n] != now) {
+        stamp[n] = now;
+        g[n] = kInf;
+        closed[n] = 0;
+      } else if (closed[n]) {
         continue;
-      const int n = static_cast<int>(grid.index(nx, ny));
-      touch(n);
-      if (closed_[n]) continue;
-      const double ng = e.g + kMoveCost[m];
-      if (ng < g_[n]) {
-        g_[n] = ng;
-        parent_[n] = e.index;
-        heap_.push_back({ng + h(n), ng, n});
+      }
+      const double ng = g[e.index] + kMoveCost[m];
+      if (ng < g[n]) {
+        g[n] = ng;
+        parent[n] = e.index;
+        heap_.push_back({ng + h(x + kMoveDx[m], y + kMoveDy[m]), n});
         std::push_heap(heap_.begin(), heap_.end(), cmp);
       }
     }
@@ -95,13 +119,13 @@ SearchResult GridSearch::run(const OccupancyGrid& grid, Cell start, Cell goal, b
     result.status = SearchStatus::Solved;
     return result;
   }
-  if (stamp_[t] != current_ || !closed_[t]) {
+  if (!reached) {
     result.status = SearchStatus::NoPath;
     return result;
   }
   result.status = SearchStatus::Solved;
-  result.length = g_[t];
-  for (int i = t; i != -1; i = parent_[i]) result.path.push_back(grid.cellOf(i));
+  result.length = g[t];
+  for (int i = t; i != -1; i = parent[i]) result.path.push_back({i % pw - 1, i / pw - 1});
   std::reverse(result.path.begin(), result.path.end());
   return result;
 }
@@ -118,9 +142,13 @@ SearchResult GridSearch::astar(const OccupancyGrid& grid, Cell start, Cell goal,
 std::vector<double> GridSearch::distancesFrom(const OccupancyGrid& grid, Cell source) {
   if (!grid.isFree(source)) return {};
   run(grid, source, source, true, 0.0, {});
+  const int pw = grid.width() + 2;
   std::vector<double> d(grid.size(), kInf);
-  for (std::size_t i = 0; i < d.size(); ++i)
-    if (stamp_[i] == current_ && closed_[i]) d[i] = g_[i];
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const Cell c = grid.cellOf(i);
+    const int p = (c.x + 1) + (c.y + 1) * pw;
+    if (stamp_[p] == current_ && closed_[p]) d[i] = g_[p];
+  }
   return d;
 }
 

@@ -72,17 +72,17 @@ class GridSearch {
  private:
   // toAll: ignore goal and settle every reachable cell (distancesFrom).
   SearchResult run(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight, const StopFn& stop);
-  void reset(std::size_t n);
+  void reset(const OccupancyGrid& grid);
 
   std::vector<double> g_;
   std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> stamp_;  // g_/parent_ are valid where stamp_ == current_
+  std::vector<std::uint32_t> stamp_;  // g_/parent_/closed_ are valid where stamp_ == current_ (padded indices)
   std::vector<std::uint8_t> closed_;
+  std::vector<std::uint8_t> free_;  // passability with a blocked border
   std::uint32_t current_{0};
   struct Entry {
-    double f;
-    double g;
-    std::int32_t index;
+    double f;            // g + heuristic
+    std::int32_t index;  // padded cell index
   };
   std::vector<Entry> heap_;
 };
