@@ -101,7 +101,10 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       "memory", po::value<double>()->default_value(4096.0), "memory limit of a run, MB")(
       "output", po::value<std::string>()->required(), "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")(
       "title", po::value<std::string>(), "title of the summary and figures")(
-      "shard", po::value<std::string>(), "run only queries k with k % n == i, given as i/n");
+      "shard", po::value<std::string>(), "run only queries k with k % n == i, given as i/n")(
+      "motion-check", po::value<std::string>()->default_value("exact"),
+      "exact: segments checked cell by cell on the grid; sampled: OMPL's default DiscreteMotionValidator "
+      "(for comparison: it slips through pinches)");
   maps.add(run);
   po::variables_map vm;
   if (!parse("benchmark",
@@ -183,6 +186,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   config.timeLimit = vm["time"].as<double>();
   config.memoryLimit = vm["memory"].as<double>();
   config.progress = ::isatty(STDOUT_FILENO) != 0;
+  const std::string motion = vm["motion-check"].as<std::string>();
+  if (motion != "exact" && motion != "sampled") throw UsageError("--motion-check must be exact or sampled");
+  config.exactMotions = motion == "exact";
   try {
     config.validate();
   } catch (const std::invalid_argument& e) {

@@ -1,6 +1,6 @@
 #include "ompl_dqn/plugin/GridBenchmark.h"
 
-#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
@@ -77,6 +77,7 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   ompl::geometric::SimpleSetupPtr ss = makeGridSetup(first.grid, first.start, first.goal);
   const ob::SpaceInformationPtr si = ss->getSpaceInformation();
   auto checker = std::dynamic_pointer_cast<GridStateValidityChecker>(si->getStateValidityChecker());
+  if (!config.exactMotions) si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
 
   // Grid-optimal lengths, the reference for every planner.
   std::vector<double> optimal;
@@ -137,10 +138,10 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
       r.solved = flag(run, "solved BOOLEAN");
       const bool exact = r.solved && !flag(run, "approximate solution BOOLEAN");
       r.strictlyCorrect = flag(run, "correct solution strict BOOLEAN");
-      r.success = exact && r.strictlyCorrect;
       r.time = real(run, "time REAL", config.timeLimit);
       r.length = real(run, "solution length REAL", std::numeric_limits<double>::quiet_NaN());
       r.optimal = optimal[std::min(r.query, optimal.size() - 1)];
+      r.success = exact && r.strictlyCorrect && std::isfinite(r.optimal);
       result.runs.push_back(r);
     }
   result.summaries = summarize(result.runs, config.planners);
@@ -159,6 +160,7 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs, const 
       times.push_back(r.time);
       const bool exact = r.solved && std::isfinite(r.length);
       if (exact && !r.strictlyCorrect) ++s.incorrectPaths;
+      if (exact && !std::isfinite(r.optimal)) ++s.falseSolutions;
       if (!r.success) continue;
       ++s.successes;
       lengths.push_back(r.length);
@@ -175,8 +177,9 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs, const 
 std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries) {
   std::ostringstream md;
   md << "### " << title << "\n\n"
-     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | incorrect paths |\n"
-     << "|---|---:|---:|---:|---:|---:|---:|\n";
+     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | incorrect paths | "
+        "solutions of unsolvable queries |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   const auto num = [](double v, int digits) {
     if (!std::isfinite(v)) return std::string("–");
     std::ostringstream s;
@@ -186,9 +189,13 @@ std::string summaryMarkdown(const std::string& title, const std::vector<PlannerS
   for (const PlannerSummary& s : summaries)
     md << "| " << s.planner << " | " << s.runs << " | "
        << num(s.runs ? 100.0 * s.successes / s.runs : std::nan(""), 1) << " % | " << num(1e3 * s.medianTime, 3)
-       << " | " << num(s.medianLength, 2) << " | " << num(s.medianRatio, 3) << " | " << s.incorrectPaths << " |\n";
-  md << "\nSuccess: an exact solution that OMPL's `correct solution strict` check accepts. Length / optimal: median "
-        "over successes of the solution length over the grid-optimal (8-connected, no corner cutting) length.\n";
+       << " | " << num(s.medianLength, 2) << " | " << num(s.medianRatio, 3) << " | " << s.incorrectPaths << " | "
+       << s.falseSolutions << " |\n";
+  md << "\nSuccess: an exact solution, accepted by OMPL's `correct solution strict` check, of a query the grid "
+        "proves solvable. Length / optimal: median over successes of the solution length over the grid-optimal "
+        "(8-connected, no corner cutting) length. Incorrect paths: exact solutions OMPL's strict check rejects. "
+        "Solutions of unsolvable queries: paths reported where the grid proves none exists (slips through "
+        "pinches).\n";
   return md.str();
 }
 

@@ -31,6 +31,9 @@ struct GridBenchmarkConfig {
   double memoryLimit{4096.0};              ///< MB a run.
   std::string logFile;                     ///< OMPL benchmark log to write ("" for none).
   bool progress{false};                    ///< Show OMPL's progress display.
+  /// \brief Check motions exactly on the grid (GridMotionValidator). false: OMPL's default
+  /// DiscreteMotionValidator, which samples segments and can slip through pinches; for comparison only.
+  bool exactMotions{true};
   /// \brief Validates; throws std::invalid_argument naming the fault.
   void validate() const;
 };
@@ -39,7 +42,7 @@ struct GridBenchmarkConfig {
 struct RunRecord {
   std::string planner;        ///< Planner name.
   std::size_t query{0};       ///< Index into GridBenchmarkConfig::queries.
-  bool success{false};        ///< Exact solution whose path OMPL found strictly correct.
+  bool success{false};        ///< Exact, strictly correct solution of a solvable query.
   bool solved{false};         ///< OMPL's "solved" (may be approximate).
   bool strictlyCorrect{false};  ///< OMPL's "correct solution strict".
   double time{0.0};           ///< Seconds.
@@ -53,6 +56,7 @@ struct PlannerSummary {
   std::size_t runs{0};            ///< Runs.
   std::size_t successes{0};       ///< Successful runs (RunRecord::success).
   std::size_t incorrectPaths{0};  ///< Exact solutions that OMPL did not find strictly correct.
+  std::size_t falseSolutions{0};  ///< Exact solutions of queries the grid proves unsolvable.
   double medianTime{0.0};         ///< Median time over all runs, seconds.
   double medianLength{0.0};       ///< Median length over successes, metres (NaN when none).
   double medianRatio{0.0};        ///< Median length / optimum over successes (NaN when none).
