@@ -27,7 +27,7 @@ cairo_status_t toStream(void* closure, const unsigned char* data, unsigned int l
 void renderPng(const OccupancyGrid& grid, const std::string& file, const RenderOptions& options) {
   if (grid.size() == 0) throw InvalidArgument(file + ": cannot render an empty grid");
   int cp = options.cellPixels;
-  if (cp <= 0) cp = std::clamp(800 / std::max(grid.width(), grid.height()), 1, 40);
+  if (cp <= 0) cp = std::clamp(1200 / std::max(grid.width(), grid.height()), 1, 40);
   const int mapW = grid.width() * cp, mapH = grid.height() * cp;
   if (static_cast<long>(mapW) * mapH > 100'000'000L)
     throw InvalidArgument(file + ": picture would exceed 100 megapixels; lower cellPixels");

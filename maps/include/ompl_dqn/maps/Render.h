@@ -26,7 +26,7 @@ struct PathOverlay {
 
 /// \brief What to draw.
 struct RenderOptions {
-  /// \brief Pixels per cell; 0 chooses one so that the longer side is about 800 pixels.
+  /// \brief Pixels per cell; 0 chooses one so that the longer side is about 1200 pixels (at most 40 a cell).
   int cellPixels{0};
   /// \brief Paths drawn in order.
   std::vector<PathOverlay> paths;
