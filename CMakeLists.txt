@@ -6,6 +6,7 @@ option(OMPL_DQN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_DQN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
 option(OMPL_DQN_BUILD_DEMOS "Build the ompl_dqn command-line tool and example programs" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(OMPL_DQN_NATIVE "Compile the learning hot paths for this machine's CPU (-march=native)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,9 +36,20 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 # Warnings for our own targets only.
 add_library(ompl_dqn_warnings INTERFACE)
 target_compile_options(ompl_dqn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# GCC 12 reports false "may be used uninitialized" inside its own AVX-512 intrinsics headers (via Eigen).
+target_compile_options(ompl_dqn_warnings INTERFACE -Wno-maybe-uninitialized)
+
+# -march=native for every translation unit: Eigen's vectorisation and alignment must agree across all code that
+# shares its matrices, so the flag is global and travels to users of the installed package (see learning/).
+set(OMPL_DQN_ARCH_FLAGS "")
+if(OMPL_DQN_NATIVE)
+  set(OMPL_DQN_ARCH_FLAGS -march=native)
+  add_compile_options(-march=native)
+endif()
 
 # ---- libraries -------------------------------------------------------------
 add_subdirectory(maps)
+add_subdirectory(learning)
 add_subdirectory(plugin)
 
 if(OMPL_DQN_BUILD_DEMOS)

@@ -18,6 +18,15 @@ ompl_dqn_test(test_maps
 target_include_directories(test_maps SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(test_maps PRIVATE ${OCTOMAP_LIBRARIES} PkgConfig::CAIRO)
 
+ompl_dqn_test(test_learning
+  learning/GridMdpTest.cpp
+  learning/ModelFileTest.cpp
+  learning/NetworkTest.cpp
+  learning/ScreeningTest.cpp
+  learning/TrainerTest.cpp
+  learning/ValueIterationTest.cpp)
+target_link_libraries(test_learning PRIVATE ompl_dqn::learning)
+
 ompl_dqn_test(test_plugin
   plugin/GridSetupTest.cpp
   plugin/GridPlannersTest.cpp

@@ -54,7 +54,121 @@ cairo_status_t toStream(void* closure, const unsigned char* data, unsigned int l
   return *out ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
+void writePng(cairo_surface_t* surface, const std::string& file) {
+  cairo_surface_flush(surface);
+  maps::writeFileAtomically(file, [&](std::ostream& out) {
+    if (cairo_surface_write_to_png_stream(surface, &toStream, &out) != CAIRO_STATUS_SUCCESS)
+      throw maps::FileError(file, "cannot write PNG");
+  });
+}
+
+std::string tick(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
 }  // namespace
+
+std::vector<double> movingAverage(const std::vector<double>& v, std::size_t w) {
+  std::vector<double> out(v.size(), NAN);
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (std::isfinite(v[i])) sum += v[i], ++n;
+    if (i >= w && std::isfinite(v[i - w])) sum -= v[i - w], --n;
+    if (n > 0) out[i] = sum / static_cast<double>(n);
+  }
+  return out;
+}
+
+void writeLineChart(const std::string& file, const std::string& title, const std::vector<Panel>& panels) {
+  const double panelW = 420, panelH = 280, left = 80, top = 50, bottom = 60, gap = 90;
+  const int np = static_cast<int>(panels.size());
+  const int W = static_cast<int>(left + np * panelW + (np - 1) * gap + 30), H = static_cast<int>(top + panelH + bottom);
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H), &cairo_surface_destroy);
+  Context ctx(cairo_create(surface.get()), &cairo_destroy);
+  cairo_t* cr = ctx.get();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  text(cr, W / 2.0, 24, title, 0.5, 15);
+  for (int p = 0; p < np; ++p) {
+    const Panel& panel = panels[p];
+    const double x0 = left + p * (panelW + gap);
+    double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+    for (const Series& s : panel.series)
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+        if (!std::isfinite(s.y[i]) || (panel.logY && s.y[i] <= 0)) continue;
+        xlo = std::min(xlo, s.x[i]), xhi = std::max(xhi, s.x[i]);
+        ylo = std::min(ylo, s.y[i]), yhi = std::max(yhi, s.y[i]);
+      }
+    if (!(xlo < xhi)) xlo = 0, xhi = std::max(1.0, xhi);
+    if (std::isfinite(panel.ymin)) ylo = panel.ymin;
+    if (std::isfinite(panel.ymax)) yhi = panel.ymax;
+    if (!(ylo < yhi)) ylo = panel.logY ? 1e-3 : 0, yhi = panel.logY ? 1 : 1;
+    if (panel.logY) ylo = std::pow(10, std::floor(std::log10(ylo))), yhi = std::pow(10, std::ceil(std::log10(yhi)));
+    const auto fx = [&](double x) { return x0 + panelW * (x - xlo) / (xhi - xlo); };
+    const auto fy = [&](double y) {
+      const double t = panel.logY ? (std::log10(y) - std::log10(ylo)) / (std::log10(yhi) - std::log10(ylo))
+                                  : (y - ylo) / (yhi - ylo);
+      return top + panelH * (1 - t);
+    };
+    cairo_set_line_width(cr, 1);
+    for (int k = 0; k <= 4; ++k) {
+      const double yv = panel.logY ? std::pow(10, std::log10(ylo) + k * (std::log10(yhi) - std::log10(ylo)) / 4)
+                                   : ylo + k * (yhi - ylo) / 4;
+      cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+      cairo_move_to(cr, x0, fy(yv));
+      cairo_line_to(cr, x0 + panelW, fy(yv));
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      text(cr, x0 - 6, fy(yv) + 4, tick(yv), 1.0, 10);
+      const double xv = xlo + k * (xhi - xlo) / 4;
+      text(cr, fx(xv), top + panelH + 16, tick(xv), 0.5, 10);
+    }
+    cairo_move_to(cr, x0, top);
+    cairo_line_to(cr, x0, top + panelH);
+    cairo_line_to(cr, x0 + panelW, top + panelH);
+    cairo_stroke(cr);
+    text(cr, x0 + panelW / 2, top + panelH + 40, panel.xlabel, 0.5);
+    rotatedText(cr, x0 - 56, top + panelH / 2, panel.ylabel);
+    int legend = 0;
+    for (const Series& s : panel.series) {
+      cairo_set_source_rgb(cr, s.colour.r, s.colour.g, s.colour.b);
+      cairo_set_line_width(cr, 1.6);
+      bool pen = false;
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+        const bool ok = std::isfinite(s.y[i]) && !(panel.logY && s.y[i] <= 0);
+        if (!ok) {
+          pen = false;
+          continue;
+        }
+        const double px = fx(s.x[i]), py = fy(std::clamp(s.y[i], ylo, yhi));
+        if (s.points) {
+          cairo_arc(cr, px, py, 2.5, 0, 2 * M_PI);
+          cairo_fill(cr);
+        } else if (pen) {
+          cairo_line_to(cr, px, py);
+        } else {
+          cairo_move_to(cr, px, py);
+          pen = true;
+        }
+      }
+      if (!s.points) cairo_stroke(cr);
+      if (!s.name.empty()) {
+        const double ly = top + 12 + 15 * legend++;
+        cairo_rectangle(cr, x0 + panelW - 150, ly - 8, 14, 4);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text(cr, x0 + panelW - 130, ly - 2, s.name, 0.0, 10);
+      }
+    }
+  }
+  writePng(surface.get(), file);
+}
 
 void writeBenchmarkFigure(const std::string& file, const std::string& title,
                           const std::vector<plugin::RunRecord>& runs, const std::vector<std::string>& planners) {
@@ -168,11 +282,7 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
   }
   text(cr, x0 + panelW, top - 8, "box: quartiles, line: median, whiskers: min-max", 1.0, 10);
 
-  cairo_surface_flush(surface.get());
-  maps::writeFileAtomically(file, [&](std::ostream& out) {
-    if (cairo_surface_write_to_png_stream(surface.get(), &toStream, &out) != CAIRO_STATUS_SUCCESS)
-      throw maps::FileError(file, "cannot write PNG");
-  });
+  writePng(surface.get(), file);
 }
 
 }  // namespace ompl_dqn::cli

@@ -18,6 +18,8 @@ const char* kUsage =
     "Commands:\n"
     "  convert     convert a map (OctoMap .bt/.ot, ROS .yaml, MovingAI .map, OMPL .txt, .pgm/.ppm/.png)\n"
     "              to ROS map_server PGM+YAML or a PNG picture\n"
+    "  train       train a DQN (uniform or similarity-screened replay) on random worlds and OctoMap maps;\n"
+    "              writes the model, a CSV log, checkpoints and a loss/success figure\n"
     "  benchmark   run an OMPL benchmark of RRT, RRTConnect, PRM, RRT*, GridDijkstra and GridAStar on a map\n"
     "              set; writes the OMPL log, its SQLite database, a Markdown summary and figures\n"
     "\n"
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "convert") return ompl_dqn::cli::convertCommand(args);
     if (command == "benchmark") return ompl_dqn::cli::benchmarkCommand(args);
+    if (command == "train") return ompl_dqn::cli::trainCommand(args);
     std::cerr << "ompl_dqn: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const ompl_dqn::cli::UsageError& e) {

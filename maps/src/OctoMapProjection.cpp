@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <sstream>
 
@@ -135,7 +136,12 @@ void writeOctoMap(const OccupancyGrid& grid, const std::string& file, const Octo
     }
   tree.updateInnerOccupancy();
   writeFileAtomically(file, [&](std::ostream& out) {
-    if (!tree.writeBinary(out)) throw FileError(file, "OctoMap could not serialise the tree");
+    // OctoMap reports progress on stdout ("done."); keep it out of the caller's output.
+    std::ostringstream chatter;
+    std::streambuf* saved = std::cout.rdbuf(chatter.rdbuf());
+    const bool ok = tree.writeBinary(out);
+    std::cout.rdbuf(saved);
+    if (!ok) throw FileError(file, "OctoMap could not serialise the tree");
   });
 }
 

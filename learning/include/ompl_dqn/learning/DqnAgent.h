@@ -1,0 +1,141 @@
+#pragma once
+/// \file DqnAgent.h
+/// \brief The DQN learner: online and target networks, Adam, TD loss, epsilon-greedy (Mnih et al., 2015),
+/// with Double DQN (van Hasselt et al., 2016) as an option.
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ompl_dqn/learning/GridMdp.h"
+#include "ompl_dqn/learning/Mlp.h"
+#include "ompl_dqn/learning/Replay.h"
+
+namespace ompl_dqn::learning {
+
+/// \brief The TD loss.
+enum class TdLoss {
+  Squared,  ///< (y - Q)^2 / 2, the paper's step 5 (up to the constant).
+  Huber,    ///< Huber with threshold 1.
+};
+
+/// \brief Options of the learner.
+struct AgentConfig {
+  std::vector<int> hidden{128, 128};  ///< Hidden layer sizes.
+  AdamConfig adam;                    ///< Optimiser.
+  double gamma{0.97};                 ///< Discount.
+  TdLoss loss{TdLoss::Huber};         ///< TD loss.
+  double gradientClip{10.0};          ///< Global gradient-norm limit (0: none).
+  int targetSync{500};                ///< Updates between hard target syncs (the paper's M).
+  bool doubleDqn{true};               ///< Select the next action with the online network.
+  /// \brief Throws std::invalid_argument naming the option.
+  void validate() const;
+};
+
+/// \brief Epsilon-greedy schedule over environment steps.
+struct EpsilonSchedule {
+  double start{1.0};       ///< Epsilon at step 0.
+  double end{0.05};        ///< Final epsilon.
+  long decaySteps{40000};  ///< Steps over which it decays.
+  bool exponential{false};  ///< Exponential instead of linear decay.
+  /// \brief Epsilon after \p step environment steps.
+  double value(long step) const;
+  /// \brief Throws std::invalid_argument naming the option.
+  void validate() const;
+};
+
+/// \brief TD targets y_j = r_j + discount_j * Q_target(s'_j, a*_j) with a*_j = argmax_a Q_target(s'_j, a), or
+/// argmax_a Q_online(s'_j, a) with Double DQN (\p qNextOnline non-null). discount_j is 0 for terminal s'_j.
+template <typename S>
+Eigen::Matrix<S, Eigen::Dynamic, 1> tdTargets(const Eigen::Matrix<S, Eigen::Dynamic, 1>& rewards,
+                                             const Eigen::Matrix<S, Eigen::Dynamic, 1>& discounts,
+                                             const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& qNextTarget,
+                                             const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>* qNextOnline) {
+  Eigen::Matrix<S, Eigen::Dynamic, 1> y(rewards.size());
+  for (Eigen::Index j = 0; j < rewards.size(); ++j) {
+    Eigen::Index a;
+    if (qNextOnline)
+      qNextOnline->col(j).maxCoeff(&a);
+    else
+      qNextTarget.col(j).maxCoeff(&a);
+    y(j) = rewards(j) + discounts(j) * qNextTarget(a, j);
+  }
+  return y;
+}
+
+/// \brief Mean TD loss over the batch of Q(s_j, a_j) = q(actions_j, j) against \p targets, and its gradient
+/// with respect to q (zero but at the taken actions).
+template <typename S>
+S tdLoss(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q, const std::vector<int>& actions,
+         const Eigen::Matrix<S, Eigen::Dynamic, 1>& targets, TdLoss kind,
+         Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& gradQ) {
+  const Eigen::Index n = q.cols();
+  gradQ.setZero(q.rows(), n);
+  S loss = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const S d = q(actions[j], j) - targets(j);
+    if (kind == TdLoss::Squared || std::abs(d) <= S(1)) {
+      loss += S(0.5) * d * d;
+      gradQ(actions[j], j) = d / S(n);
+    } else {
+      loss += std::abs(d) - S(0.5);
+      gradQ(actions[j], j) = (d > 0 ? S(1) : S(-1)) / S(n);
+    }
+  }
+  return loss / S(n);
+}
+
+/// \brief What one update did.
+struct UpdateStats {
+  double loss{0.0};          ///< Mean TD loss of the batch.
+  double gradientNorm{0.0};  ///< Before clipping.
+  std::size_t batch{0};      ///< Samples in the batch.
+};
+
+/// \brief Online and target networks with their optimiser.
+class DqnAgent {
+ public:
+  /// \brief A fresh agent for observations of \p observationSize, weights from \p rng.
+  DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng);
+  /// \brief An agent around trained weights (target = online).
+  DqnAgent(Mlp online, const AgentConfig& config);
+
+  /// \brief One gradient step on the transitions \p indices of \p store; syncs the target every targetSync.
+  UpdateStats update(const TransitionStore& store, const std::vector<std::size_t>& indices);
+  /// \brief argmax_a Q(obs, a); ties go to the lowest action.
+  int greedyAction(const float* observation) const;
+  /// \brief Q(obs, .) into \p q (8 values).
+  void qValues(const float* observation, float* q) const;
+  /// \brief Epsilon-greedy: a uniformly random action with probability \p epsilon, else greedyAction().
+  int act(const float* observation, double epsilon, std::mt19937_64& rng) const;
+
+  /// \brief The online network.
+  const Mlp& online() const { return online_; }
+  /// \brief The target network.
+  const Mlp& target() const { return target_; }
+  /// \brief Mutable access for checkpoints.
+  Mlp& onlineMutable() { return online_; }
+  /// \brief Mutable access for checkpoints.
+  Mlp& targetMutable() { return target_; }
+  /// \brief The optimiser (for checkpoints).
+  Adam& optimiser() { return adam_; }
+  /// \brief Updates done.
+  long updates() const { return updates_; }
+  /// \brief Sets the update count (for checkpoints).
+  void setUpdates(long n) { updates_ = n; }
+  /// \brief The configuration.
+  const AgentConfig& config() const { return config_; }
+
+ private:
+  AgentConfig config_;
+  Mlp online_, target_;
+  Adam adam_;
+  long updates_{0};
+  Gradients grads_;
+  Matrix s_, s2_, gradQ_;
+  std::vector<int> actions_;
+  mutable Matrix single_;
+  mutable Matrix h_[2];
+};
+
+}  // namespace ompl_dqn::learning

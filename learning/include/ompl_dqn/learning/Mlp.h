@@ -1,0 +1,125 @@
+#pragma once
+/// \file Mlp.h
+/// \brief A multilayer perceptron on Eigen (float): ReLU hidden layers, a linear output layer, batch-wise.
+
+#include <Eigen/Core>
+
+#include <random>
+#include <vector>
+
+namespace ompl_dqn::learning {
+
+/// \brief One dense layer y = W x + b.
+template <typename S>
+struct DenseLayerT {
+  Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic> w;  ///< out x in.
+  Eigen::Matrix<S, Eigen::Dynamic, 1> b;               ///< out.
+};
+
+/// \brief MLP with sizes {in, h1, ..., out}: ReLU after every layer but the last. Instantiated for float (the
+/// learner) and double (gradient checks).
+template <typename S>
+class MlpT {
+ public:
+  /// \brief Column-major matrix; a batch is one column per sample.
+  using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  /// \brief One layer.
+  using DenseLayer = DenseLayerT<S>;
+  /// \brief Gradients of every layer, shaped like the layers.
+  using Gradients = std::vector<DenseLayer>;
+
+  /// \brief An empty network.
+  MlpT() = default;
+  /// \brief He-uniform initialised weights, zero biases, from \p rng. Throws std::invalid_argument on fewer than
+  /// two sizes or a size < 1.
+  MlpT(const std::vector<int>& sizes, std::mt19937_64& rng);
+  /// \brief A network with the given layers (shapes are checked).
+  explicit MlpT(std::vector<DenseLayer> layers);
+  /// \brief The same network in another scalar type.
+  template <typename T>
+  MlpT<T> cast() const {
+    std::vector<DenseLayerT<T>> l;
+    for (const auto& x : layers_) l.push_back({x.w.template cast<T>(), x.b.template cast<T>()});
+    return MlpT<T>(std::move(l));
+  }
+
+  /// \brief Layer sizes, input first.
+  std::vector<int> sizes() const;
+  /// \brief Input size.
+  int inputSize() const { return static_cast<int>(layers_.front().w.cols()); }
+  /// \brief Output size.
+  int outputSize() const { return static_cast<int>(layers_.back().w.rows()); }
+  /// \brief The layers.
+  const std::vector<DenseLayer>& layers() const { return layers_; }
+  /// \brief Mutable layers (for the optimiser and for loading).
+  std::vector<DenseLayer>& layers() { return layers_; }
+
+  /// \brief Outputs for a batch \p x (in x B); keeps the activations for backward().
+  const Matrix& forward(const Matrix& x);
+  /// \brief Outputs for a batch without keeping anything for backward (const, thread-compatible).
+  Matrix predict(const Matrix& x) const;
+  /// \brief Gradients of the loss with respect to every parameter, given dL/d(output) of the last forward().
+  void backward(const Matrix& gradOutput, Gradients& grads);
+  /// \brief Zero-filled gradients shaped like the layers.
+  Gradients zeroGradients() const;
+  /// \brief Total number of parameters.
+  std::size_t parameterCount() const;
+
+ private:
+  std::vector<DenseLayer> layers_;
+  std::vector<Matrix> activations_;  // activations_[0] = input, [k] = output of layer k-1 (after ReLU if hidden)
+  Matrix delta_, next_;
+};
+
+/// \brief The learner's network.
+using Mlp = MlpT<float>;
+/// \brief Float column-major matrix; a batch is one column per sample.
+using Matrix = Mlp::Matrix;
+/// \brief Float column vector.
+using Vector = Eigen::VectorXf;
+/// \brief A float layer.
+using DenseLayer = Mlp::DenseLayer;
+/// \brief Float gradients.
+using Gradients = Mlp::Gradients;
+
+extern template class MlpT<float>;
+extern template class MlpT<double>;
+
+/// \brief Adam (Kingma and Ba, 2015).
+struct AdamConfig {
+  double learningRate{5e-4};  ///< Step size.
+  double beta1{0.9};          ///< First-moment decay.
+  double beta2{0.999};        ///< Second-moment decay.
+  double epsilon{1e-8};       ///< Denominator guard.
+  /// \brief Throws std::invalid_argument naming the option.
+  void validate() const;
+};
+
+/// \brief Adam's moment estimates for one network.
+class Adam {
+ public:
+  /// \brief Moments shaped like \p net.
+  Adam(const Mlp& net, const AdamConfig& config);
+  /// \brief One step on \p net with \p grads.
+  void step(Mlp& net, const Gradients& grads);
+  /// \brief Steps taken.
+  long steps() const { return t_; }
+  /// \brief First moments (for checkpoints).
+  Gradients& firstMoments() { return m_; }
+  /// \brief Second moments (for checkpoints).
+  Gradients& secondMoments() { return v_; }
+  /// \brief Sets the step count (for checkpoints).
+  void setSteps(long t) { t_ = t; }
+  /// \brief The configuration.
+  const AdamConfig& config() const { return config_; }
+
+ private:
+  AdamConfig config_;
+  Gradients m_, v_;
+  long t_{0};
+};
+
+/// \brief Scales \p grads so that their global L2 norm is at most \p maxNorm; returns the norm before.
+double clipGradientNorm(Gradients& grads, double maxNorm);
+
+}  // namespace ompl_dqn::learning

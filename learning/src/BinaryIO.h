@@ -1,0 +1,150 @@
+#pragma once
+// Little helpers for the project's binary files (model, checkpoint): append to a byte string, read with
+// bounds checks, CRC-32 framing. Not installed.
+
+#include <boost/crc.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ompl_dqn/learning/Mlp.h"
+#include "ompl_dqn/learning/ModelFile.h"
+
+namespace ompl_dqn::learning::detail {
+
+class Writer {
+ public:
+  template <typename T>
+  void pod(const T& v) {
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void raw(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
+  void str(const std::string& s) {
+    pod(static_cast<std::uint32_t>(s.size()));
+    bytes_ += s;
+  }
+  void network(const Mlp& net) {
+    pod(static_cast<std::uint32_t>(net.layers().size()));
+    for (const auto& l : net.layers()) {
+      pod(static_cast<std::uint32_t>(l.w.rows()));
+      pod(static_cast<std::uint32_t>(l.w.cols()));
+      raw(l.w.data(), sizeof(float) * static_cast<std::size_t>(l.w.size()));
+      raw(l.b.data(), sizeof(float) * static_cast<std::size_t>(l.b.size()));
+    }
+  }
+  void gradients(const Gradients& g) {
+    for (const auto& l : g) {
+      raw(l.w.data(), sizeof(float) * static_cast<std::size_t>(l.w.size()));
+      raw(l.b.data(), sizeof(float) * static_cast<std::size_t>(l.b.size()));
+    }
+  }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& file, const std::string& bytes, std::size_t begin, std::size_t end)
+      : file_(file), bytes_(bytes), pos_(begin), end_(end) {}
+  template <typename T>
+  T pod(const char* what) {
+    need(sizeof(T), what);
+    T v;
+    std::memcpy(&v, bytes_.data() + pos_, sizeof v);
+    pos_ += sizeof v;
+    return v;
+  }
+  void raw(void* p, std::size_t n, const char* what) {
+    need(n, what);
+    std::memcpy(p, bytes_.data() + pos_, n);
+    pos_ += n;
+  }
+  std::string str(const char* what) {
+    const auto n = pod<std::uint32_t>(what);
+    need(n, what);
+    std::string s = bytes_.substr(pos_, n);
+    pos_ += n;
+    return s;
+  }
+  Mlp network() {
+    const auto count = pod<std::uint32_t>("layer count");
+    if (count == 0 || count > 64) fail("implausible layer count " + std::to_string(count));
+    std::vector<DenseLayer> layers;
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const auto rows = pod<std::uint32_t>("layer shape"), cols = pod<std::uint32_t>("layer shape");
+      if (rows == 0 || cols == 0 || rows > 65536 || cols > 65536)
+        fail("implausible shape of layer " + std::to_string(k));
+      DenseLayer l{Matrix(rows, cols), Vector(rows)};
+      raw(l.w.data(), sizeof(float) * rows * cols, "weights");
+      raw(l.b.data(), sizeof(float) * rows, "biases");
+      layers.push_back(std::move(l));
+    }
+    try {
+      return Mlp(std::move(layers));
+    } catch (const std::invalid_argument& e) {
+      fail(std::string("inconsistent layers: ") + e.what());
+    }
+    return {};
+  }
+  void gradients(Gradients& g) {
+    for (auto& l : g) {
+      raw(l.w.data(), sizeof(float) * static_cast<std::size_t>(l.w.size()), "optimiser state");
+      raw(l.b.data(), sizeof(float) * static_cast<std::size_t>(l.b.size()), "optimiser state");
+    }
+  }
+  std::size_t pos() const { return pos_; }
+  [[noreturn]] void fail(const std::string& what) const { throw ModelFileError(file_ + ": " + what); }
+
+ private:
+  void need(std::size_t n, const char* what) const {
+    if (end_ - pos_ < n) fail(std::string("truncated while reading ") + what);
+  }
+  const std::string& file_;
+  const std::string& bytes_;
+  std::size_t pos_, end_;
+};
+
+inline std::uint32_t crc32(const std::string& bytes, std::size_t n) {
+  boost::crc_32_type crc;
+  crc.process_bytes(bytes.data(), n);
+  return crc.checksum();
+}
+
+// Frame: magic (8 bytes), version (u32), total length (u64), payload, CRC-32 of everything before it.
+inline std::string frame(const char (&magic)[9], std::uint32_t version, const std::string& payload) {
+  Writer w;
+  w.raw(magic, 8);
+  w.pod(version);
+  w.pod(static_cast<std::uint64_t>(8 + 4 + 8 + payload.size() + 4));
+  w.raw(payload.data(), payload.size());
+  w.pod(crc32(w.bytes(), w.bytes().size()));
+  return w.bytes();
+}
+
+// Checks magic, version, length and checksum; returns a Reader over the payload.
+inline Reader unframe(const std::string& file, const std::string& bytes, const char (&magic)[9],
+                      std::uint32_t version, const char* kind) {
+  if (bytes.size() < 8 || bytes.compare(0, 8, magic, 8) != 0)
+    throw ModelFileError(file + ": not an ompl_dqn " + kind + " file (wrong magic)");
+  Reader head(file, bytes, 8, bytes.size());
+  const auto v = head.pod<std::uint32_t>("version");
+  if (v != version)
+    throw ModelFileError(file + ": " + kind + " format version " + std::to_string(v) + ", this build reads version " +
+                         std::to_string(version));
+  const auto length = head.pod<std::uint64_t>("length");
+  if (length != bytes.size())
+    throw ModelFileError(file + ": truncated or padded: header says " + std::to_string(length) + " bytes, file has " +
+                         std::to_string(bytes.size()));
+  std::uint32_t stored;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
+  if (stored != crc32(bytes, bytes.size() - 4)) throw ModelFileError(file + ": checksum mismatch (corrupt file)");
+  return Reader(file, bytes, 20, bytes.size() - 4);
+}
+
+std::string readWholeFile(const std::string& file);
+
+}  // namespace ompl_dqn::learning::detail

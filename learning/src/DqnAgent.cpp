@@ -1,0 +1,120 @@
+#include "ompl_dqn/learning/DqnAgent.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ompl_dqn/maps/RandomWorld.h"
+
+namespace ompl_dqn::learning {
+
+void AgentConfig::validate() const {
+  if (hidden.empty()) throw std::invalid_argument("hidden: the network needs at least one hidden layer");
+  for (int h : hidden)
+    if (h < 1 || h > 4096) throw std::invalid_argument("hidden: layer sizes must be in [1, 4096]");
+  adam.validate();
+  if (!(gamma > 0.0 && gamma <= 1.0)) throw std::invalid_argument("gamma must be in (0, 1]");
+  if (!(gradientClip >= 0.0)) throw std::invalid_argument("gradient clip must be >= 0");
+  if (targetSync < 1) throw std::invalid_argument("target sync must be at least 1 update");
+}
+
+double EpsilonSchedule::value(long step) const {
+  if (step >= decaySteps) return end;
+  const double f = static_cast<double>(step) / static_cast<double>(decaySteps);
+  if (exponential) return start * std::pow(end / start, f);
+  return start + (end - start) * f;
+}
+
+void EpsilonSchedule::validate() const {
+  if (!(start >= 0.0 && start <= 1.0) || !(end >= 0.0 && end <= 1.0))
+    throw std::invalid_argument("epsilon start and end must be in [0, 1]");
+  if (decaySteps < 1) throw std::invalid_argument("epsilon decay steps must be at least 1");
+  if (exponential && (start <= 0.0 || end <= 0.0)) throw std::invalid_argument("exponential epsilon needs start, end > 0");
+}
+
+namespace {
+std::vector<int> layerSizes(int in, const std::vector<int>& hidden) {
+  std::vector<int> s{in};
+  s.insert(s.end(), hidden.begin(), hidden.end());
+  s.push_back(kActions);
+  return s;
+}
+}  // namespace
+
+DqnAgent::DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng)
+    : DqnAgent((config.validate(), Mlp(layerSizes(observationSize, config.hidden), rng)), config) {}
+
+DqnAgent::DqnAgent(Mlp online, const AgentConfig& config)
+    : config_(config), online_(std::move(online)), target_(online_), adam_(online_, config.adam) {
+  config.validate();
+  if (online_.outputSize() != kActions) throw std::invalid_argument("the network must have 8 outputs");
+}
+
+UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std::size_t>& indices) {
+  const Eigen::Index n = static_cast<Eigen::Index>(indices.size()), d = store.observationSize();
+  if (n == 0) throw std::invalid_argument("update with an empty batch");
+  s_.resize(d, n);
+  s2_.resize(d, n);
+  Vector r(n), disc(n);
+  actions_.resize(indices.size());
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const TransitionView t = store.at(indices[j]);
+    s_.col(j) = Eigen::Map<const Vector>(t.observation, d);
+    s2_.col(j) = Eigen::Map<const Vector>(t.nextObservation, d);
+    r(j) = t.reward;
+    disc(j) = t.discount;
+    actions_[j] = t.action;
+  }
+  const Matrix qNextTarget = target_.predict(s2_);
+  Vector y;
+  if (config_.doubleDqn) {
+    const Matrix qNextOnline = online_.predict(s2_);
+    y = tdTargets<float>(r, disc, qNextTarget, &qNextOnline);
+  } else {
+    y = tdTargets<float>(r, disc, qNextTarget, nullptr);
+  }
+  const Matrix& q = online_.forward(s_);
+  UpdateStats stats;
+  stats.batch = indices.size();
+  stats.loss = tdLoss<float>(q, actions_, y, config_.loss, gradQ_);
+  online_.backward(gradQ_, grads_);
+  stats.gradientNorm = clipGradientNorm(grads_, config_.gradientClip);
+  if (std::isfinite(stats.loss) && std::isfinite(stats.gradientNorm)) adam_.step(online_, grads_);
+  if (++updates_ % config_.targetSync == 0) target_ = online_;
+  return stats;
+}
+
+void DqnAgent::qValues(const float* observation, float* q) const {
+  // One sample through the layers with preallocated buffers: the rollout's hot path.
+  const auto& layers = online_.layers();
+  const Eigen::Index d = online_.inputSize();
+  Eigen::Map<const Vector> x(observation, d);
+  const Matrix* in = nullptr;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    Matrix& out = h_[k % 2];
+    if (k == 0)
+      out.noalias() = layers[0].w * x;
+    else
+      out.noalias() = layers[k].w * *in;
+    out += layers[k].b;
+    if (k + 1 < layers.size()) out = out.cwiseMax(0.0f);
+    in = &out;
+  }
+  for (int a = 0; a < kActions; ++a) q[a] = (*in)(a, 0);
+}
+
+int DqnAgent::greedyAction(const float* observation) const {
+  float q[kActions];
+  qValues(observation, q);
+  int best = 0;
+  for (int a = 1; a < kActions; ++a)
+    if (q[a] > q[best]) best = a;
+  return best;
+}
+
+int DqnAgent::act(const float* observation, double epsilon, std::mt19937_64& rng) const {
+  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+  if (u < epsilon) return static_cast<int>(maps::uniformBelow(rng, kActions));
+  return greedyAction(observation);
+}
+
+}  // namespace ompl_dqn::learning

@@ -1,0 +1,147 @@
+#include "ompl_dqn/learning/Mlp.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ompl_dqn::learning {
+
+template <typename S>
+MlpT<S>::MlpT(const std::vector<int>& sizes, std::mt19937_64& rng) {
+  if (sizes.size() < 2) throw std::invalid_argument("network needs at least an input and an output size");
+  for (int s : sizes)
+    if (s < 1) throw std::invalid_argument("network layer sizes must be positive");
+  for (std::size_t k = 0; k + 1 < sizes.size(); ++k) {
+    DenseLayer l;
+    l.w.resize(sizes[k + 1], sizes[k]);
+    l.b = Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(sizes[k + 1]);
+    const double limit = std::sqrt(6.0 / sizes[k]);  // He uniform, suited to ReLU
+    // Engine output mapped to [-limit, limit) by hand, identical on every standard library.
+    for (Eigen::Index i = 0; i < l.w.size(); ++i) {
+      const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+      l.w.data()[i] = static_cast<S>(static_cast<float>((2.0 * u - 1.0) * limit));
+    }
+    layers_.push_back(std::move(l));
+  }
+}
+
+template <typename S>
+MlpT<S>::MlpT(std::vector<DenseLayer> layers) : layers_(std::move(layers)) {
+  if (layers_.empty()) throw std::invalid_argument("network without layers");
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    if (layers_[k].w.rows() != layers_[k].b.size()) throw std::invalid_argument("layer bias size mismatch");
+    if (k > 0 && layers_[k].w.cols() != layers_[k - 1].w.rows()) throw std::invalid_argument("layer size mismatch");
+  }
+}
+
+template <typename S>
+std::vector<int> MlpT<S>::sizes() const {
+  std::vector<int> s{inputSize()};
+  for (const auto& l : layers_) s.push_back(static_cast<int>(l.w.rows()));
+  return s;
+}
+
+template <typename S>
+const typename MlpT<S>::Matrix& MlpT<S>::forward(const Matrix& x) {
+  activations_.resize(layers_.size() + 1);
+  activations_[0] = x;
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    Matrix& out = activations_[k + 1];
+    out.noalias() = layers_[k].w * activations_[k];
+    out.colwise() += layers_[k].b;
+    if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
+  }
+  return activations_.back();
+}
+
+template <typename S>
+typename MlpT<S>::Matrix MlpT<S>::predict(const Matrix& x) const {
+  Matrix a = x, out;
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    out.noalias() = layers_[k].w * a;
+    out.colwise() += layers_[k].b;
+    if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
+    a.swap(out);
+  }
+  return a;
+}
+
+template <typename S>
+void MlpT<S>::backward(const Matrix& gradOutput, Gradients& grads) {
+  if (activations_.size() != layers_.size() + 1) throw std::logic_error("Mlp::backward before forward");
+  if (grads.size() != layers_.size()) grads = zeroGradients();
+  delta_ = gradOutput;
+  for (std::size_t k = layers_.size(); k-- > 0;) {
+    grads[k].w.noalias() = delta_ * activations_[k].transpose();
+    grads[k].b = delta_.rowwise().sum();
+    if (k == 0) break;
+    next_.noalias() = layers_[k].w.transpose() * delta_;
+    // ReLU derivative: pass where the hidden activation was positive.
+    delta_ = (activations_[k].array() > S(0)).select(next_, S(0));
+  }
+}
+
+template <typename S>
+typename MlpT<S>::Gradients MlpT<S>::zeroGradients() const {
+  Gradients g;
+  for (const auto& l : layers_)
+    g.push_back({Matrix::Zero(l.w.rows(), l.w.cols()), Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(l.b.size())});
+  return g;
+}
+
+template <typename S>
+std::size_t MlpT<S>::parameterCount() const {
+  std::size_t n = 0;
+  for (const auto& l : layers_) n += static_cast<std::size_t>(l.w.size() + l.b.size());
+  return n;
+}
+
+template class MlpT<float>;
+template class MlpT<double>;
+
+void AdamConfig::validate() const {
+  if (!(learningRate > 0.0) || !std::isfinite(learningRate)) throw std::invalid_argument("learning rate must be positive");
+  if (!(beta1 >= 0.0 && beta1 < 1.0)) throw std::invalid_argument("adam beta1 must be in [0, 1)");
+  if (!(beta2 >= 0.0 && beta2 < 1.0)) throw std::invalid_argument("adam beta2 must be in [0, 1)");
+  if (!(epsilon > 0.0)) throw std::invalid_argument("adam epsilon must be positive");
+}
+
+Adam::Adam(const Mlp& net, const AdamConfig& config) : config_(config) {
+  config.validate();
+  m_ = net.zeroGradients();
+  v_ = net.zeroGradients();
+}
+
+void Adam::step(Mlp& net, const Gradients& grads) {
+  ++t_;
+  const float b1 = static_cast<float>(config_.beta1), b2 = static_cast<float>(config_.beta2);
+  const double c1 = 1.0 - std::pow(config_.beta1, static_cast<double>(t_));
+  const double c2 = 1.0 - std::pow(config_.beta2, static_cast<double>(t_));
+  const float lr = static_cast<float>(config_.learningRate * std::sqrt(c2) / c1);
+  const float eps = static_cast<float>(config_.epsilon * std::sqrt(c2));
+  auto& layers = net.layers();
+  const auto update = [&](auto& p, auto& m, auto& v, const auto& g) {
+    m = b1 * m + (1.0f - b1) * g;
+    v = b2 * v + (1.0f - b2) * g.cwiseProduct(g);
+    p.array() -= lr * m.array() / (v.array().sqrt() + eps);
+  };
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    update(layers[k].w, m_[k].w, v_[k].w, grads[k].w);
+    update(layers[k].b, m_[k].b, v_[k].b, grads[k].b);
+  }
+}
+
+double clipGradientNorm(Gradients& grads, double maxNorm) {
+  double sq = 0.0;
+  for (const auto& g : grads) sq += static_cast<double>(g.w.squaredNorm()) + static_cast<double>(g.b.squaredNorm());
+  const double norm = std::sqrt(sq);
+  if (maxNorm > 0.0 && norm > maxNorm) {
+    const float s = static_cast<float>(maxNorm / norm);
+    for (auto& g : grads) {
+      g.w *= s;
+      g.b *= s;
+    }
+  }
+  return norm;
+}
+
+}  // namespace ompl_dqn::learning

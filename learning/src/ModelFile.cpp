@@ -1,0 +1,63 @@
+#include "ompl_dqn/learning/ModelFile.h"
+
+#include <fstream>
+#include <iterator>
+
+#include "BinaryIO.h"
+#include "ompl_dqn/maps/AtomicFile.h"
+
+namespace ompl_dqn::learning {
+
+namespace {
+constexpr char kMagic[9] = "OMPLDQNm";
+}
+
+std::string detail::readWholeFile(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ModelFileError(file + ": cannot open for reading");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw ModelFileError(file + ": read error");
+  return bytes;
+}
+
+void saveModel(const Model& model, const std::string& file) {
+  detail::Writer w;
+  w.pod(static_cast<std::int32_t>(model.encoder.radius));
+  w.pod(static_cast<std::uint8_t>(model.encoder.visitedChannel));
+  w.pod(model.encoder.distanceScale);
+  w.network(model.network);
+  w.pod(static_cast<std::uint32_t>(model.metadata.size()));
+  for (const auto& [k, v] : model.metadata) {
+    w.str(k);
+    w.str(v);
+  }
+  const std::string bytes = detail::frame(kMagic, kModelVersion, w.bytes());
+  maps::writeFileAtomically(file, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+}
+
+Model loadModel(const std::string& file) {
+  const std::string bytes = detail::readWholeFile(file);
+  detail::Reader r = detail::unframe(file, bytes, kMagic, kModelVersion, "model");
+  Model m;
+  m.encoder.radius = r.pod<std::int32_t>("encoder");
+  m.encoder.visitedChannel = r.pod<std::uint8_t>("encoder") != 0;
+  m.encoder.distanceScale = r.pod<double>("encoder");
+  try {
+    m.encoder.validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail(std::string("bad encoder configuration: ") + e.what());
+  }
+  m.network = r.network();
+  if (m.network.inputSize() != m.encoder.size())
+    r.fail("network input " + std::to_string(m.network.inputSize()) + " does not match the encoder's " +
+           std::to_string(m.encoder.size()));
+  if (m.network.outputSize() != kActions) r.fail("network must have 8 outputs");
+  const auto n = r.pod<std::uint32_t>("metadata count");
+  for (std::uint32_t i = 0; i < n; ++i) {
+    std::string k = r.str("metadata");
+    m.metadata[k] = r.str("metadata");
+  }
+  return m;
+}
+
+}  // namespace ompl_dqn::learning

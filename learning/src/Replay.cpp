@@ -1,0 +1,140 @@
+#include "ompl_dqn/learning/Replay.h"
+
+#include <algorithm>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+
+#include "ompl_dqn/maps/RandomWorld.h"
+
+namespace ompl_dqn::learning {
+
+TransitionStore::TransitionStore(std::size_t capacity, int observationSize) : capacity_(capacity), dim_(observationSize) {
+  if (capacity == 0) throw std::invalid_argument("replay buffer capacity must be at least 1");
+  if (observationSize < 1) throw std::invalid_argument("observation size must be positive");
+  obs_.resize(capacity * dim_);
+  nextObs_.resize(capacity * dim_);
+  reward_.resize(capacity);
+  discount_.resize(capacity);
+  action_.resize(capacity);
+  code_.resize(capacity);
+}
+
+void TransitionStore::push(const TransitionView& t) {
+  std::copy(t.observation, t.observation + dim_, obs_.begin() + next_ * dim_);
+  std::copy(t.nextObservation, t.nextObservation + dim_, nextObs_.begin() + next_ * dim_);
+  reward_[next_] = t.reward;
+  discount_[next_] = t.discount;
+  action_[next_] = static_cast<std::uint8_t>(t.action);
+  code_[next_] = t.code;
+  next_ = (next_ + 1) % capacity_;
+  size_ = std::min(size_ + 1, capacity_);
+}
+
+TransitionView TransitionStore::at(std::size_t i) const {
+  return {obs_.data() + i * dim_, nextObs_.data() + i * dim_, action_[i], reward_[i], discount_[i], code_[i]};
+}
+
+namespace {
+template <typename T>
+void put(std::ostream& out, const T& v) {
+  out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <typename T>
+void get(std::istream& in, T& v) {
+  if (!in.read(reinterpret_cast<char*>(&v), sizeof v)) throw std::runtime_error("truncated replay buffer");
+}
+template <typename T>
+void putVec(std::ostream& out, const std::vector<T>& v, std::size_t n) {
+  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+template <typename T>
+void getVec(std::istream& in, std::vector<T>& v, std::size_t n) {
+  if (!in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
+    throw std::runtime_error("truncated replay buffer");
+}
+}  // namespace
+
+void TransitionStore::write(std::ostream& out) const {
+  put(out, static_cast<std::uint64_t>(capacity_));
+  put(out, static_cast<std::int32_t>(dim_));
+  put(out, static_cast<std::uint64_t>(size_));
+  put(out, static_cast<std::uint64_t>(next_));
+  putVec(out, obs_, size_ * dim_);
+  putVec(out, nextObs_, size_ * dim_);
+  putVec(out, reward_, size_);
+  putVec(out, discount_, size_);
+  putVec(out, action_, size_);
+  putVec(out, code_, size_);
+}
+
+void TransitionStore::read(std::istream& in) {
+  std::uint64_t cap, size, next;
+  std::int32_t dim;
+  get(in, cap);
+  get(in, dim);
+  get(in, size);
+  get(in, next);
+  if (cap != capacity_ || dim != dim_ || size > cap || next >= cap)
+    throw std::runtime_error("replay buffer shape differs from the configuration");
+  size_ = size;
+  next_ = next;
+  getVec(in, obs_, size_ * dim_);
+  getVec(in, nextObs_, size_ * dim_);
+  getVec(in, reward_, size_);
+  getVec(in, discount_, size_);
+  getVec(in, action_, size_);
+  getVec(in, code_, size_);
+}
+
+SampleStats UniformReplay::sample(const TransitionStore& store, std::size_t batch, std::mt19937_64& rng,
+                                  std::vector<std::size_t>& out) {
+  if (store.size() == 0) throw std::logic_error("sampling from an empty replay buffer");
+  out.clear();
+  for (std::size_t i = 0; i < batch; ++i) out.push_back(maps::uniformBelow(rng, store.size()));
+  return {batch, 0};
+}
+
+void ScreeningConfig::validate() const {
+  if (maxPerKey < 1) throw std::invalid_argument("screening max_per_code must be at least 1");
+  if (!(drawBudget >= 1.0)) throw std::invalid_argument("screening draw budget must be at least 1 x batch");
+}
+
+ScreenedReplay::ScreenedReplay(const ScreeningConfig& config) : config_(config) {
+  config.validate();
+  counts_.assign(256 * 8, 0);
+}
+
+SampleStats ScreenedReplay::sample(const TransitionStore& store, std::size_t batch, std::mt19937_64& rng,
+                                   std::vector<std::size_t>& out) {
+  if (store.size() == 0) throw std::logic_error("sampling from an empty replay buffer");
+  out.clear();
+  SampleStats stats;
+  const std::size_t budget = static_cast<std::size_t>(config_.drawBudget * static_cast<double>(batch));
+  const bool withAction = config_.key == ScreeningKey::CodeAndAction;
+  while (out.size() < batch && stats.drawn < budget) {
+    const std::size_t i = maps::uniformBelow(rng, store.size());
+    ++stats.drawn;
+    const TransitionView t = store.at(i);
+    const std::size_t key = withAction ? t.code * 8u + static_cast<std::size_t>(t.action) : t.code;
+    if (counts_[key] >= config_.maxPerKey) {
+      ++stats.dropped;
+      continue;
+    }
+    ++counts_[key];
+    out.push_back(i);
+  }
+  for (std::size_t i : out) {  // reset only what was touched
+    const TransitionView t = store.at(i);
+    counts_[withAction ? t.code * 8u + static_cast<std::size_t>(t.action) : t.code] = 0;
+  }
+  return stats;
+}
+
+std::unique_ptr<Replay> makeReplay(const std::string& name, const ScreeningConfig& screening) {
+  if (name == "uniform") return std::make_unique<UniformReplay>();
+  if (name == "screened") return std::make_unique<ScreenedReplay>(screening);
+  throw std::invalid_argument("replay must be uniform or screened, got '" + name + "'");
+}
+
+}  // namespace ompl_dqn::learning

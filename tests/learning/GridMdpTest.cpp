@@ -1,0 +1,141 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ompl_dqn/learning/GridMdp.h"
+#include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+
+using namespace ompl_dqn;
+using learning::GridMdp;
+using learning::StepResult;
+
+namespace {
+enum { N, NE, E, SE, S, SW, W, NW };
+learning::MdpConfig plain() {
+  learning::MdpConfig c;
+  c.progressTerm = false;
+  return c;
+}
+}  // namespace
+
+TEST(GridMdp, RewardIsEquationOne) {
+  maps::OccupancyGrid g(5, 5);
+  GridMdp m(g, {0, 0}, {4, 0}, plain());  // c = 4
+  StepResult r = m.step(N);                // to (0, 1): a = 1, b = sqrt(17)
+  EXPECT_NEAR(r.reward, 1.0 - (1.0 + std::sqrt(17.0)) / 4.0, 1e-12);
+  EXPECT_FALSE(r.terminal);
+  r = m.step(SE);  // to (1, 0): on the start-goal line, a + b = c
+  EXPECT_NEAR(r.reward, 0.0, 1e-12);
+  m.step(E);
+  m.step(E);
+  r = m.step(E);  // the goal
+  EXPECT_DOUBLE_EQ(r.reward, 1.0);
+  EXPECT_TRUE(r.terminal && r.reachedGoal);
+  EXPECT_TRUE(m.done());
+  // Far away the reward is clipped at -1.
+  maps::OccupancyGrid big(40, 3);
+  GridMdp far(big, {0, 1}, {1, 1}, plain());
+  EXPECT_DOUBLE_EQ(far.shapedDistanceReward({30, 1}), -1.0);
+}
+
+TEST(GridMdp, CollisionsAreTerminalAtMinusOneAndTheAgentStays) {
+  maps::OccupancyGrid g(3, 3);
+  g.set(1, 0, maps::CellState::Occupied);
+  {
+    GridMdp m(g, {0, 0}, {2, 2}, plain());
+    const StepResult r = m.step(E);  // into the obstacle
+    EXPECT_DOUBLE_EQ(r.reward, -1.0);
+    EXPECT_TRUE(r.terminal && r.collided);
+    EXPECT_EQ(m.agent(), (maps::Cell{0, 0}));
+  }
+  {
+    GridMdp m(g, {0, 0}, {2, 2}, plain());
+    EXPECT_TRUE(m.step(SW).collided);  // off the map
+  }
+  {
+    GridMdp m(g, {0, 1}, {2, 2}, plain());
+    EXPECT_TRUE(m.step(SE).collided);  // (0,1) -> (1,0) is the obstacle itself
+  }
+  {
+    GridMdp m(g, {0, 0}, {2, 2}, plain());
+    EXPECT_TRUE(m.step(NE).collided);  // (0,0) -> (1,1) cuts the corner of (1,0)
+  }
+}
+
+TEST(GridMdp, StepLimitTruncatesWithoutTerminating) {
+  maps::OccupancyGrid g(4, 4);
+  learning::MdpConfig c = plain();
+  c.maxSteps = 3;
+  GridMdp m(g, {0, 0}, {3, 3}, c);
+  EXPECT_FALSE(m.step(N).truncated);
+  EXPECT_FALSE(m.step(S).truncated);
+  const StepResult r = m.step(N);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminal);
+  EXPECT_TRUE(m.done());
+  EXPECT_EQ(m.visits()[g.index(0, 1)], 2);
+  EXPECT_THROW(m.step(N), std::logic_error);
+  GridMdp automatic(g, {0, 0}, {3, 3});
+  EXPECT_EQ(automatic.maxSteps(), 32);
+}
+
+TEST(GridMdp, ProgressTermIsPotentialBased) {
+  // Sum_t gamma^t F_t = gamma^T Phi(s_T) - Phi(s_0) over random episodes (Phi of a terminal state is 0).
+  maps::Rng rng(4);
+  for (int ep = 0; ep < 200; ++ep) {
+    const maps::RandomWorld w = maps::generateRandomWorld(maps::simpleWorld(), rng);
+    learning::MdpConfig c;
+    c.gamma = 0.9;
+    c.maxSteps = 25;
+    GridMdp m(w.grid, w.start, w.goal, c);
+    const double phi0 = m.potential(m.start());
+    double sum = 0.0, disc = 1.0;
+    StepResult r;
+    while (!m.done()) {
+      r = m.step(static_cast<int>(maps::uniformBelow(rng, 8)));
+      sum += disc * r.progress;
+      disc *= c.gamma;
+    }
+    const double phiT = r.terminal ? 0.0 : m.potential(m.agent());
+    EXPECT_NEAR(sum, disc * phiT - phi0, 1e-12);
+  }
+}
+
+TEST(GridMdp, RejectsBadEndpointsAndOptions) {
+  maps::OccupancyGrid g(3, 3);
+  g.set(1, 1, maps::CellState::Occupied);
+  EXPECT_THROW(GridMdp(g, {1, 1}, {0, 0}), std::invalid_argument);
+  EXPECT_THROW(GridMdp(g, {0, 0}, {1, 1}), std::invalid_argument);
+  EXPECT_THROW(GridMdp(g, {0, 0}, {0, 0}), std::invalid_argument);
+  learning::MdpConfig c;
+  c.gamma = 1.5;
+  EXPECT_THROW(GridMdp(g, {0, 0}, {2, 2}, c), std::invalid_argument);
+}
+
+TEST(ObservationEncoder, WindowVisitedChannelAndGoalFeatures) {
+  maps::OccupancyGrid g(5, 5);
+  g.set(3, 2, maps::CellState::Occupied);
+  learning::EncoderConfig ec;
+  ec.radius = 1;
+  ec.distanceScale = 10.0;
+  const learning::ObservationEncoder enc(ec);
+  ASSERT_EQ(enc.size(), 9 * 2 + 3);
+  GridMdp m(g, {2, 2}, {2, 4}, {});
+  std::vector<float> o(enc.size());
+  enc.encode(m, o.data());
+  // Window index (dy + 1) * 3 + (dx + 1): the obstacle at dx = +1, dy = 0 is index 5.
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(o[k], k == 5 ? 1.0f : 0.0f) << k;
+  EXPECT_EQ(o[9 + 4], 1.0f);  // the start is visited
+  EXPECT_FLOAT_EQ(o[18], 0.0f);
+  EXPECT_FLOAT_EQ(o[19], 1.0f);   // goal straight north (+y)
+  EXPECT_FLOAT_EQ(o[20], 0.2f);   // 2 / 10
+  m.step(0);                      // N to (2, 3)
+  enc.encode(m, o.data());
+  EXPECT_EQ(o[9 + 1], 1.0f);      // (2, 2) is now below: dy = -1, dx = 0 -> index 1
+  GridMdp corner(g, {0, 0}, {4, 4}, {});
+  enc.encode(corner, o.data());
+  EXPECT_EQ(o[0], 1.0f);  // out of bounds is an obstacle
+  EXPECT_EQ(o[4], 0.0f);
+  EXPECT_THROW(learning::ObservationEncoder(learning::EncoderConfig{0, true, 32.0}), std::invalid_argument);
+}

@@ -1,0 +1,189 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ompl_dqn/learning/DqnAgent.h"
+#include "ompl_dqn/learning/Mlp.h"
+
+using namespace ompl_dqn::learning;
+using MatD = Eigen::MatrixXd;
+using VecD = Eigen::VectorXd;
+
+namespace {
+
+// Loss of the double network on a batch for the TD loss with fixed targets.
+double lossOf(MlpT<double>& net, const MatD& x, const std::vector<int>& actions, const VecD& y, TdLoss kind) {
+  MatD g;
+  return tdLoss<double>(net.forward(x), actions, y, kind, g);
+}
+
+}  // namespace
+
+TEST(Mlp, GradientsMatchCentralDifferencesInDoublePrecision) {
+  std::mt19937_64 rng(5);
+  MlpT<double> net = Mlp({6, 7, 5, 8}, rng).cast<double>();
+  MatD x = MatD::Random(6, 4);
+  const std::vector<int> actions{0, 3, 7, 3};
+  VecD y(4);
+  y << 0.5, -2.0, 3.0, 0.1;  // large errors reach the Huber's linear part
+  for (TdLoss kind : {TdLoss::Squared, TdLoss::Huber}) {
+    MatD gq;
+    const MatD& q = net.forward(x);
+    tdLoss<double>(q, actions, y, kind, gq);
+    MlpT<double>::Gradients grads;
+    net.backward(gq, grads);
+    const double h = 1e-6;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < net.layers().size(); ++k) {
+      auto& layer = net.layers()[k];
+      for (Eigen::Index i = 0; i < layer.w.size(); ++i) {
+        const double keep = layer.w.data()[i];
+        layer.w.data()[i] = keep + h;
+        const double up = lossOf(net, x, actions, y, kind);
+        layer.w.data()[i] = keep - h;
+        const double down = lossOf(net, x, actions, y, kind);
+        layer.w.data()[i] = keep;
+        worst = std::max(worst, std::abs((up - down) / (2 * h) - grads[k].w.data()[i]));
+      }
+      for (Eigen::Index i = 0; i < layer.b.size(); ++i) {
+        const double keep = layer.b(i);
+        layer.b(i) = keep + h;
+        const double up = lossOf(net, x, actions, y, kind);
+        layer.b(i) = keep - h;
+        const double down = lossOf(net, x, actions, y, kind);
+        layer.b(i) = keep;
+        worst = std::max(worst, std::abs((up - down) / (2 * h) - grads[k].b(i)));
+      }
+    }
+    EXPECT_LT(worst, 1e-7) << (kind == TdLoss::Huber ? "huber" : "squared");
+  }
+}
+
+TEST(TdLoss, GradientWithRespectToQMatchesCentralDifferences) {
+  MatD q = MatD::Random(8, 5);
+  const std::vector<int> a{1, 1, 4, 0, 7};
+  VecD y(5);
+  y << 0.2, 5.0, -4.0, 0.0, 0.3;
+  for (TdLoss kind : {TdLoss::Squared, TdLoss::Huber}) {
+    MatD g, unused;
+    tdLoss<double>(q, a, y, kind, g);
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      const double keep = q.data()[i], h = 1e-6;
+      q.data()[i] = keep + h;
+      const double up = tdLoss<double>(q, a, y, kind, unused);
+      q.data()[i] = keep - h;
+      const double down = tdLoss<double>(q, a, y, kind, unused);
+      q.data()[i] = keep;
+      EXPECT_NEAR((up - down) / (2 * h), g.data()[i], 1e-8);
+    }
+  }
+  // Squared loss by hand: d = q - y; loss = mean(d^2 / 2).
+  MatD q1 = MatD::Zero(8, 2);
+  q1(2, 0) = 1.0;
+  q1(5, 1) = -1.0;
+  VecD y1(2);
+  y1 << 3.0, 1.0;
+  MatD g1;
+  EXPECT_DOUBLE_EQ(tdLoss<double>(q1, {2, 5}, y1, TdLoss::Squared, g1), (4.0 / 2 + 4.0 / 2) / 2);
+  EXPECT_DOUBLE_EQ(g1(2, 0), -1.0);
+  EXPECT_DOUBLE_EQ(g1(5, 1), -1.0);
+  EXPECT_DOUBLE_EQ(tdLoss<double>(q1, {2, 5}, y1, TdLoss::Huber, g1), (1.5 + 1.5) / 2);
+}
+
+TEST(TdTargets, TerminalTruncatedAndDoubleDqnByHand) {
+  // Three transitions: terminal (discount 0), bootstrapping with gamma = 0.9 (a truncated step still
+  // bootstraps), and one where the online and target networks disagree on the best next action.
+  VecD r(3), disc(3);
+  r << 1.0, -0.25, 0.5;
+  disc << 0.0, 0.9, 0.9;
+  MatD qT = MatD::Zero(8, 3), qO = MatD::Zero(8, 3);
+  qT(3, 0) = 100.0;  // ignored: terminal
+  qT(2, 1) = 2.0;    // max of the target net
+  qT(6, 1) = 1.0;
+  qT(6, 2) = 4.0;  // target's favourite
+  qT(1, 2) = 3.0;
+  qO(2, 1) = 0.5;  // online agrees on column 1
+  qO(1, 2) = 9.0;  // online prefers action 1 in column 2
+  const VecD plain = tdTargets<double>(r, disc, qT, nullptr);
+  EXPECT_DOUBLE_EQ(plain(0), 1.0);
+  EXPECT_DOUBLE_EQ(plain(1), -0.25 + 0.9 * 2.0);
+  EXPECT_DOUBLE_EQ(plain(2), 0.5 + 0.9 * 4.0);
+  const VecD dbl = tdTargets<double>(r, disc, qT, &qO);
+  EXPECT_DOUBLE_EQ(dbl(0), 1.0);
+  EXPECT_DOUBLE_EQ(dbl(1), -0.25 + 0.9 * 2.0);
+  EXPECT_DOUBLE_EQ(dbl(2), 0.5 + 0.9 * 3.0);  // target's value of the online net's choice
+}
+
+TEST(Adam, FirstStepMovesEachWeightByTheLearningRate) {
+  std::mt19937_64 rng(1);
+  Mlp net({3, 2}, rng);
+  const Mlp before = net;
+  AdamConfig c;
+  c.learningRate = 0.01;
+  Adam adam(net, c);
+  Gradients g = net.zeroGradients();
+  g[0].w.setConstant(0.3f);
+  g[0].w(1, 2) = -2.0f;
+  adam.step(net, g);
+  // Bias-corrected first step: -lr * sign(g) (up to epsilon).
+  EXPECT_NEAR(net.layers()[0].w(0, 0) - before.layers()[0].w(0, 0), -0.01, 1e-6);
+  EXPECT_NEAR(net.layers()[0].w(1, 2) - before.layers()[0].w(1, 2), 0.01, 1e-6);
+  EXPECT_EQ(net.layers()[0].b, before.layers()[0].b);  // zero gradient, no move
+  EXPECT_THROW(Adam(net, AdamConfig{-1.0}), std::invalid_argument);
+}
+
+TEST(GradientClip, ScalesToTheLimit) {
+  std::mt19937_64 rng(1);
+  Mlp net({2, 2}, rng);
+  Gradients g = net.zeroGradients();
+  g[0].w << 3.0f, 0.0f, 0.0f, 4.0f;
+  EXPECT_NEAR(clipGradientNorm(g, 1.0), 5.0, 1e-6);
+  EXPECT_NEAR(g[0].w(0, 0), 0.6f, 1e-6);
+  EXPECT_NEAR(g[0].w(1, 1), 0.8f, 1e-6);
+}
+
+TEST(DqnAgent, SameSeedSameWeightsDifferentSeedDifferentWeights) {
+  const auto run = [](std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    AgentConfig c;
+    c.hidden = {16, 16};
+    c.targetSync = 7;
+    DqnAgent agent(10, c, rng);
+    TransitionStore store(100, 10);
+    std::vector<float> o(10), o2(10);
+    for (int i = 0; i < 100; ++i) {
+      for (auto& v : o) v = static_cast<float>(rng() % 100) / 100.0f;
+      for (auto& v : o2) v = static_cast<float>(rng() % 100) / 100.0f;
+      store.push({o.data(), o2.data(), static_cast<int>(rng() % 8), static_cast<float>(rng() % 3) - 1.0f,
+                  (i % 5) ? 0.9f : 0.0f, 0});
+    }
+    UniformReplay replay;
+    std::vector<std::size_t> batch;
+    for (int k = 0; k < 50; ++k) {
+      replay.sample(store, 16, rng, batch);
+      agent.update(store, batch);
+    }
+    return agent.online();
+  };
+  const Mlp a = run(11), b = run(11), c = run(12);
+  for (std::size_t k = 0; k < a.layers().size(); ++k) {
+    EXPECT_TRUE((a.layers()[k].w.array() == b.layers()[k].w.array()).all());
+    EXPECT_TRUE((a.layers()[k].b.array() == b.layers()[k].b.array()).all());
+  }
+  EXPECT_FALSE((a.layers()[0].w.array() == c.layers()[0].w.array()).all());
+}
+
+TEST(DqnAgent, GreedyActionIsTheArgmaxOfTheBatchForward) {
+  std::mt19937_64 rng(2);
+  DqnAgent agent(20, AgentConfig{}, rng);
+  Matrix x = Matrix::Random(20, 30);
+  const Matrix q = agent.online().predict(x);
+  for (int j = 0; j < 30; ++j) {
+    Eigen::Index best;
+    q.col(j).maxCoeff(&best);
+    EXPECT_EQ(agent.greedyAction(x.col(j).data()), best);
+    float single[8];
+    agent.qValues(x.col(j).data(), single);
+    for (int a = 0; a < 8; ++a) EXPECT_NEAR(single[a], q(a, j), 1e-5);
+  }
+}

@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include "../maps/TempDir.h"
+#include "ompl_dqn/learning/Trainer.h"
+
+using namespace ompl_dqn;
+using namespace ompl_dqn::learning;
+
+namespace {
+
+TrainerConfig small(const TempDir& dir, const std::string& name) {
+  TrainerConfig c;
+  c.episodes = 60;
+  c.maps.pool = 20;
+  c.bufferCapacity = 2000;
+  c.batchSize = 16;
+  c.warmup = 100;
+  c.agent.hidden = {32, 32};
+  c.agent.targetSync = 50;
+  c.epsilon.decaySteps = 500;
+  c.evalEvery = 30;
+  c.evalMaps = 10;
+  c.checkpointEvery = 20;
+  c.output = dir.file(name);
+  return c;
+}
+
+bool sameWeights(const Mlp& a, const Mlp& b) {
+  if (a.sizes() != b.sizes()) return false;
+  for (std::size_t k = 0; k < a.layers().size(); ++k)
+    if (!(a.layers()[k].w.array() == b.layers()[k].w.array()).all() ||
+        !(a.layers()[k].b.array() == b.layers()[k].b.array()).all())
+      return false;
+  return true;
+}
+
+}  // namespace
+
+TEST(Trainer, SameSeedSameModelDifferentSeedDifferentModel) {
+  TempDir dir;
+  Trainer a(small(dir, "a.model")), b(small(dir, "b.model"));
+  a.run();
+  b.run();
+  EXPECT_TRUE(sameWeights(a.agent().online(), b.agent().online()));
+  EXPECT_EQ(a.environmentSteps(), b.environmentSteps());
+  TrainerConfig other = small(dir, "c.model");
+  other.seed = 2;
+  Trainer c(other);
+  c.run();
+  EXPECT_FALSE(sameWeights(a.agent().online(), c.agent().online()));
+  for (const char* f : {"a.model", "a.model.csv", "a.model.ckpt"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
+  const Model m = loadModel(dir.file("a.model"));
+  EXPECT_EQ(m.metadata.at("replay"), "screened");
+  EXPECT_EQ(m.metadata.at("episodes"), "60");
+}
+
+TEST(Trainer, ResumeFromACheckpointGivesTheUninterruptedModel) {
+  TempDir dir;
+  Trainer whole(small(dir, "whole.model"));
+  whole.run();
+
+  const TrainerConfig c = small(dir, "parts.model");
+  {
+    Trainer first(c);
+    std::atomic<bool> stop{false};
+    first.run(&stop, [&](const EpisodeLog& row, const TrainerConfig&) {
+      if (row.episode == 37) stop = true;  // interrupted between checkpoints
+    });
+    EXPECT_EQ(first.log().size(), 37u);
+  }
+  Trainer second(c);
+  second.resume();
+  EXPECT_EQ(second.log().size(), 37u);
+  second.run();
+  EXPECT_TRUE(sameWeights(whole.agent().online(), second.agent().online()));
+  EXPECT_TRUE(sameWeights(whole.agent().target(), second.agent().target()));
+  ASSERT_EQ(whole.log().size(), second.log().size());
+  for (std::size_t i = 0; i < whole.log().size(); ++i) {
+    EXPECT_EQ(whole.log()[i].steps, second.log()[i].steps);
+    EXPECT_EQ(whole.log()[i].episodeReturn, second.log()[i].episodeReturn);
+  }
+}
+
+TEST(Trainer, ResumeRejectsOtherOptionsAndCorruptCheckpoints) {
+  TempDir dir;
+  TrainerConfig c = small(dir, "r.model");
+  c.episodes = 20;
+  Trainer(c).run();
+  TrainerConfig other = c;
+  other.agent.adam.learningRate = 1e-2;
+  EXPECT_THROW(Trainer(other).resume(), ModelFileError);
+  std::filesystem::resize_file(dir.file("r.model.ckpt"), 100);
+  EXPECT_THROW(Trainer(c).resume(), ModelFileError);
+  TrainerConfig missing = small(dir, "none.model");
+  EXPECT_THROW(Trainer(missing).resume(), ModelFileError);
+}
+
+TEST(Trainer, DivergenceStopsWithAClearMessage) {
+  TempDir dir;
+  TrainerConfig c = small(dir, "nan.model");
+  c.agent.adam.learningRate = 1e30;
+  c.agent.gradientClip = 0.0;
+  try {
+    Trainer(c).run();
+    ADD_FAILURE() << "no divergence";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("diverged"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TrainerConfig, EveryBadValueIsNamed) {
+  const auto rejects = [](const std::function<void(TrainerConfig&)>& edit, const std::string& word) {
+    TrainerConfig c;
+    c.output = "x.model";
+    edit(c);
+    try {
+      c.validate();
+      ADD_FAILURE() << "accepted a bad " << word;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+  };
+  rejects([](TrainerConfig& c) { c.agent.adam.learningRate = -1; }, "learning rate");
+  rejects([](TrainerConfig& c) { c.encoder.radius = 0; }, "radius");
+  rejects([](TrainerConfig& c) { c.batchSize = c.bufferCapacity + 1; }, "batch");
+  rejects([](TrainerConfig& c) { c.maps.octomapShare = 0.5; }, "OctoMap training file");
+  rejects([](TrainerConfig& c) { c.replay = "prioritised"; }, "replay");
+  rejects([](TrainerConfig& c) { c.agent.gamma = 0; }, "gamma");
+  rejects([](TrainerConfig& c) { c.episodes = 0; }, "episodes");
+  rejects([](TrainerConfig& c) { c.output.clear(); }, "output");
+  rejects([](TrainerConfig& c) { c.epsilon.end = 2; }, "epsilon");
+}
