@@ -1,4 +1,4 @@
 # Speed is measured here, never asserted in tests. Run: build/bench/ompl_dqn_bench
-add_executable(ompl_dqn_bench GridSearchBench.cpp ValidityBench.cpp OctoMapBench.cpp)
-target_link_libraries(ompl_dqn_bench PRIVATE ompl_dqn::plugin benchmark::benchmark benchmark::benchmark_main
+add_executable(ompl_dqn_bench GridSearchBench.cpp LearningBench.cpp ValidityBench.cpp OctoMapBench.cpp)
+target_link_libraries(ompl_dqn_bench PRIVATE ompl_dqn::plugin ompl_dqn::learning benchmark::benchmark benchmark::benchmark_main
                                              ompl_dqn_warnings)

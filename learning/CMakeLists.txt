@@ -3,6 +3,7 @@ add_library(ompl_dqn_learning
   src/GridMdp.cpp
   src/Mlp.cpp
   src/ModelFile.cpp
+  src/NStepReturns.cpp
   src/ObservationEncoder.cpp
   src/Replay.cpp
   src/Screening.cpp

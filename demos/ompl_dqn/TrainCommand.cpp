@@ -112,6 +112,8 @@ int trainCommand(const std::vector<std::string>& args) {
       "visited", po::value<std::string>()->default_value("on"), "visited-cells channel: on or off")(
       "progress-term", po::value<std::string>()->default_value("on"), "potential-based progress term: on or off")(
       "progress-scale", po::value<double>()->default_value(d.mdp.progressScale), "k of the potential -k b / c")(
+      "potential", po::value<std::string>()->default_value(d.mdp.geodesicPotential ? "geodesic" : "euclidean"),
+      "b of the potential: euclidean (as the crow flies) or geodesic (along the grid, training only)")(
       "max-steps", po::value<int>()->default_value(d.mdp.maxSteps), "step limit (0: 4 * (W + H))")(
       "curriculum", po::value<std::string>()->default_value("on"), "start/goal distance curriculum: on or off")(
       "fixed-corners", po::bool_switch(), "train from top-left to bottom-right only")(
@@ -169,6 +171,9 @@ int trainCommand(const std::vector<std::string>& args) {
   if (given("progress-term") || !vm["paper"].as<bool>()) c.mdp.progressTerm = onOff(vm, "progress-term");
   c.mdp.maxSteps = vm["max-steps"].as<int>();
   c.mdp.progressScale = vm["progress-scale"].as<double>();
+  const std::string potential = vm["potential"].as<std::string>();
+  if (potential != "euclidean" && potential != "geodesic") throw UsageError("--potential must be euclidean or geodesic");
+  c.mdp.geodesicPotential = potential == "geodesic";
   if (given("curriculum") || !vm["paper"].as<bool>()) c.curriculum = onOff(vm, "curriculum");
   if (vm["fixed-corners"].as<bool>()) c.fixedCorners = true;
   c.maps.width = c.maps.height = vm["size"].as<int>();

@@ -28,13 +28,21 @@ GridMdp::GridMdp(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell g
   maxSteps_ = config.maxSteps > 0 ? config.maxSteps : 4 * (grid.width() + grid.height());
   visits_.assign(grid.size(), 0);
   visits_[grid.index(start.x, start.y)] = 1;
+  if (config.progressTerm && config.geodesicPotential) goalDistance_ = maps::GridSearch().distancesFrom(grid, goal);
 }
 
 double GridMdp::shapedDistanceReward(maps::Cell cell) const {
   return std::max(-1.0, 1.0 - (dist(cell, start_) + dist(cell, goal_)) / c_);
 }
 
-double GridMdp::potential(maps::Cell cell) const { return -config_.progressScale * dist(cell, goal_) / c_; }
+double GridMdp::potential(maps::Cell cell) const {
+  double b = dist(cell, goal_);
+  if (!goalDistance_.empty() && grid_->inBounds(cell)) {
+    const double g = goalDistance_[grid_->index(cell.x, cell.y)];
+    if (std::isfinite(g)) b = g;
+  }
+  return -config_.progressScale * b / c_;
+}
 
 bool GridMdp::collides(int a) const { return !maps::moveAllowed(*grid_, agent_, maps::kMoveDx[a], maps::kMoveDy[a]); }
 

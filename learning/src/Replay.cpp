@@ -90,8 +90,8 @@ void TransitionStore::read(std::istream& in) {
 SampleStats UniformReplay::sample(const TransitionStore& store, std::size_t batch, std::mt19937_64& rng,
                                   std::vector<std::size_t>& out) {
   if (store.size() == 0) throw std::logic_error("sampling from an empty replay buffer");
-  out.clear();
-  for (std::size_t i = 0; i < batch; ++i) out.push_back(maps::uniformBelow(rng, store.size()));
+  out.resize(batch);
+  for (std::size_t i = 0; i < batch; ++i) out[i] = maps::uniformBelow(rng, store.size());
   return {batch, 0};
 }
 
@@ -115,8 +115,7 @@ SampleStats ScreenedReplay::sample(const TransitionStore& store, std::size_t bat
   while (out.size() < batch && stats.drawn < budget) {
     const std::size_t i = maps::uniformBelow(rng, store.size());
     ++stats.drawn;
-    const TransitionView t = store.at(i);
-    const std::size_t key = withAction ? t.code * 8u + static_cast<std::size_t>(t.action) : t.code;
+    const std::size_t key = withAction ? store.code(i) * 8u + static_cast<std::size_t>(store.action(i)) : store.code(i);
     if (counts_[key] >= config_.maxPerKey) {
       ++stats.dropped;
       continue;
@@ -124,10 +123,8 @@ SampleStats ScreenedReplay::sample(const TransitionStore& store, std::size_t bat
     ++counts_[key];
     out.push_back(i);
   }
-  for (std::size_t i : out) {  // reset only what was touched
-    const TransitionView t = store.at(i);
-    counts_[withAction ? t.code * 8u + static_cast<std::size_t>(t.action) : t.code] = 0;
-  }
+  for (std::size_t i : out)  // reset only what was touched
+    counts_[withAction ? store.code(i) * 8u + static_cast<std::size_t>(store.action(i)) : store.code(i)] = 0;
   return stats;
 }
 

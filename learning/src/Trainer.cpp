@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "BinaryIO.h"
+#include "ompl_dqn/learning/NStepReturns.h"
 #include "ompl_dqn/learning/Screening.h"
 #include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/GridSearch.h"
@@ -116,6 +117,7 @@ std::vector<std::pair<std::string, std::string>> describe(const TrainerConfig& c
       {"max_steps", std::to_string(c.mdp.maxSteps)},
       {"progress_term", std::to_string(c.mdp.progressTerm)},
       {"progress_scale", num(c.mdp.progressScale)},
+      {"geodesic_potential", std::to_string(c.mdp.geodesicPotential)},
       {"world", std::to_string(c.maps.width) + "x" + std::to_string(c.maps.height)},
       {"obstacles", std::to_string(c.maps.minObstacles) + "-" + std::to_string(c.maps.maxObstacles)},
       {"pool", std::to_string(c.maps.pool)},
@@ -262,47 +264,6 @@ Evaluation Trainer::evaluate(const DqnAgent& agent, const ObservationEncoder& en
   return e;
 }
 
-namespace {
-
-// Emits n-step transitions from the pending steps of one episode into the store.
-struct NStepBuffer {
-  struct Step {
-    std::vector<float> obs;
-    int action;
-    double reward;
-    std::uint8_t code;
-  };
-  std::vector<Step> steps;
-  std::size_t head{0};
-
-  void emit(TransitionStore& store, std::size_t i, const std::vector<float>& next, bool terminal, double gamma,
-            std::size_t upto) {
-    double ret = 0.0, g = 1.0;
-    for (std::size_t k = i; k < upto; ++k) {
-      ret += g * steps[k].reward;
-      g *= gamma;
-    }
-    store.push({steps[i].obs.data(), next.data(), steps[i].action, static_cast<float>(ret),
-                terminal ? 0.0f : static_cast<float>(g), steps[i].code});
-  }
-  // Adds a step; emits what became complete. \p ended: the episode ended with this step.
-  void add(TransitionStore& store, Step step, const std::vector<float>& next, bool terminal, bool ended, int n,
-           double gamma) {
-    steps.push_back(std::move(step));
-    if (steps.size() - head == static_cast<std::size_t>(n)) {
-      emit(store, head, next, terminal, gamma, steps.size());
-      ++head;
-    }
-    if (ended) {
-      for (; head < steps.size(); ++head) emit(store, head, next, terminal, gamma, steps.size());
-      steps.clear();
-      head = 0;
-    }
-  }
-};
-
-}  // namespace
-
 void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
   State& s = *s_;
   const TrainerConfig& c = s.config;
@@ -395,7 +356,7 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     }
 
     GridMdp mdp(*grid, start, goal, mdpc);
-    NStepBuffer nstep;
+    NStepReturns nstep(c.nStep, gamma);
     std::vector<int> actions;
     EpisodeLog row;
     row.episode = s.episode + 1;
@@ -410,7 +371,7 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
       const StepResult r = mdp.step(a);
       actions.push_back(a);
       s.encoder.encode(mdp, next.data());
-      nstep.add(s.store, {obs, a, r.reward, code}, next, r.terminal, mdp.done(), c.nStep, gamma);
+      nstep.add(s.store, obs.data(), a, r.reward, code, next.data(), r.terminal, mdp.done());
       row.episodeReturn += r.reward;
       row.success = row.success || r.reachedGoal;
       ++s.envSteps;
@@ -431,14 +392,14 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     // Hindsight: the same actions, replayed with the final cell as the goal.
     if (c.hindsight && !row.success && mdp.agent() != start) {
       GridMdp h(*grid, start, mdp.agent(), mdpc);
-      NStepBuffer hs;
+      NStepReturns hs(c.nStep, gamma);
       s.encoder.encode(h, obs.data());
       for (std::size_t k = 0; k < actions.size() && !h.done(); ++k) {
         const std::uint8_t code = screeningCode(*grid, h.agent());
         const StepResult r = h.step(actions[k]);
         s.encoder.encode(h, next.data());
-        hs.add(s.store, {obs, actions[k], r.reward, code}, next, r.terminal, h.done() || k + 1 == actions.size(),
-               c.nStep, gamma);
+        hs.add(s.store, obs.data(), actions[k], r.reward, code, next.data(), r.terminal,
+               h.done() || k + 1 == actions.size());
         std::swap(obs, next);
       }
     }

@@ -4,7 +4,11 @@
 #include <octomap/OcTree.h>
 #include <octomap/OcTreeStamped.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +30,34 @@ void OctoMapProjection::validate() const {
 }
 
 namespace {
+
+// OctoMap reports progress and faults with fprintf(stderr) and std::cerr ("Writing 17 nodes ... done.").
+// This silences both for the scope of one OctoMap call; what it said is kept for error messages.
+// Not thread-safe: it redirects the process's stderr.
+class QuietOctoMap {
+ public:
+  QuietOctoMap() : saved_(std::cerr.rdbuf(said_.rdbuf())) {
+    std::fflush(stderr);
+    fd_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (fd_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietOctoMap() {
+    std::fflush(stderr);
+    if (fd_ >= 0) {
+      ::dup2(fd_, STDERR_FILENO);
+      ::close(fd_);
+    }
+    std::cerr.rdbuf(saved_);
+  }
+  std::string said() const { return said_.str().substr(0, 200); }
+
+ private:
+  std::ostringstream said_;
+  std::streambuf* saved_;
+  int fd_{-1};
+};
 
 // Projects the leaves of any occupancy tree. Cells align with the tree's voxels: the grid's origin is the
 // lower corner of the tree's metric bounding box.
@@ -80,13 +112,15 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
     octomap::OcTree tree(0.1);
     // OctoMap's reader reports faults on stderr and returns false; a short read may also leave the
     // stream failed while returning true. Both become one FormatError here.
-    std::ostringstream ignored;
-    std::streambuf* saved = std::cerr.rdbuf(ignored.rdbuf());
-    const bool ok = tree.readBinary(in);
-    std::cerr.rdbuf(saved);
+    bool ok;
+    std::string said;
+    {
+      QuietOctoMap quiet;
+      ok = tree.readBinary(in);
+      said = quiet.said();
+    }
     if (!ok || in.fail())
-      throw FormatError(file, "corrupt or truncated OctoMap binary tree" +
-                                  (ignored.str().empty() ? std::string() : " (" + ignored.str().substr(0, 200) + ")"));
+      throw FormatError(file, "corrupt or truncated OctoMap binary tree" + (said.empty() ? std::string() : " (" + said + ")"));
     return project(tree, file, projection);
   }
   if (ext == ".ot") {
@@ -101,10 +135,11 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
                                          : "holds a " + id + ", which is not an occupancy tree");
     in.clear();
     in.seekg(0);
-    std::ostringstream ignored;
-    std::streambuf* saved = std::cerr.rdbuf(ignored.rdbuf());
-    std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(in));
-    std::cerr.rdbuf(saved);
+    std::unique_ptr<octomap::AbstractOcTree> tree;
+    {
+      QuietOctoMap quiet;
+      tree.reset(octomap::AbstractOcTree::read(in));
+    }
     if (!tree || in.fail()) throw FormatError(file, "corrupt or truncated OctoMap tree file");
     if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get())) return project(*t, file, projection);
     if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get())) return project(*t, file, projection);
@@ -136,11 +171,11 @@ void writeOctoMap(const OccupancyGrid& grid, const std::string& file, const Octo
     }
   tree.updateInnerOccupancy();
   writeFileAtomically(file, [&](std::ostream& out) {
-    // OctoMap reports progress on stdout ("done."); keep it out of the caller's output.
-    std::ostringstream chatter;
-    std::streambuf* saved = std::cout.rdbuf(chatter.rdbuf());
-    const bool ok = tree.writeBinary(out);
-    std::cout.rdbuf(saved);
+    bool ok;
+    {
+      QuietOctoMap quiet;
+      ok = tree.writeBinary(out);
+    }
     if (!ok) throw FileError(file, "OctoMap could not serialise the tree");
   });
 }

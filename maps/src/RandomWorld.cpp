@@ -8,12 +8,17 @@
 namespace ompl_dqn::maps {
 
 std::uint64_t uniformBelow(Rng& rng, std::uint64_t n) {
-  // Reject the top sliver of the engine's range so that every residue is equally likely.
-  const std::uint64_t limit = Rng::max() - (Rng::max() % n + 1) % n;
-  std::uint64_t v;
-  do v = rng();
-  while (v > limit);
-  return v % n;
+  // Lemire's multiply-and-shift with rejection (2019): exactly uniform, no division on the common path.
+  unsigned __int128 m = static_cast<unsigned __int128>(rng()) * n;
+  auto low = static_cast<std::uint64_t>(m);
+  if (low < n) {
+    const std::uint64_t threshold = (0 - n) % n;
+    while (low < threshold) {
+      m = static_cast<unsigned __int128>(rng()) * n;
+      low = static_cast<std::uint64_t>(m);
+    }
+  }
+  return static_cast<std::uint64_t>(m >> 64);
 }
 
 void RandomWorldOptions::validate() const {

@@ -26,7 +26,7 @@ expect_err_line() {  # the last command printed exactly one stderr line containi
 expect 2 "no command" -- "$bin"
 expect 0 "top-level help" -- "$bin" --help
 expect 2 "unknown command" -- "$bin" frobnicate
-for c in convert benchmark; do
+for c in convert benchmark train; do
   expect 0 "$c --help" -- "$bin" $c --help
   grep -q "usage: ompl_dqn $c" "$tmp/out" || { echo "FAIL: $c --help shows no usage"; fails=$((fails + 1)); }
 done
@@ -44,6 +44,21 @@ expect 2 "benchmark without a map set" -- "$bin" benchmark --output "$tmp/b"
 expect 2 "benchmark with a bad shard" -- "$bin" benchmark --random 40 --maps 2 --shard 3/2 --output "$tmp/b"
 expect 2 "benchmark with an unknown planner" -- "$bin" benchmark --random 40 --maps 2 --planners Foo --output "$tmp/b"
 expect 2 "benchmark with a bad start" -- "$bin" benchmark --map "$tmp/bad.map" --start 1 --goal 2,2 --output "$tmp/b"
+
+expect 2 "train without --output" -- "$bin" train
+expect 2 "train with a negative learning rate" -- "$bin" train --output "$tmp/x.model" --lr -1
+expect 2 "train with a batch larger than the buffer" -- "$bin" train --output "$tmp/x.model" --batch 600 --buffer 500
+expect 2 "train with a bad replay" -- "$bin" train --output "$tmp/x.model" --replay prioritised
+tiny=(--pool 10 --eval-every 10 --eval-maps 4 --warmup 50 --buffer 500 --batch 16 --hidden 16,16 --checkpoint-every 10)
+expect 0 "a tiny training run" -- "$bin" train --episodes 30 "${tiny[@]}" --output "$tmp/m.model"
+for f in m.model m.model.csv m.model.ckpt m.model.png; do
+  [ -s "$tmp/$f" ] || { echo "FAIL: train did not write $f"; fails=$((fails + 1)); }
+done
+expect 0 "resuming it to 40 episodes" -- "$bin" train --episodes 40 "${tiny[@]}" --output "$tmp/m.model" --resume
+rows=$(($(wc -l <"$tmp/m.model.csv") - 1))
+[ "$rows" = 40 ] || { echo "FAIL: resumed log has $rows rows, expected 40"; fails=$((fails + 1)); }
+expect 1 "resuming with other options" -- "$bin" train --episodes 40 "${tiny[@]}" --lr 0.01 --output "$tmp/m.model" --resume
+expect_err_line "m.model.ckpt"
 
 geb=/usr/share/doc/liboctomap-dev/examples/data/geb079.bt
 expect 0 "convert the real scan to PGM+YAML" -- "$bin" convert "$geb" "$tmp/geb.yaml" --zmin 0.2 --zmax 1.5

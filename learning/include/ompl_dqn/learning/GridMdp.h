@@ -20,6 +20,9 @@ struct MdpConfig {
   bool progressTerm{true};
   /// \brief Scale k of the potential Phi = -k b / c (any k keeps the term potential-based).
   double progressScale{1.0};
+  /// \brief Measure b of the potential along the grid (the optimal path length to the goal) instead of as the
+  /// crow flies. Still potential-based; it only needs the map at training time, never at test time.
+  bool geodesicPotential{false};
   /// \brief Discount used by the progress term (the learner's gamma).
   double gamma{0.97};
   /// \brief Throws std::invalid_argument naming the option.
@@ -47,7 +50,7 @@ class GridMdp {
 
   /// \brief The paper's reward (1) for being at \p cell: max(-1, 1 - (a + b) / c), without the terminal cases.
   double shapedDistanceReward(maps::Cell cell) const;
-  /// \brief Phi = -k b / c at \p cell.
+  /// \brief Phi = -k b / c at \p cell (b geodesic when configured; Euclidean where the goal is unreachable).
   double potential(maps::Cell cell) const;
 
   /// \brief The grid.
@@ -78,6 +81,7 @@ class GridMdp {
   int steps_{0};
   bool done_{false};
   std::vector<std::uint16_t> visits_;
+  std::vector<double> goalDistance_;  // geodesic distances to the goal (geodesicPotential only)
 };
 
 }  // namespace ompl_dqn::learning

@@ -35,6 +35,10 @@ class TransitionStore {
   int observationSize() const { return dim_; }
   /// \brief Transition \p i (0 <= i < size(); storage order).
   TransitionView at(std::size_t i) const;
+  /// \brief Screening code of transition \p i.
+  std::uint8_t code(std::size_t i) const { return code_[i]; }
+  /// \brief Action of transition \p i.
+  int action(std::size_t i) const { return action_[i]; }
   /// \brief Writes the buffer (for checkpoints).
   void write(std::ostream& out) const;
   /// \brief Reads what write() wrote; throws std::runtime_error on a mismatch.

@@ -1,0 +1,97 @@
+// The learner's hot paths: one training update, one greedy action, one batch draw (uniform vs screened).
+#include <benchmark/benchmark.h>
+
+#include "ompl_dqn/learning/DqnAgent.h"
+#include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/learning/Screening.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+
+using namespace ompl_dqn;
+using namespace ompl_dqn::learning;
+
+namespace {
+
+// A buffer filled by random-action episodes on paper worlds, so that screening codes are realistic.
+const TransitionStore& realisticStore() {
+  static const TransitionStore store = [] {
+    const ObservationEncoder enc;
+    TransitionStore s(20000, enc.size());
+    maps::Rng rng(1);
+    std::vector<float> o(enc.size()), o2(enc.size());
+    while (s.size() < s.capacity()) {
+      const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), rng);
+      GridMdp m(w.grid, w.start, w.goal);
+      enc.encode(m, o.data());
+      while (!m.done() && s.size() < s.capacity()) {
+        const int a = static_cast<int>(maps::uniformBelow(rng, 8));
+        const std::uint8_t code = screeningCode(w.grid, m.agent());
+        const StepResult r = m.step(a);
+        enc.encode(m, o2.data());
+        s.push({o.data(), o2.data(), a, static_cast<float>(r.reward), r.terminal ? 0.0f : 0.97f, code});
+        std::swap(o, o2);
+      }
+    }
+    return s;
+  }();
+  return store;
+}
+
+void update(benchmark::State& state) {
+  const TransitionStore& store = realisticStore();
+  std::mt19937_64 rng(2);
+  AgentConfig c;
+  c.doubleDqn = state.range(0) != 0;
+  DqnAgent agent(store.observationSize(), c, rng);
+  UniformReplay replay;
+  std::vector<std::vector<std::size_t>> batches(64);
+  for (auto& b : batches) replay.sample(store, 64, rng, b);
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(agent.update(store, batches[i++ % batches.size()]).loss);
+}
+
+void greedyAction(benchmark::State& state) {
+  const ObservationEncoder enc;
+  std::mt19937_64 rng(3);
+  DqnAgent agent(enc.size(), AgentConfig{}, rng);
+  maps::Rng wr(4);
+  const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
+  const GridMdp m(w.grid, w.start, w.goal);
+  std::vector<float> o(enc.size());
+  for (auto _ : state) {
+    enc.encode(m, o.data());
+    benchmark::DoNotOptimize(agent.greedyAction(o.data()));
+  }
+}
+
+void forwardBatch(benchmark::State& state) {
+  const ObservationEncoder enc;
+  std::mt19937_64 rng(3);
+  DqnAgent agent(enc.size(), AgentConfig{}, rng);
+  const Matrix x = Matrix::Random(enc.size(), 64);
+  for (auto _ : state) benchmark::DoNotOptimize(agent.online().predict(x).data());
+}
+
+template <bool Screened>
+void sample(benchmark::State& state) {
+  const TransitionStore& store = realisticStore();
+  std::mt19937_64 rng(5);
+  std::unique_ptr<Replay> replay = makeReplay(Screened ? "screened" : "uniform");
+  std::vector<std::size_t> batch;
+  std::size_t drawn = 0, dropped = 0, kept = 0;
+  for (auto _ : state) {
+    const SampleStats s = replay->sample(store, 64, rng, batch);
+    drawn += s.drawn;
+    dropped += s.dropped;
+    kept += batch.size();
+  }
+  state.counters["batch"] = static_cast<double>(kept) / state.iterations();
+  state.counters["dropped"] = drawn ? static_cast<double>(dropped) / drawn : 0.0;
+}
+
+}  // namespace
+
+BENCHMARK(update)->Name("DqnUpdate/batch64_165-128-128-8")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(forwardBatch)->Name("Forward/batch64_165-128-128-8")->Unit(benchmark::kMicrosecond);
+BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax");
+BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");
+BENCHMARK(sample<true>)->Name("Sample/screened_batch64");
