@@ -64,8 +64,12 @@ void writePng(cairo_surface_t* surface, const std::string& file) {
 
 std::string tick(double v) {
   std::ostringstream s;
-  s.precision(3);
-  s << v;
+  if (std::abs(v) >= 1000 && std::abs(v) < 1e9) {
+    s << static_cast<long>(std::lround(v));
+  } else {
+    s.precision(3);
+    s << v;
+  }
   return s.str();
 }
 

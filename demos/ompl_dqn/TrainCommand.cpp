@@ -190,10 +190,11 @@ int trainCommand(const std::vector<std::string>& args) {
     throw UsageError(e.what());
   }
 
-  learning::Trainer trainer(c);
-  if (vm["resume"].as<bool>()) trainer.resume();
+  // Ctrl-C and SIGTERM ask the trainer to write a checkpoint and stop at the next episode boundary.
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
+  learning::Trainer trainer(c);
+  if (vm["resume"].as<bool>()) trainer.resume();
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const int every = tty ? 1 : std::max(1, c.episodes / 20);

@@ -67,9 +67,11 @@ StepResult GridMdp::step(int a) {
     }
   }
   if (config_.progressTerm) {
-    // Phi of a terminal state is 0, so that shaping leaves the optimal policy unchanged (Ng et al., 1999).
-    const double next = r.terminal ? 0.0 : potential(agent_);
-    r.progress = config_.gamma * next - potential(from);
+    // Phi is taken at the agent's actual cell after the move: 0 at the goal, and after a collision the cell the
+    // agent stayed in. Over any episode the term sums to gamma^T Phi(s_T) - Phi(s_0) (Ng et al., 1999): returns
+    // of episodes that reach the goal or are truncated shift by the same -Phi(s_0), so their ranking is kept,
+    // and a collision costs gamma^T k b_T / c more than without the term, so collisions only get worse.
+    r.progress = config_.gamma * potential(agent_) - potential(from);
     r.reward += r.progress;
   }
   if (!r.terminal && steps_ >= maxSteps_) r.truncated = true;

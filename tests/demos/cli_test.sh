@@ -60,6 +60,19 @@ rows=$(($(wc -l <"$tmp/m.model.csv") - 1))
 expect 1 "resuming with other options" -- "$bin" train --episodes 40 "${tiny[@]}" --lr 0.01 --output "$tmp/m.model" --resume
 expect_err_line "m.model.ckpt"
 
+# Ctrl-C: a checkpoint is written, the exit status is 130, and --resume continues from it.
+"$bin" train --episodes 100000 "${tiny[@]}" --output "$tmp/int.model" >/dev/null 2>"$tmp/int.err" &
+pid=$!
+for _ in $(seq 300); do [ -s "$tmp/int.model.csv" ] && break; sleep 0.1; done
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" = 130 ] || { echo "FAIL: interrupted training exited $rc, expected 130"; cat "$tmp/int.err"; fails=$((fails + 1)); }
+[ -s "$tmp/int.model.ckpt" ] || { echo "FAIL: no checkpoint after SIGINT"; fails=$((fails + 1)); }
+done_rows=$(($(wc -l <"$tmp/int.model.csv") - 1))
+expect 0 "resuming the interrupted run" -- "$bin" train --episodes $((done_rows + 5)) "${tiny[@]}" \
+  --output "$tmp/int.model" --resume
+
 geb=/usr/share/doc/liboctomap-dev/examples/data/geb079.bt
 expect 0 "convert the real scan to PGM+YAML" -- "$bin" convert "$geb" "$tmp/geb.yaml" --zmin 0.2 --zmax 1.5
 [ -s "$tmp/geb.pgm" ] && [ -s "$tmp/geb.yaml" ] || { echo "FAIL: convert wrote no PGM+YAML"; fails=$((fails + 1)); }

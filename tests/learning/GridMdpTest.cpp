@@ -81,7 +81,7 @@ TEST(GridMdp, StepLimitTruncatesWithoutTerminating) {
 }
 
 TEST(GridMdp, ProgressTermIsPotentialBased) {
-  // Sum_t gamma^t F_t = gamma^T Phi(s_T) - Phi(s_0) over random episodes (Phi of a terminal state is 0).
+  // Sum_t gamma^t F_t = gamma^T Phi(s_T) - Phi(s_0) over random episodes, s_T the agent's final cell.
   maps::Rng rng(4);
   for (int ep = 0; ep < 200; ++ep) {
     const maps::RandomWorld w = maps::generateRandomWorld(maps::simpleWorld(), rng);
@@ -97,7 +97,7 @@ TEST(GridMdp, ProgressTermIsPotentialBased) {
       sum += disc * r.progress;
       disc *= c.gamma;
     }
-    const double phiT = r.terminal ? 0.0 : m.potential(m.agent());
+    const double phiT = m.potential(m.agent());  // 0 when the goal was reached
     EXPECT_NEAR(sum, disc * phiT - phi0, 1e-12);
   }
 }

@@ -36,7 +36,7 @@ struct AgentConfig {
 struct EpsilonSchedule {
   double start{1.0};       ///< Epsilon at step 0.
   double end{0.05};        ///< Final epsilon.
-  long decaySteps{40000};  ///< Steps over which it decays.
+  long decaySteps{50000};  ///< Steps over which it decays.
   bool exponential{false};  ///< Exponential instead of linear decay.
   /// \brief Epsilon after \p step environment steps.
   double value(long step) const;

@@ -16,7 +16,8 @@ inline constexpr int kActions = 8;
 struct MdpConfig {
   /// \brief Steps after which an episode is truncated (it still bootstraps). 0: 4 * (width + height).
   int maxSteps{0};
-  /// \brief Add the potential-based progress term gamma * Phi(s') - Phi(s), Phi = -b / c, to reward (1).
+  /// \brief Add the potential-based progress term gamma * Phi(s') - Phi(s), Phi = -k b / c, to reward (1);
+  /// Phi(s') is taken at the agent's cell after the move (0 at the goal; the unchanged cell after a collision).
   bool progressTerm{true};
   /// \brief Scale k of the potential Phi = -k b / c (any k keeps the term potential-based).
   double progressScale{1.0};

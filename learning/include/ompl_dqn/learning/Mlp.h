@@ -87,7 +87,7 @@ extern template class MlpT<double>;
 
 /// \brief Adam (Kingma and Ba, 2015).
 struct AdamConfig {
-  double learningRate{5e-4};  ///< Step size.
+  double learningRate{1e-3};  ///< Step size.
   double beta1{0.9};          ///< First-moment decay.
   double beta2{0.999};        ///< Second-moment decay.
   double epsilon{1e-8};       ///< Denominator guard.

@@ -24,7 +24,7 @@ struct TrainingMaps {
   int height{20};           ///< Random world height.
   int minObstacles{40};     ///< Obstacles of a random world are drawn uniformly in [min, max]
   int maxObstacles{75};     ///< (the paper's two kinds: 40 simple, 75 complex).
-  int pool{2000};           ///< Random worlds generated once, written as .bt and read back (0: a fresh world
+  int pool{1000};           ///< Random worlds generated once, written as .bt and read back (0: a fresh world
                             ///< in memory every episode).
   std::vector<std::string> octomapFiles;  ///< Real .bt/.ot maps (e.g. geb079.bt), random start/goal pairs.
   maps::OctoMapProjection projection;     ///< How the real maps are projected.
@@ -35,7 +35,7 @@ struct TrainingMaps {
 
 /// \brief Every option of a training run. Each component validates its own part.
 struct TrainerConfig {
-  int episodes{3000};                 ///< Episodes to run.
+  int episodes{10000};                ///< Episodes to run.
   std::uint64_t seed{1};              ///< The one seed of the run.
   std::string replay{"screened"};     ///< "uniform" (the paper's DQN) or "screened".
   ScreeningConfig screening;          ///< Screening rule.
