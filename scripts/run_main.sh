@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job, end to end: install Debian's packages, build, project OctoMap's real scan geb079.bt to a 2D
 # grid, and benchmark RRT, RRTConnect, PRM, RRT*, GridDijkstra and GridAStar on it and on the paper's random
-# worlds. Prints the tables; writes logs, databases and figures to out/ (OUT=DIR to change) and copies the
-# summaries and figures to results/foundation/.
+# worlds, then train a DQN with similarity-screened replay. Prints the tables; writes logs, databases, models and
+# figures to out/ (OUT=DIR to change) and copies the summaries and figures to results/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${OUT:-$root/out}
@@ -40,9 +40,13 @@ echo "== 5. The same complex worlds with OMPL's default sampled motion checking,
 "$bin" benchmark --random 75 --maps 100 --seed 1 --time 0.5 --allow-unsolvable --motion-check exact \
   --planners RRT,RRTConnect,PRM,GridAStar --output "$out/complex_exact"
 
+echo "== 6. Train a DQN with similarity-screened replay (the defaults), evaluated on unseen paper maps"
+"$bin" train --output "$out/screened.model" | tee "$out/train_screened.txt"
+
 results=$root/results/foundation
-mkdir -p "$results"
+mkdir -p "$results" "$root/results/learning"
 cp "$out"/geb079.png "$out"/*.md "$out"/*_summary.png "$out"/*_paths.png "$results/"
+cp "$out/screened.model.png" "$out/screened.model.csv" "$out/train_screened.txt" "$root/results/learning/"
 echo
 echo "Logs and databases: $out/*.log, $out/*.db (ompl_benchmark_statistics format; Planner Arena reads them)."
 echo "Summaries and figures: $results/"
