@@ -31,6 +31,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 include(OmplTarget)  # find_package(ompl) + the ompl::ompl target it lacks
+include(OmplDqnLibrary)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
 # Warnings for our own targets only.

@@ -62,6 +62,26 @@ void writePng(cairo_surface_t* surface, const std::string& file) {
   });
 }
 
+// A white page with a title, saved as PNG.
+class Canvas {
+ public:
+  Canvas(int w, int h, const std::string& title)
+      : surface_(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h), &cairo_surface_destroy),
+        ctx_(cairo_create(surface_.get()), &cairo_destroy) {
+    cairo_set_source_rgb(cr(), 1, 1, 1);
+    cairo_paint(cr());
+    cairo_select_font_face(cr(), "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_source_rgb(cr(), 0, 0, 0);
+    text(cr(), w / 2.0, 24, title, 0.5, 15);
+  }
+  cairo_t* cr() { return ctx_.get(); }
+  void save(const std::string& file) { writePng(surface_.get(), file); }
+
+ private:
+  Surface surface_;
+  Context ctx_;
+};
+
 std::string tick(double v) {
   std::ostringstream s;
   if (std::abs(v) >= 1000 && std::abs(v) < 1e9) {
@@ -91,14 +111,8 @@ void writeLineChart(const std::string& file, const std::string& title, const std
   const double panelW = 420, panelH = 280, left = 80, top = 50, bottom = 60, gap = 90;
   const int np = static_cast<int>(panels.size());
   const int W = static_cast<int>(left + np * panelW + (np - 1) * gap + 30), H = static_cast<int>(top + panelH + bottom);
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H), &cairo_surface_destroy);
-  Context ctx(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = ctx.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, W / 2.0, 24, title, 0.5, 15);
+  Canvas canvas(W, H, title);
+  cairo_t* cr = canvas.cr();
   for (int p = 0; p < np; ++p) {
     const Panel& panel = panels[p];
     const double x0 = left + p * (panelW + gap);
@@ -171,7 +185,7 @@ void writeLineChart(const std::string& file, const std::string& title, const std
       }
     }
   }
-  writePng(surface.get(), file);
+  canvas.save(file);
 }
 
 void writeBenchmarkFigure(const std::string& file, const std::string& title,
@@ -179,14 +193,8 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
   const int n = static_cast<int>(planners.size());
   const double panelW = std::max(320, 70 * n), panelH = 300, left = 70, top = 50, bottom = 90, gap = 90;
   const int W = static_cast<int>(left + 2 * panelW + gap + 20), H = static_cast<int>(top + panelH + bottom);
-  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H), &cairo_surface_destroy);
-  Context ctx(cairo_create(surface.get()), &cairo_destroy);
-  cairo_t* cr = ctx.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  text(cr, W / 2.0, 24, title, 0.5, 15);
+  Canvas canvas(W, H, title);
+  cairo_t* cr = canvas.cr();
 
   std::vector<std::vector<double>> times(n);
   std::vector<double> success(n, 0.0);
@@ -286,7 +294,7 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
   }
   text(cr, x0 + panelW, top - 8, "box: quartiles, line: median, whiskers: min-max", 1.0, 10);
 
-  writePng(surface.get(), file);
+  canvas.save(file);
 }
 
 }  // namespace ompl_dqn::cli
