@@ -4,6 +4,10 @@
 
 #include <boost/crc.hpp>
 
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <streambuf>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -14,8 +18,36 @@
 
 namespace ompl_dqn::learning::detail {
 
+// A streambuf that appends to a string, so that stream writers add their bytes in place.
+inline std::uint32_t crc32(const std::string& bytes, std::size_t n) {
+  boost::crc_32_type crc;
+  crc.process_bytes(bytes.data(), n);
+  return crc.checksum();
+}
+
+class AppendBuf : public std::streambuf {
+ public:
+  explicit AppendBuf(std::string& s) : s_(s) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c != traits_type::eof()) s_.push_back(static_cast<char>(c));
+    return c;
+  }
+  std::streamsize xsputn(const char* p, std::streamsize n) override {
+    s_.append(p, static_cast<std::size_t>(n));
+    return n;
+  }
+
+ private:
+  std::string& s_;
+};
+
+// Builds a framed file in one buffer: magic (8 bytes), version (u32), total length (u64), payload, CRC-32 of
+// everything before it. The header is reserved up front and filled by finish(), so the payload is never copied.
 class Writer {
  public:
+  Writer() : bytes_(20, '\0') {}
   template <typename T>
   void pod(const T& v) {
     bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
@@ -40,7 +72,22 @@ class Writer {
       raw(l.b.data(), sizeof(float) * static_cast<std::size_t>(l.b.size()));
     }
   }
-  std::string& bytes() { return bytes_; }
+  // Calls write(stream) with a stream that appends to the payload in place.
+  template <typename F>
+  void stream(F&& write) {
+    AppendBuf buf(bytes_);
+    std::ostream out(&buf);
+    write(out);
+  }
+  // Fills the header and appends the checksum; returns the finished file.
+  const std::string& finish(const char (&magic)[9], std::uint32_t version) {
+    const auto length = static_cast<std::uint64_t>(bytes_.size() + 4);
+    std::memcpy(&bytes_[0], magic, 8);
+    std::memcpy(&bytes_[8], &version, 4);
+    std::memcpy(&bytes_[12], &length, 8);
+    pod(crc32(bytes_, bytes_.size()));
+    return bytes_;
+  }
 
  private:
   std::string bytes_;
@@ -96,6 +143,14 @@ class Reader {
       raw(l.b.data(), sizeof(float) * static_cast<std::size_t>(l.b.size()), "optimiser state");
     }
   }
+  // Calls read(stream) on a stream over the rest of the payload and advances past what it consumed.
+  template <typename F>
+  void stream(F&& read) {
+    std::istringstream in(bytes_.substr(pos_, end_ - pos_));
+    read(in);
+    const std::streamoff used = in.tellg();
+    pos_ += used < 0 ? end_ - pos_ : static_cast<std::size_t>(used);
+  }
   std::size_t pos() const { return pos_; }
   [[noreturn]] void fail(const std::string& what) const { throw ModelFileError(file_ + ": " + what); }
 
@@ -108,22 +163,6 @@ class Reader {
   std::size_t pos_, end_;
 };
 
-inline std::uint32_t crc32(const std::string& bytes, std::size_t n) {
-  boost::crc_32_type crc;
-  crc.process_bytes(bytes.data(), n);
-  return crc.checksum();
-}
-
-// Frame: magic (8 bytes), version (u32), total length (u64), payload, CRC-32 of everything before it.
-inline std::string frame(const char (&magic)[9], std::uint32_t version, const std::string& payload) {
-  Writer w;
-  w.raw(magic, 8);
-  w.pod(version);
-  w.pod(static_cast<std::uint64_t>(8 + 4 + 8 + payload.size() + 4));
-  w.raw(payload.data(), payload.size());
-  w.pod(crc32(w.bytes(), w.bytes().size()));
-  return w.bytes();
-}
 
 // Checks magic, version, length and checksum; returns a Reader over the payload.
 inline Reader unframe(const std::string& file, const std::string& bytes, const char (&magic)[9],

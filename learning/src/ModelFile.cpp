@@ -31,7 +31,7 @@ void saveModel(const Model& model, const std::string& file) {
     w.str(k);
     w.str(v);
   }
-  const std::string bytes = detail::frame(kMagic, kModelVersion, w.bytes());
+  const std::string& bytes = w.finish(kMagic, kModelVersion);
   maps::writeFileAtomically(file, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 

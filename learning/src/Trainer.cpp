@@ -285,16 +285,14 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     std::ostringstream rngState;
     rngState << s.rng;
     w.str(rngState.str());
-    std::ostringstream store;
-    s.store.write(store);
-    w.str(store.str());
+    w.stream([&](std::ostream& out) { s.store.write(out); });
     w.pod(static_cast<std::uint32_t>(s.log.size()));
     for (const EpisodeLog& r : s.log) w.pod(r);
     w.pod(s.bestEval);
     w.pod(static_cast<std::int32_t>(s.bestEpisode));
     w.network(s.best);
     w.pod(s.wallTime());
-    const std::string bytes = detail::frame(kCheckpointMagic, kCheckpointVersion, w.bytes());
+    const std::string& bytes = w.finish(kCheckpointMagic, kCheckpointVersion);
     maps::writeFileAtomically(s.checkpointPath(),
                               [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
     std::string csv = csvHeader();
@@ -449,9 +447,8 @@ void Trainer::resume() {
   r.gradients(s.agent.optimiser().secondMoments());
   std::istringstream rngState(r.str("random engine"));
   if (!(rngState >> s.rng)) r.fail("bad random engine state");
-  std::istringstream store(r.str("replay buffer"));
   try {
-    s.store.read(store);
+    r.stream([&](std::istream& in) { s.store.read(in); });
   } catch (const std::runtime_error& e) {
     r.fail(e.what());
   }
