@@ -110,6 +110,9 @@ int trainCommand(const std::vector<std::string>& args) {
   po::options_description env("Environment and observation");
   env.add_options()("radius", po::value<int>()->default_value(d.encoder.radius), "observation window radius")(
       "visited", po::value<std::string>()->default_value("on"), "visited-cells channel: on or off")(
+      "coarse-radius", po::value<int>()->default_value(d.encoder.coarseRadius),
+      "coarse view: (2K+1)^2 blocks around the agent (0: off)")(
+      "coarse-block", po::value<int>()->default_value(d.encoder.coarseBlock), "cells a side of a coarse block")(
       "progress-term", po::value<std::string>()->default_value("on"), "potential-based progress term: on or off")(
       "progress-scale", po::value<double>()->default_value(d.mdp.progressScale), "k of the potential -k b / c")(
       "potential", po::value<std::string>()->default_value(d.mdp.geodesicPotential ? "geodesic" : "euclidean"),
@@ -168,6 +171,8 @@ int trainCommand(const std::vector<std::string>& args) {
   c.screening.drawBudget = vm["draw-budget"].as<double>();
   c.encoder.radius = vm["radius"].as<int>();
   c.encoder.visitedChannel = onOff(vm, "visited");
+  c.encoder.coarseRadius = vm["coarse-radius"].as<int>();
+  c.encoder.coarseBlock = vm["coarse-block"].as<int>();
   if (given("progress-term") || !vm["paper"].as<bool>()) c.mdp.progressTerm = onOff(vm, "progress-term");
   c.mdp.maxSteps = vm["max-steps"].as<int>();
   c.mdp.progressScale = vm["progress-scale"].as<double>();

@@ -25,6 +25,8 @@ void saveModel(const Model& model, const std::string& file) {
   w.pod(static_cast<std::int32_t>(model.encoder.radius));
   w.pod(static_cast<std::uint8_t>(model.encoder.visitedChannel));
   w.pod(model.encoder.distanceScale);
+  w.pod(static_cast<std::int32_t>(model.encoder.coarseRadius));
+  w.pod(static_cast<std::int32_t>(model.encoder.coarseBlock));
   w.network(model.network);
   w.pod(static_cast<std::uint32_t>(model.metadata.size()));
   for (const auto& [k, v] : model.metadata) {
@@ -42,6 +44,8 @@ Model loadModel(const std::string& file) {
   m.encoder.radius = r.pod<std::int32_t>("encoder");
   m.encoder.visitedChannel = r.pod<std::uint8_t>("encoder") != 0;
   m.encoder.distanceScale = r.pod<double>("encoder");
+  m.encoder.coarseRadius = r.pod<std::int32_t>("encoder");
+  m.encoder.coarseBlock = r.pod<std::int32_t>("encoder");
   try {
     m.encoder.validate();
   } catch (const std::invalid_argument& e) {

@@ -9,11 +9,14 @@ namespace ompl_dqn::learning {
 void EncoderConfig::validate() const {
   if (radius < 1 || radius > 32) throw std::invalid_argument("window radius must be in [1, 32]");
   if (!(distanceScale > 0.0)) throw std::invalid_argument("distance scale must be positive");
+  if (coarseRadius < 0 || coarseRadius > 16) throw std::invalid_argument("coarse radius must be in [0, 16]");
+  if (coarseBlock < 1 || coarseBlock > 64) throw std::invalid_argument("coarse block must be in [1, 64]");
 }
 
 int EncoderConfig::size() const {
   const int side = 2 * radius + 1;
-  return side * side * (visitedChannel ? 2 : 1) + 3;
+  const int coarse = 2 * coarseRadius + 1;
+  return side * side * (visitedChannel ? 2 : 1) + (coarseRadius > 0 ? coarse * coarse : 0) + 3;
 }
 
 ObservationEncoder::ObservationEncoder(const EncoderConfig& config) : config_(config) {
@@ -43,6 +46,17 @@ void ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agen
     }
   }
   float* tail = out + side * side * (config_.visitedChannel ? 2 : 1);
+  if (config_.coarseRadius > 0) {
+    const int k = config_.coarseRadius, b = config_.coarseBlock, half = b / 2;
+    for (int by = -k; by <= k; ++by)
+      for (int bx = -k; bx <= k; ++bx) {
+        int blocked = 0;
+        const int x0 = agent.x + bx * b - half, y0 = agent.y + by * b - half;
+        for (int y = y0; y < y0 + b; ++y)
+          for (int x = x0; x < x0 + b; ++x) blocked += !grid.isFree(x, y);
+        *tail++ = static_cast<float>(blocked) / static_cast<float>(b * b);
+      }
+  }
   const double gx = goal.x - agent.x, gy = goal.y - agent.y, d = std::hypot(gx, gy);
   tail[0] = d > 0 ? static_cast<float>(gx / d) : 0.0f;
   tail[1] = d > 0 ? static_cast<float>(gy / d) : 0.0f;

@@ -103,6 +103,8 @@ std::vector<std::pair<std::string, std::string>> describe(const TrainerConfig& c
       {"window_radius", std::to_string(c.encoder.radius)},
       {"visited_channel", std::to_string(c.encoder.visitedChannel)},
       {"distance_scale", num(c.encoder.distanceScale)},
+      {"coarse_radius", std::to_string(c.encoder.coarseRadius)},
+      {"coarse_block", std::to_string(c.encoder.coarseBlock)},
       {"hidden", hidden},
       {"learning_rate", num(c.agent.adam.learningRate)},
       {"gamma", num(c.agent.gamma)},

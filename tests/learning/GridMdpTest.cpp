@@ -137,5 +137,30 @@ TEST(ObservationEncoder, WindowVisitedChannelAndGoalFeatures) {
   enc.encode(corner, o.data());
   EXPECT_EQ(o[0], 1.0f);  // out of bounds is an obstacle
   EXPECT_EQ(o[4], 0.0f);
-  EXPECT_THROW(learning::ObservationEncoder(learning::EncoderConfig{0, true, 32.0}), std::invalid_argument);
+  learning::EncoderConfig bad;
+  bad.radius = 0;
+  EXPECT_THROW(learning::ObservationEncoder{bad}, std::invalid_argument);
+}
+
+TEST(ObservationEncoder, CoarseViewHoldsBlockedFractions) {
+  maps::OccupancyGrid g(9, 9);
+  for (int x = 6; x < 9; ++x) g.set(x, 4, maps::CellState::Occupied);  // 3 cells in the block east of the centre
+  learning::EncoderConfig ec;
+  ec.radius = 1;
+  ec.visitedChannel = false;
+  ec.coarseRadius = 1;
+  ec.coarseBlock = 3;
+  const learning::ObservationEncoder enc(ec);
+  ASSERT_EQ(enc.size(), 9 + 9 + 3);
+  GridMdp m(g, {4, 4}, {0, 0}, {});
+  std::vector<float> o(enc.size());
+  enc.encode(m, o.data());
+  const float* coarse = o.data() + 9;  // block (bx, by) at index (by + 1) * 3 + (bx + 1)
+  EXPECT_FLOAT_EQ(coarse[5], 3.0f / 9.0f);  // east block: x 6..8, y 3..5
+  EXPECT_FLOAT_EQ(coarse[4], 0.0f);
+  EXPECT_FLOAT_EQ(coarse[3], 0.0f);
+  GridMdp corner(g, {1, 1}, {8, 8}, {});
+  enc.encode(corner, o.data());
+  EXPECT_FLOAT_EQ(coarse[0], 1.0f);  // south-west block x -3..-1, y -3..-1: all outside
+  EXPECT_FLOAT_EQ(coarse[4], 0.0f);
 }

@@ -17,13 +17,20 @@ struct EncoderConfig {
   bool visitedChannel{true};
   /// \brief Distance in cells at which the goal-distance feature saturates at 1.
   double distanceScale{32.0};
+  /// \brief A coarse view of a larger area: (2 * coarseRadius + 1)^2 blocks of coarseBlock x coarseBlock cells
+  /// centred on the agent's block, each the fraction of its cells that are blocked (0: no coarse view).
+  int coarseRadius{0};
+  /// \brief Cells a side of one coarse block.
+  int coarseBlock{5};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
-  /// \brief Length of the observation vector: windows, then goal dx/d, dy/d and min(d / distanceScale, 1).
+  /// \brief Length of the observation vector: windows, the coarse view, then goal dx/d, dy/d and
+  /// min(d / distanceScale, 1).
   int size() const;
   /// \brief Same fields.
   friend bool operator==(const EncoderConfig& a, const EncoderConfig& b) {
-    return a.radius == b.radius && a.visitedChannel == b.visitedChannel && a.distanceScale == b.distanceScale;
+    return a.radius == b.radius && a.visitedChannel == b.visitedChannel && a.distanceScale == b.distanceScale &&
+           a.coarseRadius == b.coarseRadius && a.coarseBlock == b.coarseBlock;
   }
 };
 
