@@ -6,6 +6,7 @@ ompl_dqn_library(learning
   src/NStepReturns.cpp
   src/ObservationEncoder.cpp
   src/Replay.cpp
+  src/Rollout.cpp
   src/Screening.cpp
   src/Trainer.cpp)
 # Eigen is public (the network's matrices are in the headers); no OMPL here. Users of the installed package

@@ -22,6 +22,7 @@ ompl_dqn_test(test_learning
   learning/GridMdpTest.cpp
   learning/ModelFileTest.cpp
   learning/NetworkTest.cpp
+  learning/RolloutTest.cpp
   learning/ScreeningTest.cpp
   learning/TrainerTest.cpp
   learning/ValueIterationTest.cpp)
