@@ -26,7 +26,7 @@ struct Model {
 };
 
 /// \brief Current format version.
-inline constexpr std::uint32_t kModelVersion = 1;
+inline constexpr std::uint32_t kModelVersion = 2;  // 2: coarse view in the encoder configuration
 
 /// \brief Writes \p model to \p file atomically.
 void saveModel(const Model& model, const std::string& file);
