@@ -1,9 +1,12 @@
 ompl_dqn_library(plugin
+  src/DQNPlanner.cpp
   src/GridBenchmark.cpp
+  src/GridGreedy.cpp
   src/GridMotionValidator.cpp
   src/GridPlanners.cpp
   src/GridSearchPlanner.cpp
   src/GridSetup.cpp
   src/GridStateValidityChecker.cpp
-  src/PlannerFactory.cpp)
-target_link_libraries(ompl_dqn_plugin PUBLIC ompl_dqn::maps ompl::ompl)
+  src/PlannerFactory.cpp
+  src/RolloutPlanner.cpp)
+target_link_libraries(ompl_dqn_plugin PUBLIC ompl_dqn::learning ompl::ompl)

@@ -31,7 +31,8 @@ target_link_libraries(test_learning PRIVATE ompl_dqn::learning)
 ompl_dqn_test(test_plugin
   plugin/GridSetupTest.cpp
   plugin/GridPlannersTest.cpp
-  plugin/GridBenchmarkTest.cpp)
+  plugin/GridBenchmarkTest.cpp
+  plugin/RolloutPlannersTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
 
 if(OMPL_DQN_BUILD_DEMOS)

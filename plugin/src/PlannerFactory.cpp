@@ -8,10 +8,13 @@
 
 #include "ompl_dqn/plugin/GridAStar.h"
 #include "ompl_dqn/plugin/GridDijkstra.h"
+#include "ompl_dqn/plugin/GridGreedy.h"
 
 namespace ompl_dqn::plugin {
 
-std::vector<std::string> plannerNames() { return {"RRT", "RRTConnect", "PRM", "RRTstar", "GridDijkstra", "GridAStar"}; }
+std::vector<std::string> plannerNames() {
+  return {"RRT", "RRTConnect", "PRM", "RRTstar", "GridDijkstra", "GridAStar", "GridGreedy"};
+}
 
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si) {
   namespace og = ompl::geometric;
@@ -21,6 +24,7 @@ ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::Sp
   if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
   if (name == "GridDijkstra") return std::make_shared<GridDijkstra>(si);
   if (name == "GridAStar") return std::make_shared<GridAStar>(si);
+  if (name == "GridGreedy") return std::make_shared<GridGreedy>(si);
   std::string known;
   for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
   throw ompl::Exception("makePlanner", "unknown planner '" + name + "' (known: " + known + ")");

@@ -9,7 +9,8 @@
 
 namespace ompl_dqn::plugin {
 
-/// \brief The names makePlanner() accepts: RRT, RRTConnect, PRM, RRTstar, GridDijkstra, GridAStar.
+/// \brief The names makePlanner() accepts: RRT, RRTConnect, PRM, RRTstar, GridDijkstra, GridAStar,
+/// GridGreedy (default safeguards).
 std::vector<std::string> plannerNames();
 
 /// \brief A planner for \p si by name (case-sensitive, as in plannerNames()); throws ompl::Exception naming

@@ -1,0 +1,41 @@
+#pragma once
+/// \file DQNPlanner.h
+/// \brief The learned planner: a trained Q-network rolled out greedily, as an ompl::base::Planner.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ompl_dqn/learning/DqnAgent.h"
+#include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/plugin/RolloutPlanner.h"
+
+namespace ompl_dqn::plugin {
+
+/// \brief Deep Q-network planner after "Deep Q network algorithm based on sample screening" (the paper in
+/// shared/paper.md): each step takes the move of highest Q-value for the egocentric observation, under the
+/// safeguards of RolloutPlanner. The model (a file written by `ompl_dqn train`) is loaded once, when the `model`
+/// parameter is set, and kept by clear().
+class DQNPlanner : public RolloutPlanner {
+ public:
+  /// \brief Planner named "DQN" without a model (set one before setup()).
+  explicit DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name = "DQN");
+  /// \brief Loads the model file; throws ompl::Exception naming the file and the fault.
+  void setModel(const std::string& file);
+  /// \brief The model file.
+  const std::string& getModel() const { return modelFile_; }
+  /// \brief As RolloutPlanner::setup(), and throws ompl::Exception when no model is loaded.
+  void setup() override;
+
+ protected:
+  learning::ActionScorer scorer() override;
+  int revealRadius() const override;
+
+ private:
+  std::string modelFile_;
+  std::unique_ptr<learning::ObservationEncoder> encoder_;
+  std::unique_ptr<learning::DqnAgent> agent_;
+  std::vector<float> observation_;
+};
+
+}  // namespace ompl_dqn::plugin

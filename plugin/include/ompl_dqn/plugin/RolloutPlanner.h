@@ -1,0 +1,81 @@
+#pragma once
+/// \file RolloutPlanner.h
+/// \brief The shared machinery of DQNPlanner and GridGreedy: a policy rolled out cell by cell with safeguards.
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
+#include <string>
+
+#include "ompl_dqn/learning/Rollout.h"
+#include "ompl_dqn/maps/OccupancyGrid.h"
+
+namespace ompl_dqn::plugin {
+
+/// \brief An ompl::base::Planner that rolls a scoring policy out on the problem's grid and returns the path
+/// exact start -> cell centres -> exact goal.
+///
+/// The grid is the GridStateValidityChecker's when the problem has one; otherwise cells of side `cell_size`
+/// over the state space bounds are asked of the validity checker at their centres, lazily, as the rollout
+/// needs them, and each move of the path is checked with the motion validator (a move that fails blocks its
+/// cell and the rollout is repeated).
+/// Parameters: `max_steps` (0: 4 (W + H)), `mask_invalid`, `avoid_revisits`, `fallback` ("none" or "search",
+/// a depth-first search in score order that is complete on the grid), `cell_size` (metres, for problems without
+/// a grid checker). With every safeguard off it is the plain greedy policy.
+/// Statuses: INVALID_START / INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals
+/// that cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
+/// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
+/// PlannerData holds the last path; its properties "steps INTEGER", "masked moves INTEGER", "revisits INTEGER",
+/// "fallback used BOOLEAN" and "expansions INTEGER" go into OMPL benchmark logs.
+class RolloutPlanner : public ompl::base::Planner {
+ public:
+  /// \brief A planner named \p name.
+  RolloutPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name);
+
+  /// \brief Checks the state space (a 2D RealVectorStateSpace); throws ompl::Exception otherwise.
+  void setup() override;
+  /// \brief Rolls the policy out.
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  /// \brief Forgets the last path and the cells learned from a foreign validity checker (keeps the policy).
+  void clear() override;
+  /// \brief The last path as a chain, start and goal marked, and the run properties.
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  /// \brief Step limit (0: automatic).
+  void setMaxSteps(int steps);
+  /// \brief Step limit.
+  int getMaxSteps() const { return options_.maxSteps; }
+  /// \brief Mask moves that collide.
+  void setMaskInvalid(bool on) { options_.maskInvalid = on; }
+  /// \brief Whether moves that collide are masked.
+  bool getMaskInvalid() const { return options_.maskInvalid; }
+  /// \brief Prefer moves to unvisited cells.
+  void setAvoidRevisits(bool on) { options_.avoidRevisits = on; }
+  /// \brief Whether unvisited cells are preferred.
+  bool getAvoidRevisits() const { return options_.avoidRevisits; }
+  /// \brief "none" or "search"; throws ompl::Exception otherwise.
+  void setFallback(const std::string& fallback);
+  /// \brief "none" or "search".
+  std::string getFallback() const { return options_.fallback ? "search" : "none"; }
+  /// \brief Cell side in metres for problems without a grid checker; throws ompl::Exception unless > 0.
+  void setCellSize(double size);
+  /// \brief Cell side for problems without a grid checker.
+  double getCellSize() const { return cellSize_; }
+
+ protected:
+  /// \brief The policy's scores.
+  virtual learning::ActionScorer scorer() = 0;
+  /// \brief Cells around the agent that the scores read (for problems without a grid checker).
+  virtual int revealRadius() const { return 1; }
+
+ private:
+  const maps::OccupancyGrid& cells();
+  learning::RolloutOptions options_;
+  double cellSize_{0.1};
+  std::shared_ptr<maps::OccupancyGrid> lazy_;  // cells asked of a foreign validity checker (Unknown: not yet)
+  std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
+  learning::RolloutResult last_;
+};
+
+}  // namespace ompl_dqn::plugin

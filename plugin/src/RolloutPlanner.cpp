@@ -1,0 +1,183 @@
+#include "ompl_dqn/plugin/RolloutPlanner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ompl_dqn/plugin/GridSetup.h"
+
+namespace ompl_dqn::plugin {
+
+namespace ob = ompl::base;
+
+RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::string& name) : ob::Planner(si, name) {
+  specs_.approximateSolutions = true;
+  specs_.optimizingPaths = false;
+  specs_.directed = false;
+  declareParam<int>("max_steps", this, &RolloutPlanner::setMaxSteps, &RolloutPlanner::getMaxSteps, "0:1:1000000");
+  declareParam<bool>("mask_invalid", this, &RolloutPlanner::setMaskInvalid, &RolloutPlanner::getMaskInvalid, "0,1");
+  declareParam<bool>("avoid_revisits", this, &RolloutPlanner::setAvoidRevisits, &RolloutPlanner::getAvoidRevisits,
+                     "0,1");
+  declareParam<std::string>("fallback", this, &RolloutPlanner::setFallback, &RolloutPlanner::getFallback,
+                            "none,search");
+  declareParam<double>("cell_size", this, &RolloutPlanner::setCellSize, &RolloutPlanner::getCellSize, "0.:0.01:100.");
+}
+
+void RolloutPlanner::setMaxSteps(int steps) {
+  if (steps < 0) throw ompl::Exception(getName(), "max_steps must be >= 0 (0: automatic)");
+  options_.maxSteps = steps;
+}
+
+void RolloutPlanner::setFallback(const std::string& fallback) {
+  if (fallback != "none" && fallback != "search")
+    throw ompl::Exception(getName(), "fallback must be none or search, got '" + fallback + "'");
+  options_.fallback = fallback == "search";
+}
+
+void RolloutPlanner::setCellSize(double size) {
+  if (!(size > 0.0) || !std::isfinite(size)) throw ompl::Exception(getName(), "cell_size must be positive");
+  cellSize_ = size;
+  lazy_.reset();
+}
+
+void RolloutPlanner::setup() {
+  ob::Planner::setup();
+  const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si_->getStateSpace().get());
+  if (space == nullptr || space->getDimension() != 2)
+    throw ompl::Exception(getName(), "needs a 2D RealVectorStateSpace");
+}
+
+void RolloutPlanner::clear() {
+  ob::Planner::clear();
+  lastPath_.reset();
+  last_ = {};
+  lazy_.reset();
+}
+
+const maps::OccupancyGrid& RolloutPlanner::cells() {
+  if (const GridStateValidityChecker* c = gridChecker(*si_)) return c->grid();
+  if (!lazy_) {
+    const ob::RealVectorBounds& b = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+    const int w = std::max(1, static_cast<int>(std::ceil((b.high[0] - b.low[0]) / cellSize_ - 1e-9)));
+    const int h = std::max(1, static_cast<int>(std::ceil((b.high[1] - b.low[1]) / cellSize_ - 1e-9)));
+    lazy_ = std::make_shared<maps::OccupancyGrid>(w, h, cellSize_, maps::WorldPoint{b.low[0], b.low[1]},
+                                                  maps::CellState::Unknown);
+  }
+  return *lazy_;
+}
+
+ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  lastPath_.reset();
+  last_ = {};
+  if (pdef_->getStartStateCount() == 0) {
+    OMPL_ERROR("%s: no start state", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  auto* goalRegion = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+  if (goalRegion == nullptr || !goalRegion->canSample()) {
+    OMPL_ERROR("%s: the goal cannot be sampled", getName().c_str());
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  const ob::State* start = pdef_->getStartState(0);
+  ob::ScopedState<> goal(si_);
+  goalRegion->sampleGoal(goal.get());
+  const maps::OccupancyGrid& grid = cells();
+  const maps::WorldPoint ws = toWorld(start), wg = toWorld(goal.get());
+  const maps::Cell sc = grid.worldToCell(ws), gc = grid.worldToCell(wg);
+
+  // Cells asked of a foreign validity checker, at their centres, when the rollout first needs them.
+  ob::ScopedState<> probe(si_);
+  const auto reveal = [&](maps::Cell c, int radius) {
+    if (!lazy_) return;
+    for (int y = c.y - radius; y <= c.y + radius; ++y)
+      for (int x = c.x - radius; x <= c.x + radius; ++x) {
+        if (!lazy_->inBounds(x, y) || lazy_->at(x, y) != maps::CellState::Unknown) continue;
+        const maps::WorldPoint p = lazy_->cellCenter({x, y});
+        probe[0] = p.x;
+        probe[1] = p.y;
+        lazy_->set(x, y, si_->isValid(probe.get()) ? maps::CellState::Free : maps::CellState::Occupied);
+      }
+  };
+  if (!grid.inBounds(sc) || !si_->isValid(start) || (!lazy_ && !grid.isFree(sc))) {
+    OMPL_ERROR("%s: the start state is outside the grid or on a blocked cell", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  if (!grid.inBounds(gc) || !si_->isValid(goal.get()) || (!lazy_ && !grid.isFree(gc))) {
+    OMPL_ERROR("%s: the goal state is outside the grid or on a blocked cell", getName().c_str());
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+  if (lazy_) {  // the endpoints' own cells are free: their exact states are valid
+    lazy_->set(sc, maps::CellState::Free);
+    lazy_->set(gc, maps::CellState::Free);
+  }
+
+  const learning::ActionScorer policy = scorer();
+  const int radius = std::max(1, revealRadius());
+  const learning::ActionScorer scored = [&](const maps::OccupancyGrid& g, maps::Cell agent, maps::Cell target,
+                                            const std::vector<std::uint16_t>& visits, float s[learning::kActions]) {
+    reveal(agent, radius);
+    policy(g, agent, target, visits, s);
+  };
+  const auto toPath = [&](std::size_t count, bool toGoal) {
+    auto path = std::make_shared<ompl::geometric::PathGeometric>(si_, start);
+    ob::ScopedState<> s(si_);
+    for (std::size_t i = 1; i < count; ++i) {
+      const maps::WorldPoint p = (toGoal && i + 1 == count) ? wg : grid.cellCenter(last_.path[i]);
+      s[0] = p.x;
+      s[1] = p.y;
+      path->append(s.get());
+    }
+    if (toGoal && count == 1) path->append(goal.get());
+    return path;
+  };
+  // With a foreign checker a move between valid cell centres can still be invalid: block its cell and retry.
+  for (int attempt = 0; attempt < 32; ++attempt) {
+    last_ = learning::rollout(grid, sc, gc, scored, options_, [&] { return ptc(); });
+    if (!last_.reached) break;
+    lastPath_ = toPath(last_.path.size(), true);
+    std::size_t bad = 0;
+    for (std::size_t i = 1; i < lastPath_->getStateCount() && bad == 0; ++i)
+      if (!si_->checkMotion(lastPath_->getState(i - 1), lastPath_->getState(i))) bad = i;
+    if (bad == 0) break;
+    if (!lazy_ || last_.path[bad] == gc) {
+      last_.reached = false;
+      break;
+    }
+    lazy_->set(last_.path[bad], maps::CellState::Occupied);
+    lastPath_.reset();
+  }
+  if (last_.reached) {
+    pdef_->addSolutionPath(lastPath_, false, 0.0, getName());
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+  const auto closest = std::find(last_.path.begin(), last_.path.end(), last_.closest);
+  const std::size_t count = static_cast<std::size_t>(closest - last_.path.begin()) + 1;
+  if (last_.stopped && count == 1) return ob::PlannerStatus::TIMEOUT;
+  lastPath_ = toPath(count, false);
+  const maps::WorldPoint end = grid.cellCenter(last_.path[count - 1]);
+  pdef_->addSolutionPath(lastPath_, true, std::hypot(end.x - wg.x, end.y - wg.y), getName());
+  return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+}
+
+void RolloutPlanner::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  data.properties["steps INTEGER"] = std::to_string(last_.steps);
+  data.properties["masked moves INTEGER"] = std::to_string(last_.maskedMoves);
+  data.properties["revisits INTEGER"] = std::to_string(last_.revisits);
+  data.properties["fallback used BOOLEAN"] = last_.fallbackUsed ? "1" : "0";
+  data.properties["expansions INTEGER"] = std::to_string(last_.expansions);
+  if (!lastPath_) return;
+  const std::vector<ob::State*>& states = lastPath_->getStates();
+  std::vector<unsigned int> ids;
+  for (const ob::State* st : states) ids.push_back(data.addVertex(ob::PlannerDataVertex(st)));
+  data.markStartState(states.front());
+  if (last_.reached) data.markGoalState(states.back());
+  for (std::size_t i = 1; i < ids.size(); ++i) data.addEdge(ids[i - 1], ids[i]);
+}
+
+}  // namespace ompl_dqn::plugin

@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include "../maps/TempDir.h"
+#include "ompl_dqn/learning/Trainer.h"
+#include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+#include "ompl_dqn/plugin/DQNPlanner.h"
+#include "ompl_dqn/plugin/GridGreedy.h"
+#include "ompl_dqn/plugin/GridSetup.h"
+
+using namespace ompl_dqn;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+TEST(GridGreedy, FallbackSolvesEverySolvablePaperWorldWithValidPaths) {
+  maps::Rng rng(31);
+  int solvable = 0;
+  for (int i = 0; i < 200; ++i) {
+    maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), rng);
+    const bool truth = maps::dijkstra(w.grid, w.start, w.goal).solved();
+    auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
+    auto planner = std::make_shared<plugin::GridGreedy>(ss->getSpaceInformation());
+    planner->setFallback("search");
+    ss->setPlanner(planner);
+    const ob::PlannerStatus st = ss->solve(1.0);
+    if (!truth) {
+      EXPECT_EQ(st, ob::PlannerStatus::APPROXIMATE_SOLUTION) << i;
+      continue;
+    }
+    ++solvable;
+    ASSERT_EQ(st, ob::PlannerStatus::EXACT_SOLUTION) << i;
+    EXPECT_TRUE(ss->getSolutionPath().check()) << i;
+  }
+  EXPECT_GT(solvable, 150);
+}
+
+TEST(GridGreedy, StatusesParametersAndPlannerData) {
+  auto grid = std::make_shared<maps::OccupancyGrid>(6, 6);
+  grid->set(0, 0, maps::CellState::Occupied);
+  auto ss = plugin::makeGridSetup(grid, maps::Cell{0, 0}, maps::Cell{5, 5});
+  auto planner = std::make_shared<plugin::GridGreedy>(ss->getSpaceInformation());
+  ss->setPlanner(planner);
+  EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_START);
+  plugin::setGridStartAndGoal(*ss, {1, 0}, {0, 0});
+  EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+  plugin::setGridStartAndGoal(*ss, {1, 0}, {5, 5});
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  const double first = ss->getSolutionPath().length();
+  EXPECT_TRUE(ss->getSolutionPath().check());
+  ob::PlannerData data(ss->getSpaceInformation());
+  planner->getPlannerData(data);
+  EXPECT_EQ(data.properties.at("steps INTEGER"), "5");
+  EXPECT_EQ(data.properties.at("fallback used BOOLEAN"), "0");
+  EXPECT_EQ(data.numVertices(), 6u);
+  // solve / clear / solve gives the same answer, as OMPL's Benchmark does it.
+  ss->clear();
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_DOUBLE_EQ(ss->getSolutionPath().length(), first);
+  // A termination condition that is already true returns at once.
+  planner->clear();
+  ss->getProblemDefinition()->clearSolutionPaths();
+  EXPECT_EQ(planner->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+  EXPECT_TRUE(planner->params().hasParam("mask_invalid"));
+  EXPECT_TRUE(planner->params().hasParam("avoid_revisits"));
+  EXPECT_TRUE(planner->params().hasParam("fallback"));
+  EXPECT_THROW(planner->setFallback("pray"), ompl::Exception);
+  EXPECT_THROW(planner->setMaxSteps(-1), ompl::Exception);
+}
+
+TEST(GridGreedy, PlainGreedyFallsShortWithAnApproximateSolution) {
+  auto grid = std::make_shared<maps::OccupancyGrid>(5, 3);
+  grid->set(2, 1, maps::CellState::Occupied);
+  auto ss = plugin::makeGridSetup(grid, maps::Cell{0, 1}, maps::Cell{4, 1});
+  auto planner = std::make_shared<plugin::GridGreedy>(ss->getSpaceInformation());
+  planner->setMaskInvalid(false);
+  planner->setAvoidRevisits(false);
+  ss->setPlanner(planner);
+  EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::APPROXIMATE_SOLUTION);  // walks into the obstacle at (2, 1)
+  EXPECT_TRUE(ss->getSolutionPath().check());
+}
+
+TEST(GridGreedy, WorksWithAForeignValidityCheckerOverCircles) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 10.0);
+  og::SimpleSetup ss(space);
+  // Three discs between the start and the goal.
+  ss.setStateValidityChecker([](const ob::State* s) {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    const double c[3][3] = {{5, 5, 1.5}, {3, 7, 1.0}, {7, 3, 1.0}};
+    for (const auto& d : c)
+      if (std::hypot(v->values[0] - d[0], v->values[1] - d[1]) < d[2]) return false;
+    return true;
+  });
+  ss.getSpaceInformation()->setStateValidityCheckingResolution(0.001);
+  ob::ScopedState<> a(space), b(space);
+  a[0] = 1.1;
+  a[1] = 1.3;
+  b[0] = 8.9;
+  b[1] = 8.7;
+  ss.setStartAndGoalStates(a, b);
+  auto planner = std::make_shared<plugin::GridGreedy>(ss.getSpaceInformation());
+  planner->setCellSize(0.25);
+  planner->setFallback("search");
+  ss.setPlanner(planner);
+  ASSERT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(ss.getSolutionPath().check());
+}
+
+TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
+  TempDir dir;
+  learning::TrainerConfig c;
+  c.episodes = 30;
+  c.maps.pool = 10;
+  c.warmup = 50;
+  c.bufferCapacity = 500;
+  c.batchSize = 16;
+  c.agent.hidden = {16, 16};
+  c.evalEvery = 0;
+  c.output = dir.file("tiny.model");
+  learning::Trainer(c).run();
+
+  maps::Rng rng(3);
+  maps::RandomWorldOptions o = maps::complexWorld();
+  o.solvableOnly = true;
+  maps::RandomWorld w = maps::generateRandomWorld(o, rng);
+  auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
+  auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
+  ss->setPlanner(planner);
+  EXPECT_THROW(ss->setup(), ompl::Exception);  // no model yet
+  EXPECT_THROW(planner->setModel(dir.write("bad.model", "not a model")), ompl::Exception);
+  EXPECT_TRUE(planner->params().setParam("model", dir.file("tiny.model")));
+  EXPECT_TRUE(planner->params().setParam("fallback", "search"));
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(ss->getSolutionPath().check());
+  ss->clear();  // keeps the model
+  EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+}
