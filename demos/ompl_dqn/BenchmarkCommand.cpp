@@ -96,6 +96,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   maps.add(projectionOptions());
   po::options_description run("Benchmark");
   run.add_options()("planners", po::value<std::string>()->default_value(plannerList), "comma-separated planners")(
+      "model", po::value<std::vector<std::string>>(),
+      "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable")(
       "runs", po::value<unsigned>()->default_value(1), "runs of each planner on each query")(
       "time", po::value<double>()->default_value(1.0), "time limit of a run, seconds")(
       "memory", po::value<double>()->default_value(4096.0), "memory limit of a run, MB")(
@@ -108,8 +110,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   maps.add(run);
   po::variables_map vm;
   if (!parse("benchmark",
-             "(--map FILE [--scen FILE] | --random N --maps K [--size W --seed S]) --planners A,B,... --runs R "
-             "--time T --output PREFIX [--shard i/n]",
+             "(--map FILE [--scen FILE] | --random N --maps K [--size W --seed S]) --planners A,B,... "
+             "[--model NAME=FILE]... --runs R --time T --output PREFIX [--shard i/n]",
              maps, {}, args, vm))
     return 0;
 
@@ -182,6 +184,16 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   config.experimentName = title;
   config.queries = queries;
   config.planners = splitList(vm["planners"].as<std::string>());
+  if (vm.count("model"))
+    for (const std::string& m : vm["model"].as<std::vector<std::string>>()) {
+      const auto eq = m.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == m.size())
+        throw UsageError("--model expects NAME=FILE, got '" + m + "'");
+      const std::string name = m.substr(0, eq);
+      if (!config.models.emplace(name, m.substr(eq + 1)).second) throw UsageError("--model " + name + " given twice");
+      config.planners.push_back(name);
+      config.planners.push_back(name + "_plain");
+    }
   config.runsPerQuery = vm["runs"].as<unsigned>();
   config.timeLimit = vm["time"].as<double>();
   config.memoryLimit = vm["memory"].as<double>();

@@ -20,6 +20,15 @@ namespace ompl_dqn::plugin {
 namespace ob = ompl::base;
 namespace ot = ompl::tools;
 
+std::string GridBenchmarkConfig::modelOf(const std::string& planner) const {
+  if (const auto it = models.find(planner); it != models.end()) return it->second;
+  const std::string suffix = "_plain";
+  if (planner.size() > suffix.size() && planner.compare(planner.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (const auto it = models.find(planner.substr(0, planner.size() - suffix.size())); it != models.end())
+      return it->second;
+  return {};
+}
+
 void GridBenchmarkConfig::validate() const {
   if (queries.empty()) throw std::invalid_argument("benchmark: no queries");
   if (planners.empty()) throw std::invalid_argument("benchmark: no planners");
@@ -36,11 +45,10 @@ void GridBenchmarkConfig::validate() const {
     if (!q.grid->inBounds(q.start) || !q.grid->inBounds(q.goal))
       throw std::invalid_argument("benchmark: start or goal outside the map in query '" + q.label + "'");
   }
-  for (const std::string& p : planners) {
-    const auto names = plannerNames();
-    if (std::find(names.begin(), names.end(), p) == names.end())
+  const auto names = plannerNames();
+  for (const std::string& p : planners)
+    if (std::find(names.begin(), names.end(), p) == names.end() && modelOf(p).empty())
       throw std::invalid_argument("benchmark: unknown planner '" + p + "'");
-  }
 }
 
 namespace {
@@ -90,7 +98,10 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   ot::Benchmark b(*ss, config.experimentName);
   b.addExperimentParameter("queries", "INTEGER", std::to_string(config.queries.size()));
   b.addExperimentParameter("runs_per_query", "INTEGER", std::to_string(config.runsPerQuery));
-  for (const std::string& name : config.planners) b.addPlanner(makePlanner(name, si));
+  for (const std::string& name : config.planners) {
+    const std::string model = config.modelOf(name);
+    b.addPlanner(model.empty() ? makePlanner(name, si) : makeDqnPlanner(name, model, config.models.count(name) == 0, si));
+  }
 
   // Run i of every planner solves query i / runsPerQuery.
   std::map<const ob::Planner*, std::size_t> runIndex;

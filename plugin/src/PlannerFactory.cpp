@@ -6,6 +6,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Exception.h>
 
+#include "ompl_dqn/plugin/DQNPlanner.h"
 #include "ompl_dqn/plugin/GridAStar.h"
 #include "ompl_dqn/plugin/GridDijkstra.h"
 #include "ompl_dqn/plugin/GridGreedy.h"
@@ -28,6 +29,21 @@ ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::Sp
   std::string known;
   for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
   throw ompl::Exception("makePlanner", "unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace ompl_dqn::plugin
+
+namespace ompl_dqn::plugin {
+
+ompl::base::PlannerPtr makeDqnPlanner(const std::string& name, const std::string& file, bool plain,
+                                      const ompl::base::SpaceInformationPtr& si) {
+  auto p = std::make_shared<DQNPlanner>(si, name);
+  p->setModel(file);
+  if (plain) {
+    p->setMaskInvalid(false);
+    p->setAvoidRevisits(false);
+  }
+  return p;
 }
 
 }  // namespace ompl_dqn::plugin

@@ -25,7 +25,10 @@ struct GridQuery {
 struct GridBenchmarkConfig {
   std::string experimentName{"ompl_dqn"};  ///< Experiment name in the log.
   std::vector<GridQuery> queries;          ///< The map set.
-  std::vector<std::string> planners;       ///< Planner names (PlannerFactory.h).
+  std::vector<std::string> planners;       ///< Planner names (PlannerFactory.h), or model names below.
+  /// \brief Learned planners: name -> model file. A planner named NAME is a DQNPlanner with the default
+  /// safeguards, NAME_plain the same model without any (the paper's plain greedy policy).
+  std::map<std::string, std::string> models;
   unsigned runsPerQuery{1};                ///< Runs of each planner on each query.
   double timeLimit{1.0};                   ///< Seconds a run.
   double memoryLimit{4096.0};              ///< MB a run.
@@ -36,6 +39,8 @@ struct GridBenchmarkConfig {
   bool exactMotions{true};
   /// \brief Validates; throws std::invalid_argument naming the fault.
   void validate() const;
+  /// \brief The model file of a learned planner name (NAME or NAME_plain), or "" for a classical planner.
+  std::string modelOf(const std::string& planner) const;
 };
 
 /// \brief One run as this project reads it back from the benchmark.
