@@ -7,3 +7,9 @@ add_executable(ompl_dqn
   ompl_dqn/Figures.cpp)
 target_link_libraries(ompl_dqn PRIVATE ompl_dqn::plugin ompl_dqn::learning Boost::program_options PkgConfig::CAIRO ompl_dqn_warnings)
 install(TARGETS ompl_dqn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Short programs that show drop-in use; tests/cmake_export builds them against the installed package too.
+foreach(example plan_with_dqn benchmark_dqn)
+  add_executable(${example} examples/${example}.cpp)
+  target_link_libraries(${example} PRIVATE ompl_dqn::plugin)
+endforeach()

@@ -39,7 +39,10 @@ if(OMPL_DQN_BUILD_DEMOS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/cli_test.sh $<TARGET_FILE:ompl_dqn>)
 endif()
 
-# A downstream project finds the installed package and links ompl_dqn::plugin.
-add_test(NAME cmake_export
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
+if(OMPL_DQN_BUILD_DEMOS)
+  # A downstream project finds the installed package and links ompl_dqn::plugin.
+  add_test(NAME cmake_export
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/demos/examples
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
+endif()

@@ -1,20 +1,21 @@
-# Installs the build tree into a temporary prefix, then configures, builds and runs the downstream project.
+# Installs the build tree into a temporary prefix, then configures, builds and runs the downstream project and
+# the example programs against it (with a small model trained by the installed ompl_dqn).
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed: ${rc}")
+  endif()
+endfunction()
 file(REMOVE_RECURSE "${WORK_DIR}")
-execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
-                RESULT_VARIABLE rc OUTPUT_QUIET)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "install failed: ${rc}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -DCMAKE_BUILD_TYPE=Release
-                        "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "configuring the downstream project failed: ${rc}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/build" RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "building the downstream project failed: ${rc}")
-endif()
-execute_process(COMMAND "${WORK_DIR}/build/downstream" RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the downstream program failed: ${rc}")
-endif()
+run("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+run("configuring the downstream project" ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" "-DEXAMPLES_DIR=${EXAMPLES_DIR}")
+run("building the downstream project" ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+run("the downstream program" "${WORK_DIR}/build/downstream")
+run("training a small model with the installed tool" "${WORK_DIR}/prefix/bin/ompl_dqn" train --episodes 30
+    --pool 10 --eval-every 0 --warmup 50 --buffer 500 --batch 16 --hidden 16,16 --output "${WORK_DIR}/tiny.model")
+file(WRITE "${WORK_DIR}/room.map" "type octile\nheight 6\nwidth 8\nmap\n........\n..@@@...\n....@...\n....@...\n..@.....\n........\n")
+run("the SimpleSetup example" "${WORK_DIR}/build/plan_with_dqn" "${WORK_DIR}/tiny.model" "${WORK_DIR}/room.map" 0 0 7 5)
+run("the Benchmark example" "${WORK_DIR}/build/benchmark_dqn" "${WORK_DIR}/tiny.model" "${WORK_DIR}/room.map" 0 0 7 5
+    "${WORK_DIR}/example.log")
+run("reading the example's log" ompl_benchmark_statistics "${WORK_DIR}/example.log" -d "${WORK_DIR}/example.db")
