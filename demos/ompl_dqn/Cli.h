@@ -41,5 +41,6 @@ maps::OctoMapProjection projectionFrom(const po::variables_map& vm);
 int convertCommand(const std::vector<std::string>& args);
 int benchmarkCommand(const std::vector<std::string>& args);
 int trainCommand(const std::vector<std::string>& args);
+int planCommand(const std::vector<std::string>& args);
 
 }  // namespace ompl_dqn::cli

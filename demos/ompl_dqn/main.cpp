@@ -20,8 +20,11 @@ const char* kUsage =
     "              to ROS map_server PGM+YAML or a PNG picture\n"
     "  train       train a DQN (uniform or similarity-screened replay) on random worlds and OctoMap maps;\n"
     "              writes the model, a CSV log, checkpoints and a loss/success figure\n"
-    "  benchmark   run an OMPL benchmark of RRT, RRTConnect, PRM, RRT*, GridDijkstra and GridAStar on a map\n"
-    "              set; writes the OMPL log, its SQLite database, a Markdown summary and figures\n"
+    "  plan        one query on one map with one planner (the learned DQN by default); prints status,\n"
+    "              length and time, draws the path (exit 3 when no exact solution)\n"
+    "  benchmark   run an OMPL benchmark of RRT, RRTConnect, PRM, RRT*, GridDijkstra, GridAStar, GridGreedy\n"
+    "              and trained models (--model NAME=FILE) on a map set; writes the OMPL log, its SQLite\n"
+    "              database, a Markdown summary and figures\n"
     "\n"
     "Run 'ompl_dqn COMMAND --help' for the options of a command.\n";
 
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "convert") return ompl_dqn::cli::convertCommand(args);
     if (command == "benchmark") return ompl_dqn::cli::benchmarkCommand(args);
     if (command == "train") return ompl_dqn::cli::trainCommand(args);
+    if (command == "plan") return ompl_dqn::cli::planCommand(args);
     std::cerr << "ompl_dqn: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const ompl_dqn::cli::UsageError& e) {
