@@ -43,10 +43,20 @@ echo "== 5. The same complex worlds with OMPL's default sampled motion checking,
 echo "== 6. Train a DQN with similarity-screened replay (the defaults), evaluated on unseen paper maps"
 "$bin" train --output "$out/screened.model" | tee "$out/train_screened.txt"
 
+echo "== 7. The trained model as an OMPL planner, beside the classical ones, on 200 unseen solvable maps of each kind"
+for kind in "75 complex 101" "40 simple 102"; do
+  set -- $kind
+  "$bin" benchmark --random "$1" --maps 200 --seed "$3" --time 0.5 --planners RRTConnect,GridAStar,GridGreedy \
+    --model screened="$out/screened.model" --output "$out/dqn_$2"
+done
+"$bin" plan --model "$out/screened.model" --random 75 --seed 101 --compare --png "$out/dqn_plan.png" || true
+
 results=$root/results/foundation
 mkdir -p "$results" "$root/results/learning"
-cp "$out"/geb079.png "$out"/*.md "$out"/*_summary.png "$out"/*_paths.png "$results/"
-cp "$out/screened.model.png" "$out/screened.model.csv" "$out/train_screened.txt" "$root/results/learning/"
+for f in geb079 complex simple complex_sampled complex_exact; do cp "$out/$f.md" "$out/${f}_summary.png" "$out/${f}_paths.png" "$results/"; done
+cp "$out/geb079.png" "$results/"
+cp "$out/screened.model.png" "$out/screened.model.csv" "$out/train_screened.txt" "$out"/dqn_*.md "$out"/dqn_*.png \
+  "$root/results/learning/"
 echo
 echo "Logs and databases: $out/*.log, $out/*.db (ompl_benchmark_statistics format; Planner Arena reads them)."
 echo "Summaries and figures: $results/"

@@ -60,6 +60,16 @@ rows=$(($(wc -l <"$tmp/m.model.csv") - 1))
 expect 1 "resuming with other options" -- "$bin" train --episodes 40 "${tiny[@]}" --lr 0.01 --output "$tmp/m.model" --resume
 expect_err_line "m.model.ckpt"
 
+expect 0 "plan with the trained model" -- "$bin" plan --model "$tmp/m.model" --random 40 --seed 3 --fallback search \
+  --compare --png "$tmp/plan.png"
+[ -s "$tmp/plan.png" ] || { echo "FAIL: plan wrote no picture"; fails=$((fails + 1)); }
+expect 2 "plan without --model" -- "$bin" plan --random 40
+expect 1 "plan with a corrupt model" -- "$bin" plan --model "$tmp/bad.map" --random 40
+expect 0 "benchmark with a model" -- "$bin" benchmark --random 40 --maps 3 --planners GridGreedy \
+  --model tiny="$tmp/m.model" --time 0.2 --output "$tmp/bm"
+grep -q "| tiny_plain | 3 |" "$tmp/bm.md" || { echo "FAIL: no tiny_plain row"; cat "$tmp/bm.md"; fails=$((fails + 1)); }
+expect 2 "benchmark with a bad --model" -- "$bin" benchmark --random 40 --maps 3 --model tiny --output "$tmp/bm"
+
 # Ctrl-C: a checkpoint is written, the exit status is 130, and --resume continues from it.
 "$bin" train --episodes 100000 "${tiny[@]}" --output "$tmp/int.model" >/dev/null 2>"$tmp/int.err" &
 pid=$!
