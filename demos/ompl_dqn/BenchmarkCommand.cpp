@@ -11,6 +11,9 @@
 #include <optional>
 #include <sstream>
 
+#include <boost/property_tree/ini_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
 #include "Cli.h"
 #include "Figures.h"
 #include "ompl_dqn/maps/AtomicFile.h"
@@ -74,9 +77,101 @@ void runStatistics(const std::string& log, const std::string& db) {
   if (std::rename(tmp.c_str(), db.c_str()) != 0) throw maps::FileError(db, "cannot rename the database into place");
 }
 
+// An experiment file in the INI form of OMPL.app's ompl_benchmark: [problem], [benchmark] and [planner]
+// sections. The first two become the equivalent options; each [planner] line NAME=key:value,key:value adds a
+// planner named NAME, of the type its name gives (rrtconnect, gridastar, ..., case-insensitive) or a DQNPlanner
+// when NAME starts with "dqn" (its model: model:FILE).
+struct Experiment {
+  std::vector<std::string> args;
+  std::vector<std::string> planners;
+  std::map<std::string, std::string> types, models;
+  std::map<std::string, std::map<std::string, std::string>> parameters;
+};
+
+Experiment readExperiment(const std::string& file) {
+  namespace pt = boost::property_tree;
+  pt::ptree tree;
+  try {
+    pt::ini_parser::read_ini(file, tree);
+  } catch (const pt::ini_parser_error& e) {
+    throw maps::FormatError(file, e.line(), true, e.message());
+  }
+  Experiment x;
+  const pt::ptree none;  // get_child's fallback must outlive the loops below
+  const std::map<std::string, std::string> problem{
+      {"map", "--map"},           {"scen", "--scen"},   {"start", "--start"},       {"goal", "--goal"},
+      {"zmin", "--zmin"},         {"zmax", "--zmax"},   {"inflate", "--inflate"},   {"random", "--random"},
+      {"maps", "--maps"},         {"size", "--size"},   {"seed", "--seed"},         {"pairs", "--pairs"},
+      {"min_distance", "--min-distance"}, {"name", "--title"}, {"scenarios", "--scenarios"}};
+  const std::map<std::string, std::string> bench{{"time_limit", "--time"},     {"mem_limit", "--memory"},
+                                                 {"run_count", "--runs"},      {"output", "--output"},
+                                                 {"motion_check", "--motion-check"}};
+  const std::filesystem::path base = std::filesystem::path(file).parent_path();
+  const auto relative = [&](const std::string& v) {
+    const std::filesystem::path p(v);
+    return p.is_relative() && !base.empty() ? (base / p).string() : v;
+  };
+  for (const auto& [section, table] :
+       std::vector<std::pair<std::string, const std::map<std::string, std::string>*>>{{"problem", &problem},
+                                                                                      {"benchmark", &bench}})
+    for (const auto& [key, node] : tree.get_child(section, none)) {
+      const std::string value = node.get_value<std::string>();
+      if (key == "unknown_free" || key == "allow_unsolvable") {
+        if (value == "1" || value == "true") x.args.push_back(key == "unknown_free" ? "--unknown-free" : "--allow-unsolvable");
+        continue;
+      }
+      const auto it = table->find(key);
+      if (it == table->end()) throw maps::FormatError(file, "[" + section + "] has no key '" + key + "'");
+      x.args.push_back(it->second);
+      x.args.push_back(key == "map" || key == "scen" || key == "output" ? relative(value) : value);
+    }
+  const auto names = plugin::plannerNames();
+  for (const auto& [name, node] : tree.get_child("planner", none)) {
+    std::map<std::string, std::string> params;
+    for (const std::string& kv : splitList(node.get_value<std::string>())) {
+      const auto colon = kv.find(':');
+      if (colon == std::string::npos || colon == 0)
+        throw maps::FormatError(file, "planner '" + name + "': parameters are key:value, got '" + kv + "'");
+      params[kv.substr(0, colon)] = kv.substr(colon + 1);
+    }
+    std::string lower = name;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (lower.rfind("dqn", 0) == 0) {
+      if (!params.count("model")) throw maps::FormatError(file, "planner '" + name + "' needs model:FILE");
+      x.models[name] = relative(params["model"]);
+      params.erase("model");
+    } else {
+      std::string type;
+      for (const auto& n : names) {
+        std::string l = n;
+        std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (l == lower) type = n;
+      }
+      if (type.empty()) throw maps::FormatError(file, "unknown planner '" + name + "' in [planner]");
+      x.types[name] = type;
+    }
+    x.planners.push_back(name);
+    if (!params.empty()) x.parameters[name] = params;
+  }
+  if (x.planners.empty()) throw maps::FormatError(file, "no planners: list them in a [planner] section");
+  return x;
+}
+
 }  // namespace
 
-int benchmarkCommand(const std::vector<std::string>& args) {
+int benchmarkCommand(const std::vector<std::string>& givenArgs) {
+  // --config FILE: the experiment file's settings first, the command line's after them.
+  std::vector<std::string> args;
+  std::optional<Experiment> experiment;
+  for (std::size_t i = 0; i < givenArgs.size(); ++i) {
+    if (givenArgs[i] == "--config") {
+      if (i + 1 == givenArgs.size()) throw UsageError("--config needs a file");
+      experiment = readExperiment(givenArgs[++i]);
+      args.insert(args.begin(), experiment->args.begin(), experiment->args.end());
+    } else {
+      args.push_back(givenArgs[i]);
+    }
+  }
   std::string plannerList;
   for (const auto& p : plugin::plannerNames()) plannerList += (plannerList.empty() ? "" : ",") + p;
   po::options_description maps("Map set (either --map or --random)");
@@ -95,7 +190,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       "seed", po::value<std::uint64_t>()->default_value(1), "seed of the random worlds and pairs");
   maps.add(projectionOptions());
   po::options_description run("Benchmark");
-  run.add_options()("planners", po::value<std::string>()->default_value(plannerList), "comma-separated planners")(
+  run.add_options()("config", po::value<std::string>(),
+                    "experiment file in OMPL.app's INI form ([problem], [benchmark], [planner]); options given "
+                    "after it override it")("planners", po::value<std::string>()->default_value(plannerList), "comma-separated planners")(
       "model", po::value<std::vector<std::string>>(),
       "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable")(
       "runs", po::value<unsigned>()->default_value(1), "runs of each planner on each query")(
@@ -184,6 +281,12 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   config.experimentName = title;
   config.queries = queries;
   config.planners = splitList(vm["planners"].as<std::string>());
+  if (experiment) {
+    config.planners = experiment->planners;
+    config.types = experiment->types;
+    config.models = experiment->models;
+    config.parameters = experiment->parameters;
+  }
   if (vm.count("model"))
     for (const std::string& m : vm["model"].as<std::vector<std::string>>()) {
       const auto eq = m.find('=');
@@ -238,7 +341,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
 
   std::ostringstream md;
   md << plugin::summaryMarkdown(title, result.summaries) << "\nMade by: `ompl_dqn benchmark";
-  for (const auto& a : args) md << ' ' << a;
+  for (const auto& a : givenArgs) md << ' ' << a;
   md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string() << "_summary.png)\n![paths]("
      << std::filesystem::path(prefix).filename().string() << "_paths.png)\n";
   maps::writeFileAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });

@@ -46,9 +46,12 @@ void GridBenchmarkConfig::validate() const {
       throw std::invalid_argument("benchmark: start or goal outside the map in query '" + q.label + "'");
   }
   const auto names = plannerNames();
-  for (const std::string& p : planners)
-    if (std::find(names.begin(), names.end(), p) == names.end() && modelOf(p).empty())
-      throw std::invalid_argument("benchmark: unknown planner '" + p + "'");
+  for (const std::string& p : planners) {
+    const auto t = types.find(p);
+    const std::string& type = t == types.end() ? p : t->second;
+    if (std::find(names.begin(), names.end(), type) == names.end() && modelOf(p).empty())
+      throw std::invalid_argument("benchmark: unknown planner '" + type + "'");
+  }
 }
 
 namespace {
@@ -100,7 +103,16 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   b.addExperimentParameter("runs_per_query", "INTEGER", std::to_string(config.runsPerQuery));
   for (const std::string& name : config.planners) {
     const std::string model = config.modelOf(name);
-    b.addPlanner(model.empty() ? makePlanner(name, si) : makeDqnPlanner(name, model, config.models.count(name) == 0, si));
+    const auto type = config.types.find(name);
+    ob::PlannerPtr p = !model.empty() ? makeDqnPlanner(name, model, config.models.count(name) == 0, si)
+                                      : makePlanner(type == config.types.end() ? name : type->second, si);
+    p->setName(name);
+    if (const auto params = config.parameters.find(name); params != config.parameters.end())
+      for (const auto& [key, value] : params->second)
+        if (!p->params().setParam(key, value))
+          throw std::invalid_argument("benchmark: planner '" + name + "' has no parameter '" + key +
+                                      "' that takes '" + value + "'");
+    b.addPlanner(p);
   }
 
   // Run i of every planner solves query i / runsPerQuery.

@@ -70,6 +70,27 @@ expect 0 "benchmark with a model" -- "$bin" benchmark --random 40 --maps 3 --pla
 grep -q "| tiny_plain | 3 |" "$tmp/bm.md" || { echo "FAIL: no tiny_plain row"; cat "$tmp/bm.md"; fails=$((fails + 1)); }
 expect 2 "benchmark with a bad --model" -- "$bin" benchmark --random 40 --maps 3 --model tiny --output "$tmp/bm"
 
+cat >"$tmp/exp.ini" <<INI
+[problem]
+random = 40
+maps = 3
+seed = 5
+[benchmark]
+time_limit = 0.2
+run_count = 2
+output = exp
+[planner]
+fast = 
+gridastar =
+dqn_tiny = model:m.model,fallback:search
+INI
+sed -i 's/^fast = $/rrtconnect = range:3.0/' "$tmp/exp.ini"
+expect 0 "benchmark from an experiment file" -- "$bin" benchmark --config "$tmp/exp.ini"
+grep -q "| dqn_tiny | 6 | 100.0 % |" "$tmp/exp.md" || { echo "FAIL: experiment summary"; cat "$tmp/exp.md"; fails=$((fails + 1)); }
+printf '[planner]\nwarp_drive =\n' >"$tmp/bad.ini"
+expect 1 "an experiment file with an unknown planner" -- "$bin" benchmark --config "$tmp/bad.ini"
+expect_err_line "bad.ini"
+
 # Ctrl-C: a checkpoint is written, the exit status is 130, and --resume continues from it.
 "$bin" train --episodes 100000 "${tiny[@]}" --output "$tmp/int.model" >/dev/null 2>"$tmp/int.err" &
 pid=$!

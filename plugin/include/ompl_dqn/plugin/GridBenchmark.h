@@ -29,6 +29,10 @@ struct GridBenchmarkConfig {
   /// \brief Learned planners: name -> model file. A planner named NAME is a DQNPlanner with the default
   /// safeguards, NAME_plain the same model without any (the paper's plain greedy policy).
   std::map<std::string, std::string> models;
+  /// \brief Planners under another name: name -> planner type of PlannerFactory (e.g. "fast" -> "RRTConnect").
+  std::map<std::string, std::string> types;
+  /// \brief Parameters set on a planner after it is made: name -> (parameter -> value), as declareParam names them.
+  std::map<std::string, std::map<std::string, std::string>> parameters;
   unsigned runsPerQuery{1};                ///< Runs of each planner on each query.
   double timeLimit{1.0};                   ///< Seconds a run.
   double memoryLimit{4096.0};              ///< MB a run.
