@@ -44,10 +44,10 @@ echo "== 6. Train a DQN with similarity-screened replay (the defaults), evaluate
 "$bin" train --output "$out/screened.model" | tee "$out/train_screened.txt"
 
 echo "== 7. The trained model as an OMPL planner, beside the classical ones, on 200 unseen solvable maps of each kind"
-for kind in "75 complex 101" "40 simple 102"; do
-  set -- $kind
-  "$bin" benchmark --random "$1" --maps 200 --seed "$3" --time 0.5 --planners RRTConnect,GridAStar,GridGreedy \
-    --model screened="$out/screened.model" --output "$out/dqn_$2"
+for kind in complex simple; do
+  model="$out/screened.model"
+  "$bin" benchmark --config "$root/demos/experiments/paper_$kind.ini" --output "$out/dqn_$kind" \
+    --model dqn="$model" --model dqn_plain="$model" --model dqn_fallback="$model"
 done
 "$bin" plan --model "$out/screened.model" --random 75 --seed 101 --compare --png "$out/dqn_plan.png" || true
 

@@ -194,7 +194,8 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
                     "experiment file in OMPL.app's INI form ([problem], [benchmark], [planner]); options given "
                     "after it override it")("planners", po::value<std::string>()->default_value(plannerList), "comma-separated planners")(
       "model", po::value<std::vector<std::string>>(),
-      "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable")(
+      "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable; "
+      "with --config, replaces the model of the experiment's planner NAME")(
       "runs", po::value<unsigned>()->default_value(1), "runs of each planner on each query")(
       "time", po::value<double>()->default_value(1.0), "time limit of a run, seconds")(
       "memory", po::value<double>()->default_value(4096.0), "memory limit of a run, MB")(
@@ -293,6 +294,10 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
       if (eq == std::string::npos || eq == 0 || eq + 1 == m.size())
         throw UsageError("--model expects NAME=FILE, got '" + m + "'");
       const std::string name = m.substr(0, eq);
+      if (experiment && experiment->models.count(name)) {  // overrides the experiment file's model of that name
+        config.models[name] = m.substr(eq + 1);
+        continue;
+      }
       if (!config.models.emplace(name, m.substr(eq + 1)).second) throw UsageError("--model " + name + " given twice");
       config.planners.push_back(name);
       config.planners.push_back(name + "_plain");
