@@ -160,17 +160,30 @@ Experiment readExperiment(const std::string& file) {
 }  // namespace
 
 int benchmarkCommand(const std::vector<std::string>& givenArgs) {
-  // --config FILE: the experiment file's settings first, the command line's after them.
+  // --config FILE: the experiment file's settings, except those the command line gives too.
   std::vector<std::string> args;
   std::optional<Experiment> experiment;
   for (std::size_t i = 0; i < givenArgs.size(); ++i) {
     if (givenArgs[i] == "--config") {
       if (i + 1 == givenArgs.size()) throw UsageError("--config needs a file");
       experiment = readExperiment(givenArgs[++i]);
-      args.insert(args.begin(), experiment->args.begin(), experiment->args.end());
     } else {
       args.push_back(givenArgs[i]);
     }
+  }
+  if (experiment) {
+    std::vector<std::string> fromFile;
+    for (std::size_t i = 0; i < experiment->args.size(); ++i) {
+      const std::string& flag = experiment->args[i];
+      const bool takesValue = flag != "--unknown-free" && flag != "--allow-unsolvable";
+      const bool overridden = std::find(args.begin(), args.end(), flag) != args.end();
+      if (!overridden) {
+        fromFile.push_back(flag);
+        if (takesValue) fromFile.push_back(experiment->args[i + 1]);
+      }
+      if (takesValue) ++i;
+    }
+    args.insert(args.begin(), fromFile.begin(), fromFile.end());
   }
   std::string plannerList;
   for (const auto& p : plugin::plannerNames()) plannerList += (plannerList.empty() ? "" : ",") + p;

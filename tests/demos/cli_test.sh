@@ -86,6 +86,9 @@ dqn_tiny = model:m.model,fallback:search
 INI
 sed -i 's/^fast = $/rrtconnect = range:3.0/' "$tmp/exp.ini"
 expect 0 "benchmark from an experiment file" -- "$bin" benchmark --config "$tmp/exp.ini"
+expect 0 "an experiment file with its output overridden" -- "$bin" benchmark --config "$tmp/exp.ini" \
+  --output "$tmp/exp2" --model dqn_tiny="$tmp/m.model"
+[ -s "$tmp/exp2.md" ] || { echo "FAIL: --output did not override the experiment's"; fails=$((fails + 1)); }
 grep -q "| dqn_tiny | 6 | 100.0 % |" "$tmp/exp.md" || { echo "FAIL: experiment summary"; cat "$tmp/exp.md"; fails=$((fails + 1)); }
 printf '[planner]\nwarp_drive =\n' >"$tmp/bad.ini"
 expect 1 "an experiment file with an unknown planner" -- "$bin" benchmark --config "$tmp/bad.ini"
