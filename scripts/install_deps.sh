@@ -10,7 +10,7 @@ packages=(
   liboctomap-dev
   libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcairo2-dev
+  libcairo2-dev fonts-dejavu-core
   sqlite3 libsqlite3-dev libyaml-cpp-dev
   clang-format
 )

@@ -183,11 +183,10 @@ struct Trainer::State {
       : config((c.validate(), c)),
         encoder(c.encoder),
         rng(c.seed),
-        agent(encoder.size(), withGamma(c), rng),
+        agent(encoder.size(), c.agent, rng),
         replay(makeReplay(c.replay, c.screening)),
         store(c.bufferCapacity, encoder.size()) {}
 
-  static AgentConfig withGamma(const TrainerConfig& c) { return c.agent; }
   MdpConfig mdpConfig() const {
     MdpConfig m = config.mdp;
     m.gamma = config.agent.gamma;

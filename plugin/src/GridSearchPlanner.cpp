@@ -6,6 +6,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include "QueryEndpoints.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 
 namespace ompl_dqn::plugin {
@@ -40,18 +41,9 @@ ob::PlannerStatus GridSearchPlanner::solve(const ob::PlannerTerminationCondition
     return ob::PlannerStatus::ABORT;
   }
   const maps::OccupancyGrid& grid = checker->grid();
-  if (pdef_->getStartStateCount() == 0) {
-    OMPL_ERROR("%s: no start state", getName().c_str());
-    return ob::PlannerStatus::INVALID_START;
-  }
-  auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
-  if (goal == nullptr || !goal->canSample()) {
-    OMPL_ERROR("%s: the goal cannot be sampled", getName().c_str());
-    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-  }
-  const ob::State* start = pdef_->getStartState(0);
+  const ob::State* start = nullptr;
   ob::ScopedState<> goalState(si_);
-  goal->sampleGoal(goalState.get());
+  if (const auto fault = detail::readEndpoints(*this, start, goalState)) return *fault;
   const maps::WorldPoint ws = toWorld(start), wg = toWorld(goalState.get());
   const maps::Cell sc = grid.worldToCell(ws), gc = grid.worldToCell(wg);
 

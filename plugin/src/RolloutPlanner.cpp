@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "QueryEndpoints.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 
 namespace ompl_dqn::plugin {
@@ -74,18 +75,9 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   checkValidity();
   lastPath_.reset();
   last_ = {};
-  if (pdef_->getStartStateCount() == 0) {
-    OMPL_ERROR("%s: no start state", getName().c_str());
-    return ob::PlannerStatus::INVALID_START;
-  }
-  auto* goalRegion = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
-  if (goalRegion == nullptr || !goalRegion->canSample()) {
-    OMPL_ERROR("%s: the goal cannot be sampled", getName().c_str());
-    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-  }
-  const ob::State* start = pdef_->getStartState(0);
+  const ob::State* start = nullptr;
   ob::ScopedState<> goal(si_);
-  goalRegion->sampleGoal(goal.get());
+  if (const auto fault = detail::readEndpoints(*this, start, goal)) return *fault;
   const maps::OccupancyGrid& grid = cells();
   const maps::WorldPoint ws = toWorld(start), wg = toWorld(goal.get());
   const maps::Cell sc = grid.worldToCell(ws), gc = grid.worldToCell(wg);
