@@ -37,7 +37,8 @@ void paper(benchmark::State& state) {
   std::size_t i = 0, expansions = 0;
   for (auto _ : state) {
     const RandomWorld& w = worlds[i++ % worlds.size()];
-    const SearchResult r = AStar ? search.astar(w.grid, w.start, w.goal) : search.dijkstra(w.grid, w.start, w.goal);
+    const SearchResult r =
+        AStar ? search.astar(w.grid, w.start, w.goal) : search.dijkstra(w.grid, w.start, w.goal);
     expansions += r.expansions;
     benchmark::DoNotOptimize(r.length);
   }
@@ -50,7 +51,8 @@ void big(benchmark::State& state) {
   GridSearch search;
   std::size_t expansions = 0;
   for (auto _ : state) {
-    const SearchResult r = AStar ? search.astar(w.grid, w.start, w.goal) : search.dijkstra(w.grid, w.start, w.goal);
+    const SearchResult r =
+        AStar ? search.astar(w.grid, w.start, w.goal) : search.dijkstra(w.grid, w.start, w.goal);
     expansions = r.expansions;
     benchmark::DoNotOptimize(r.length);
   }

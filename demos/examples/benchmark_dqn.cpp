@@ -2,8 +2,8 @@
 //
 //   benchmark_dqn MODEL MAP SX SY GX GY LOG
 //
-// Writes LOG in OMPL's benchmark format: `ompl_benchmark_statistics LOG -d results.db` turns it into a database
-// that Planner Arena reads.
+// Writes LOG in OMPL's benchmark format: `ompl_benchmark_statistics LOG -d results.db` turns it into a
+// database that Planner Arena reads.
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl_dqn/maps/MapFile.h>
@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   }
   try {
     auto grid = std::make_shared<ompl_dqn::maps::OccupancyGrid>(ompl_dqn::maps::loadMap(argv[2]).grid);
-    const ompl_dqn::maps::Cell start{std::atoi(argv[3]), std::atoi(argv[4])}, goal{std::atoi(argv[5]), std::atoi(argv[6])};
+    const ompl_dqn::maps::Cell start{std::atoi(argv[3]), std::atoi(argv[4])},
+        goal{std::atoi(argv[5]), std::atoi(argv[6])};
     ompl::geometric::SimpleSetupPtr ss = ompl_dqn::plugin::makeGridSetup(grid, start, goal);
 
     ompl::tools::Benchmark benchmark(*ss, "DQN vs RRTConnect");
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
     ompl::tools::Benchmark::Request request(/*maxTime=*/1.0, /*maxMem=*/1024.0, /*runCount=*/20);
     request.displayProgress = false;
     benchmark.benchmark(request);
-    if (!benchmark.saveResultsToFile(argv[7])) throw std::runtime_error(std::string(argv[7]) + ": cannot write");
+    if (!benchmark.saveResultsToFile(argv[7]))
+      throw std::runtime_error(std::string(argv[7]) + ": cannot write");
     std::cout << "wrote " << argv[7] << "\n";
     return 0;
   } catch (const std::exception& e) {

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <boost/property_tree/ini_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,9 +12,6 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
-
-#include <boost/property_tree/ini_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 
 #include "Cli.h"
 #include "Figures.h"
@@ -40,8 +39,8 @@ std::vector<std::string> splitList(const std::string& s) {
 }
 
 // Random start/goal pairs on free cells, connected, at least minDistance cells apart (optimal length).
-std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::OccupancyGrid>& grid, std::size_t count,
-                                          double minDistance, maps::Rng& rng) {
+std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::OccupancyGrid>& grid,
+                                           std::size_t count, double minDistance, maps::Rng& rng) {
   std::vector<std::size_t> free;
   for (std::size_t i = 0; i < grid->size(); ++i)
     if (grid->cells()[i] == maps::CellState::Free) free.push_back(i);
@@ -74,13 +73,14 @@ void runStatistics(const std::string& log, const std::string& db) {
     throw maps::FileError(db, "ompl_benchmark_statistics failed (exit " + std::to_string(rc) +
                                   "); it comes with Debian's ompl-demos (scripts/install_deps.sh)");
   }
-  if (std::rename(tmp.c_str(), db.c_str()) != 0) throw maps::FileError(db, "cannot rename the database into place");
+  if (std::rename(tmp.c_str(), db.c_str()) != 0)
+    throw maps::FileError(db, "cannot rename the database into place");
 }
 
 // An experiment file in the INI form of OMPL.app's ompl_benchmark: [problem], [benchmark] and [planner]
 // sections. The first two become the equivalent options; each [planner] line NAME=key:value,key:value adds a
-// planner named NAME, of the type its name gives (rrtconnect, gridastar, ..., case-insensitive) or a DQNPlanner
-// when NAME starts with "dqn" (its model: model:FILE).
+// planner named NAME, of the type its name gives (rrtconnect, gridastar, ..., case-insensitive) or a
+// DQNPlanner when NAME starts with "dqn" (its model: model:FILE).
 struct Experiment {
   std::vector<std::string> args;
   std::vector<std::string> planners;
@@ -98,13 +98,25 @@ Experiment readExperiment(const std::string& file) {
   }
   Experiment x;
   const pt::ptree none;  // get_child's fallback must outlive the loops below
-  const std::map<std::string, std::string> problem{
-      {"map", "--map"},           {"scen", "--scen"},   {"start", "--start"},       {"goal", "--goal"},
-      {"zmin", "--zmin"},         {"zmax", "--zmax"},   {"inflate", "--inflate"},   {"random", "--random"},
-      {"maps", "--maps"},         {"size", "--size"},   {"seed", "--seed"},         {"pairs", "--pairs"},
-      {"min_distance", "--min-distance"}, {"name", "--title"}, {"scenarios", "--scenarios"}};
-  const std::map<std::string, std::string> bench{{"time_limit", "--time"},     {"mem_limit", "--memory"},
-                                                 {"run_count", "--runs"},      {"output", "--output"},
+  const std::map<std::string, std::string> problem{{"map", "--map"},
+                                                   {"scen", "--scen"},
+                                                   {"start", "--start"},
+                                                   {"goal", "--goal"},
+                                                   {"zmin", "--zmin"},
+                                                   {"zmax", "--zmax"},
+                                                   {"inflate", "--inflate"},
+                                                   {"random", "--random"},
+                                                   {"maps", "--maps"},
+                                                   {"size", "--size"},
+                                                   {"seed", "--seed"},
+                                                   {"pairs", "--pairs"},
+                                                   {"min_distance", "--min-distance"},
+                                                   {"name", "--title"},
+                                                   {"scenarios", "--scenarios"}};
+  const std::map<std::string, std::string> bench{{"time_limit", "--time"},
+                                                 {"mem_limit", "--memory"},
+                                                 {"run_count", "--runs"},
+                                                 {"output", "--output"},
                                                  {"motion_check", "--motion-check"}};
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
   const auto relative = [&](const std::string& v) {
@@ -117,7 +129,8 @@ Experiment readExperiment(const std::string& file) {
     for (const auto& [key, node] : tree.get_child(section, none)) {
       const std::string value = node.get_value<std::string>();
       if (key == "unknown_free" || key == "allow_unsolvable") {
-        if (value == "1" || value == "true") x.args.push_back(key == "unknown_free" ? "--unknown-free" : "--allow-unsolvable");
+        if (value == "1" || value == "true")
+          x.args.push_back(key == "unknown_free" ? "--unknown-free" : "--allow-unsolvable");
         continue;
       }
       const auto it = table->find(key);
@@ -135,7 +148,8 @@ Experiment readExperiment(const std::string& file) {
       params[kv.substr(0, colon)] = kv.substr(colon + 1);
     }
     std::string lower = name;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (lower.rfind("dqn", 0) == 0) {
       if (!params.count("model")) throw maps::FormatError(file, "planner '" + name + "' needs model:FILE");
       x.models[name] = relative(params["model"]);
@@ -195,25 +209,30 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
       "goal", po::value<std::string>(), "goal cell X,Y")(
       "pairs", po::value<std::size_t>()->default_value(20),
       "otherwise: this many random connected start/goal pairs on free cells")(
-      "min-distance", po::value<double>(), "random pairs are at least this many cells apart (default: side / 4)")(
-      "random", po::value<int>(), "random worlds with this many obstacle cells (paper: 75 complex, 40 simple)")(
+      "min-distance", po::value<double>(),
+      "random pairs are at least this many cells apart (default: side / 4)")(
+      "random", po::value<int>(),
+      "random worlds with this many obstacle cells (paper: 75 complex, 40 simple)")(
       "maps", po::value<std::size_t>()->default_value(20), "number of random worlds")(
       "size", po::value<int>()->default_value(20), "random worlds are SIZE x SIZE cells")(
       "allow-unsolvable", po::bool_switch(), "keep random worlds whose start cannot reach the goal")(
       "seed", po::value<std::uint64_t>()->default_value(1), "seed of the random worlds and pairs");
   maps.add(projectionOptions());
   po::options_description run("Benchmark");
-  run.add_options()("config", po::value<std::string>(),
-                    "experiment file in OMPL.app's INI form ([problem], [benchmark], [planner]); options given "
-                    "after it override it")("planners", po::value<std::string>()->default_value(plannerList), "comma-separated planners")(
+  run.add_options()(
+      "config", po::value<std::string>(),
+      "experiment file in OMPL.app's INI form ([problem], [benchmark], [planner]); options given "
+      "after it override it")("planners", po::value<std::string>()->default_value(plannerList),
+                              "comma-separated planners")(
       "model", po::value<std::vector<std::string>>(),
       "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable; "
       "with --config, replaces the model of the experiment's planner NAME")(
       "runs", po::value<unsigned>()->default_value(1), "runs of each planner on each query")(
       "time", po::value<double>()->default_value(1.0), "time limit of a run, seconds")(
       "memory", po::value<double>()->default_value(4096.0), "memory limit of a run, MB")(
-      "output", po::value<std::string>()->required(), "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")(
-      "title", po::value<std::string>(), "title of the summary and figures")(
+      "output", po::value<std::string>()->required(),
+      "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")("title", po::value<std::string>(),
+                                                                  "title of the summary and figures")(
       "shard", po::value<std::string>(), "run only queries k with k % n == i, given as i/n")(
       "motion-check", po::value<std::string>()->default_value("exact"),
       "exact: segments checked cell by cell on the grid; sampled: OMPL's default DiscreteMotionValidator "
@@ -232,7 +251,8 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
   if (vm.count("scen") && !haveMap) throw UsageError("--scen needs --map");
   std::optional<std::pair<maps::Cell, maps::Cell>> endpoints;
   if (vm.count("start"))
-    endpoints.emplace(parseCell("start", vm["start"].as<std::string>()), parseCell("goal", vm["goal"].as<std::string>()));
+    endpoints.emplace(parseCell("start", vm["start"].as<std::string>()),
+                      parseCell("goal", vm["goal"].as<std::string>()));
   const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
   maps::Rng rng(seed);
   std::vector<plugin::GridQuery> queries;
@@ -268,14 +288,15 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
       const std::size_t limit = vm["scenarios"].as<std::size_t>();
       for (std::size_t i = 0; i < scen.size() && (limit == 0 || i < limit); ++i) {
         if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
-          throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true, "scenario map size differs from the map's");
+          throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true,
+                                  "scenario map size differs from the map's");
         queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
       }
     } else if (m.start && m.goal) {
       queries.push_back({grid, *m.start, *m.goal, name});
     } else {
-      const double minDistance =
-          vm.count("min-distance") ? vm["min-distance"].as<double>() : std::max(grid->width(), grid->height()) / 4.0;
+      const double minDistance = vm.count("min-distance") ? vm["min-distance"].as<double>()
+                                                          : std::max(grid->width(), grid->height()) / 4.0;
       queries = randomPairs(grid, vm["pairs"].as<std::size_t>(), minDistance, rng);
     }
     title = name + ": " + std::to_string(queries.size()) + " queries";
@@ -307,11 +328,13 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
       if (eq == std::string::npos || eq == 0 || eq + 1 == m.size())
         throw UsageError("--model expects NAME=FILE, got '" + m + "'");
       const std::string name = m.substr(0, eq);
-      if (experiment && experiment->models.count(name)) {  // overrides the experiment file's model of that name
+      if (experiment &&
+          experiment->models.count(name)) {  // overrides the experiment file's model of that name
         config.models[name] = m.substr(eq + 1);
         continue;
       }
-      if (!config.models.emplace(name, m.substr(eq + 1)).second) throw UsageError("--model " + name + " given twice");
+      if (!config.models.emplace(name, m.substr(eq + 1)).second)
+        throw UsageError("--model " + name + " given twice");
       config.planners.push_back(name);
       config.planners.push_back(name + "_plain");
     }
@@ -339,7 +362,8 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
   // The first run of every planner on query 0 is drawn.
   std::vector<maps::PathOverlay> paths;
   std::vector<std::string> drawn;
-  const auto onPath = [&](const std::string& planner, std::size_t q, const std::vector<maps::WorldPoint>& pts) {
+  const auto onPath = [&](const std::string& planner, std::size_t q,
+                          const std::vector<maps::WorldPoint>& pts) {
     if (q != 0 || std::find(drawn.begin(), drawn.end(), planner) != drawn.end()) return;
     drawn.push_back(planner);
     const auto it = std::find(config.planners.begin(), config.planners.end(), planner);

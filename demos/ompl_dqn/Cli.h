@@ -2,7 +2,6 @@
 // Shared pieces of the ompl_dqn subcommands: errors with exit codes, option parsing helpers.
 
 #include <boost/program_options.hpp>
-
 #include <stdexcept>
 #include <string>
 #include <vector>

@@ -14,13 +14,15 @@ int convertCommand(const std::vector<std::string>& args) {
   po::options_description o("Options");
   o.add_options()("input", po::value<std::string>()->required(),
                   (std::string("map file (") + maps::supportedMapExtensions() + ")").c_str())(
-      "output", po::value<std::string>()->required(), "OUTPUT.yaml writes ROS PGM+YAML; OUTPUT.png a picture")(
+      "output", po::value<std::string>()->required(),
+      "OUTPUT.yaml writes ROS PGM+YAML; OUTPUT.png a picture")(
       "cell-pixels", po::value<int>()->default_value(0), "pixels per cell in a PNG (0: automatic)");
   o.add(projectionOptions());
   po::positional_options_description pos;
   pos.add("input", 1).add("output", 1);
   po::variables_map vm;
-  if (!parse("convert", "INPUT OUTPUT [--zmin Z --zmax Z --unknown-free --inflate R]", o, pos, args, vm)) return 0;
+  if (!parse("convert", "INPUT OUTPUT [--zmin Z --zmax Z --unknown-free --inflate R]", o, pos, args, vm))
+    return 0;
   const std::string input = vm["input"].as<std::string>(), output = vm["output"].as<std::string>();
   const std::string ext = std::filesystem::path(output).extension().string();
   if (ext != ".yaml" && ext != ".yml" && ext != ".png")
@@ -38,8 +40,8 @@ int convertCommand(const std::vector<std::string>& args) {
   }
   const auto& g = m.grid;
   std::cout << input << ": " << g.width() << " x " << g.height() << " cells at " << g.resolution() << " m, "
-            << g.count(maps::CellState::Free) << " free, " << g.count(maps::CellState::Occupied) << " occupied, "
-            << g.count(maps::CellState::Unknown) << " unknown -> " << output << "\n";
+            << g.count(maps::CellState::Free) << " free, " << g.count(maps::CellState::Occupied)
+            << " occupied, " << g.count(maps::CellState::Unknown) << " unknown -> " << output << "\n";
   return 0;
 }
 

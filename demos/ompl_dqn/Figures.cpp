@@ -13,7 +13,7 @@
 namespace ompl_dqn::cli {
 
 maps::Colour seriesColour(std::size_t i) {
-  static const maps::Colour palette[] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
+  static const maps::Colour palette[] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05},   {0.17, 0.63, 0.17},
                                          {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
                                          {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},    {0.74, 0.74, 0.13}};
   return palette[i % (sizeof palette / sizeof palette[0])];
@@ -110,7 +110,8 @@ std::vector<double> movingAverage(const std::vector<double>& v, std::size_t w) {
 void writeLineChart(const std::string& file, const std::string& title, const std::vector<Panel>& panels) {
   const double panelW = 420, panelH = 280, left = 80, top = 50, bottom = 60, gap = 90;
   const int np = static_cast<int>(panels.size());
-  const int W = static_cast<int>(left + np * panelW + (np - 1) * gap + 30), H = static_cast<int>(top + panelH + bottom);
+  const int W = static_cast<int>(left + np * panelW + (np - 1) * gap + 30),
+            H = static_cast<int>(top + panelH + bottom);
   Canvas canvas(W, H, title);
   cairo_t* cr = canvas.cr();
   for (int p = 0; p < np; ++p) {
@@ -127,7 +128,8 @@ void writeLineChart(const std::string& file, const std::string& title, const std
     if (std::isfinite(panel.ymin)) ylo = panel.ymin;
     if (std::isfinite(panel.ymax)) yhi = panel.ymax;
     if (!(ylo < yhi)) ylo = panel.logY ? 1e-3 : 0, yhi = panel.logY ? 1 : 1;
-    if (panel.logY) ylo = std::pow(10, std::floor(std::log10(ylo))), yhi = std::pow(10, std::ceil(std::log10(yhi)));
+    if (panel.logY)
+      ylo = std::pow(10, std::floor(std::log10(ylo))), yhi = std::pow(10, std::ceil(std::log10(yhi)));
     const auto fx = [&](double x) { return x0 + panelW * (x - xlo) / (xhi - xlo); };
     const auto fy = [&](double y) {
       const double t = panel.logY ? (std::log10(y) - std::log10(ylo)) / (std::log10(yhi) - std::log10(ylo))
@@ -136,8 +138,9 @@ void writeLineChart(const std::string& file, const std::string& title, const std
     };
     cairo_set_line_width(cr, 1);
     for (int k = 0; k <= 4; ++k) {
-      const double yv = panel.logY ? std::pow(10, std::log10(ylo) + k * (std::log10(yhi) - std::log10(ylo)) / 4)
-                                   : ylo + k * (yhi - ylo) / 4;
+      const double yv = panel.logY
+                            ? std::pow(10, std::log10(ylo) + k * (std::log10(yhi) - std::log10(ylo)) / 4)
+                            : ylo + k * (yhi - ylo) / 4;
       cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
       cairo_move_to(cr, x0, fy(yv));
       cairo_line_to(cr, x0 + panelW, fy(yv));
@@ -189,7 +192,8 @@ void writeLineChart(const std::string& file, const std::string& title, const std
 }
 
 void writeBenchmarkFigure(const std::string& file, const std::string& title,
-                          const std::vector<plugin::RunRecord>& runs, const std::vector<std::string>& planners) {
+                          const std::vector<plugin::RunRecord>& runs,
+                          const std::vector<std::string>& planners) {
   const int n = static_cast<int>(planners.size());
   const double panelW = std::max(320, 70 * n), panelH = 300, left = 70, top = 50, bottom = 90, gap = 90;
   const int W = static_cast<int>(left + 2 * panelW + gap + 20), H = static_cast<int>(top + panelH + bottom);

@@ -16,7 +16,8 @@ maps::Colour seriesColour(std::size_t i);
 /// Two panels: success rate per planner (bars) and solve time per planner (box plots, log scale, ms).
 /// Written atomically.
 void writeBenchmarkFigure(const std::string& file, const std::string& title,
-                          const std::vector<plugin::RunRecord>& runs, const std::vector<std::string>& planners);
+                          const std::vector<plugin::RunRecord>& runs,
+                          const std::vector<std::string>& planners);
 
 /// One line of a line chart.
 struct Series {

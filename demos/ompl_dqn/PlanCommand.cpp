@@ -24,10 +24,12 @@ int planCommand(const std::vector<std::string>& args) {
   po::options_description o("Options");
   o.add_options()("model", po::value<std::string>(), "model file from ompl_dqn train (for the DQN planner)")(
       "map", po::value<std::string>(), "map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
-      "random", po::value<int>(), "instead of --map: a random SIZE x SIZE world with this many obstacle cells")(
+      "random", po::value<int>(),
+      "instead of --map: a random SIZE x SIZE world with this many obstacle cells")(
       "size", po::value<int>()->default_value(20), "side of the random world")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "seed of the random world (solvable worlds only)")(
-      "start", po::value<std::string>(), "start cell X,Y (random worlds: top-left)")(
+      "seed", po::value<std::uint64_t>()->default_value(1),
+      "seed of the random world (solvable worlds only)")("start", po::value<std::string>(),
+                                                         "start cell X,Y (random worlds: top-left)")(
       "goal", po::value<std::string>(), "goal cell X,Y (random worlds: bottom-right)")(
       "planner", po::value<std::string>()->default_value("DQN"), "DQN, or any benchmark planner")(
       "plain", po::bool_switch(), "DQN without safeguards: the paper's plain greedy policy")(
@@ -37,8 +39,10 @@ int planCommand(const std::vector<std::string>& args) {
       "compare", po::bool_switch(), "draw the optimal (GridAStar) path too");
   o.add(projectionOptions());
   po::variables_map vm;
-  if (!parse("plan", "--model FILE (--map FILE | --random N --seed S) [--start X,Y --goal X,Y] [--png FILE] [--compare]",
-             o, {}, args, vm))
+  if (!parse(
+          "plan",
+          "--model FILE (--map FILE | --random N --seed S) [--start X,Y --goal X,Y] [--png FILE] [--compare]",
+          o, {}, args, vm))
     return 0;
   if (vm.count("map") == vm.count("random")) throw UsageError("give exactly one of --map FILE or --random N");
   if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
@@ -83,8 +87,9 @@ int planCommand(const std::vector<std::string>& args) {
   auto ss = plugin::makeGridSetup(grid, *start, *goal);
   const auto si = ss->getSpaceInformation();
   ompl::base::PlannerPtr planner =
-      plannerName == "DQN" ? plugin::makeDqnPlanner("DQN", vm["model"].as<std::string>(), vm["plain"].as<bool>(), si)
-                           : plugin::makePlanner(plannerName, si);
+      plannerName == "DQN"
+          ? plugin::makeDqnPlanner("DQN", vm["model"].as<std::string>(), vm["plain"].as<bool>(), si)
+          : plugin::makePlanner(plannerName, si);
   if (planner->params().hasParam("fallback")) planner->params().setParam("fallback", fallback);
   ss->setPlanner(planner);
   ss->setup();
@@ -93,8 +98,8 @@ int planCommand(const std::vector<std::string>& args) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const maps::SearchResult optimal = maps::dijkstra(*grid, *start, *goal);
 
-  std::cout << planner->getName() << ": " << status.asString() << " in " << std::fixed << std::setprecision(3) << ms
-            << " ms\n";
+  std::cout << planner->getName() << ": " << status.asString() << " in " << std::fixed << std::setprecision(3)
+            << ms << " ms\n";
   std::vector<maps::PathOverlay> paths;
   if (ss->haveSolutionPath()) {
     const auto& path = ss->getSolutionPath();
@@ -104,12 +109,14 @@ int planCommand(const std::vector<std::string>& args) {
                 << path.length() / (optimal.length * grid->resolution()) << ")";
     std::cout << ", valid " << (path.check() ? "yes" : "no") << "\n";
     maps::PathOverlay p{{}, {0.85, 0.1, 0.1}, planner->getName()};
-    for (std::size_t i = 0; i < path.getStateCount(); ++i) p.points.push_back(plugin::toWorld(path.getState(i)));
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+      p.points.push_back(plugin::toWorld(path.getState(i)));
     paths.push_back(std::move(p));
   }
   ompl::base::PlannerData data(si);
   planner->getPlannerData(data);
-  for (const auto& [k, v] : data.properties) std::cout << "  " << k.substr(0, k.rfind(' ')) << ": " << v << "\n";
+  for (const auto& [k, v] : data.properties)
+    std::cout << "  " << k.substr(0, k.rfind(' ')) << ": " << v << "\n";
   if (vm.count("png")) {
     if (vm["compare"].as<bool>() && optimal.solved()) {
       maps::PathOverlay best{{}, {0.1, 0.45, 0.9}, "optimal (GridAStar)"};

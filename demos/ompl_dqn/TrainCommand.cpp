@@ -4,8 +4,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -52,7 +52,8 @@ std::string duration(double s) {
   return o.str();
 }
 
-void trainingFigure(const std::string& file, const std::vector<learning::EpisodeLog>& log, const std::string& title) {
+void trainingFigure(const std::string& file, const std::vector<learning::EpisodeLog>& log,
+                    const std::string& title) {
   std::vector<double> ep, loss, success, evalX, evalY;
   for (const auto& r : log) {
     ep.push_back(r.episode);
@@ -75,16 +76,20 @@ void trainingFigure(const std::string& file, const std::vector<learning::Episode
 int trainCommand(const std::vector<std::string>& args) {
   const learning::TrainerConfig d;
   po::options_description run("Run");
-  run.add_options()("output", po::value<std::string>()->required(), "model file; OUTPUT.csv, OUTPUT.ckpt, OUTPUT.png beside it")(
+  run.add_options()("output", po::value<std::string>()->required(),
+                    "model file; OUTPUT.csv, OUTPUT.ckpt, OUTPUT.png beside it")(
       "episodes", po::value<int>()->default_value(d.episodes), "episodes to train")(
       "seed", po::value<std::uint64_t>()->default_value(d.seed), "the one seed of the run")(
       "replay", po::value<std::string>()->default_value(d.replay), "uniform (the paper's DQN) or screened")(
-      "paper", po::bool_switch(), "the paper's setting exactly as written: fixed corners, reward (1) alone, squared "
-                                  "loss, no Double DQN, no curriculum (other options still apply after it)")(
+      "paper", po::bool_switch(),
+      "the paper's setting exactly as written: fixed corners, reward (1) alone, squared "
+      "loss, no Double DQN, no curriculum (other options still apply after it)")(
       "checkpoint-every", po::value<int>()->default_value(d.checkpointEvery), "episodes between checkpoints")(
       "resume", po::bool_switch(), "continue from OUTPUT.ckpt (same options; --episodes may grow)")(
-      "eval-every", po::value<int>()->default_value(d.evalEvery), "episodes between greedy evaluations (0: none)")(
-      "eval-maps", po::value<int>()->default_value(d.evalMaps), "unseen solvable paper maps of the evaluation")(
+      "eval-every", po::value<int>()->default_value(d.evalEvery),
+      "episodes between greedy evaluations (0: none)")("eval-maps",
+                                                       po::value<int>()->default_value(d.evalMaps),
+                                                       "unseen solvable paper maps of the evaluation")(
       "eval-seed", po::value<std::uint64_t>()->default_value(d.evalSeed), "seed of the evaluation maps");
   po::options_description learn("Learner");
   learn.add_options()("hidden", po::value<std::string>()->default_value("128,128"), "hidden layer sizes")(
@@ -97,43 +102,55 @@ int trainCommand(const std::vector<std::string>& args) {
       "batch", po::value<std::size_t>()->default_value(d.batchSize), "minibatch size")(
       "buffer", po::value<std::size_t>()->default_value(d.bufferCapacity), "replay capacity (N)")(
       "warmup", po::value<std::size_t>()->default_value(d.warmup), "transitions before the first update")(
-      "update-every", po::value<int>()->default_value(d.updateEvery), "environment steps between updates (k)")(
-      "n-step", po::value<int>()->default_value(d.nStep), "n-step returns")(
-      "hindsight", po::value<std::string>()->default_value("off"), "relabel failed episodes with their final cell")(
+      "update-every", po::value<int>()->default_value(d.updateEvery),
+      "environment steps between updates (k)")("n-step", po::value<int>()->default_value(d.nStep),
+                                               "n-step returns")(
+      "hindsight", po::value<std::string>()->default_value("off"),
+      "relabel failed episodes with their final cell")(
       "epsilon-start", po::value<double>()->default_value(d.epsilon.start), "initial exploration")(
       "epsilon-end", po::value<double>()->default_value(d.epsilon.end), "final exploration")(
-      "epsilon-decay", po::value<long>()->default_value(d.epsilon.decaySteps), "environment steps of the decay")(
-      "epsilon-exponential", po::bool_switch(), "exponential instead of linear decay")(
+      "epsilon-decay", po::value<long>()->default_value(d.epsilon.decaySteps),
+      "environment steps of the decay")("epsilon-exponential", po::bool_switch(),
+                                        "exponential instead of linear decay")(
       "screen-key", po::value<std::string>()->default_value("code"), "screening key: code or code+action")(
-      "max-per-code", po::value<int>()->default_value(d.screening.maxPerKey), "samples of one key in a batch")(
+      "max-per-code", po::value<int>()->default_value(d.screening.maxPerKey),
+      "samples of one key in a batch")(
       "draw-budget", po::value<double>()->default_value(d.screening.drawBudget), "candidates per batch slot");
   po::options_description env("Environment and observation");
   env.add_options()("radius", po::value<int>()->default_value(d.encoder.radius), "observation window radius")(
       "visited", po::value<std::string>()->default_value("on"), "visited-cells channel: on or off")(
       "coarse-radius", po::value<int>()->default_value(d.encoder.coarseRadius),
       "coarse view: (2K+1)^2 blocks around the agent (0: off)")(
-      "coarse-block", po::value<int>()->default_value(d.encoder.coarseBlock), "cells a side of a coarse block")(
-      "progress-term", po::value<std::string>()->default_value("on"), "potential-based progress term: on or off")(
-      "progress-scale", po::value<double>()->default_value(d.mdp.progressScale), "k of the potential -k b / c")(
-      "potential", po::value<std::string>()->default_value(d.mdp.geodesicPotential ? "geodesic" : "euclidean"),
+      "coarse-block", po::value<int>()->default_value(d.encoder.coarseBlock),
+      "cells a side of a coarse block")("progress-term", po::value<std::string>()->default_value("on"),
+                                        "potential-based progress term: on or off")(
+      "progress-scale", po::value<double>()->default_value(d.mdp.progressScale),
+      "k of the potential -k b / c")(
+      "potential",
+      po::value<std::string>()->default_value(d.mdp.geodesicPotential ? "geodesic" : "euclidean"),
       "b of the potential: euclidean (as the crow flies) or geodesic (along the grid, training only)")(
       "max-steps", po::value<int>()->default_value(d.mdp.maxSteps), "step limit (0: 4 * (W + H))")(
-      "curriculum", po::value<std::string>()->default_value("on"), "start/goal distance curriculum: on or off")(
-      "fixed-corners", po::bool_switch(), "train from top-left to bottom-right only")(
+      "curriculum", po::value<std::string>()->default_value("on"),
+      "start/goal distance curriculum: on or off")("fixed-corners", po::bool_switch(),
+                                                   "train from top-left to bottom-right only")(
       "size", po::value<int>()->default_value(d.maps.width), "training worlds are SIZE x SIZE")(
       "min-obstacles", po::value<int>()->default_value(d.maps.minObstacles), "obstacles drawn in [min, max]")(
       "max-obstacles", po::value<int>()->default_value(d.maps.maxObstacles), "")(
-      "pool", po::value<int>()->default_value(d.maps.pool), "training worlds written as .bt (0: fresh each episode)")(
+      "pool", po::value<int>()->default_value(d.maps.pool),
+      "training worlds written as .bt (0: fresh each episode)")(
       "octomap", po::value<std::vector<std::string>>(), "real OctoMap training map (repeatable)")(
       "octomap-share", po::value<double>()->default_value(0.0), "fraction of episodes on the real maps");
   env.add(projectionOptions());
   run.add(learn).add(env);
   po::variables_map vm;
-  if (!parse("train", "[--episodes N] [--seed S] [--replay uniform|screened] --output FILE [--checkpoint-every K] [--resume]",
+  if (!parse("train",
+             "[--episodes N] [--seed S] [--replay uniform|screened] --output FILE [--checkpoint-every K] "
+             "[--resume]",
              run, {}, args, vm))
     return 0;
 
-  learning::TrainerConfig c = vm["paper"].as<bool>() ? learning::TrainerConfig::paper() : learning::TrainerConfig{};
+  learning::TrainerConfig c =
+      vm["paper"].as<bool>() ? learning::TrainerConfig::paper() : learning::TrainerConfig{};
   const auto given = [&](const char* k) { return !vm[k].defaulted(); };
   c.output = vm["output"].as<std::string>();
   c.episodes = vm["episodes"].as<int>();
@@ -177,7 +194,8 @@ int trainCommand(const std::vector<std::string>& args) {
   c.mdp.maxSteps = vm["max-steps"].as<int>();
   c.mdp.progressScale = vm["progress-scale"].as<double>();
   const std::string potential = vm["potential"].as<std::string>();
-  if (potential != "euclidean" && potential != "geodesic") throw UsageError("--potential must be euclidean or geodesic");
+  if (potential != "euclidean" && potential != "geodesic")
+    throw UsageError("--potential must be euclidean or geodesic");
   c.mdp.geodesicPotential = potential == "geodesic";
   if (given("curriculum") || !vm["paper"].as<bool>()) c.curriculum = onOff(vm, "curriculum");
   if (vm["fixed-corners"].as<bool>()) c.fixedCorners = true;
@@ -217,10 +235,12 @@ int trainCommand(const std::vector<std::string>& args) {
     const int bar = static_cast<int>(done * 30);
     std::ostringstream line;
     line << "[" << std::string(bar, '#') << std::string(30 - bar, '.') << "] episode " << r.episode << "/"
-         << cfg.episodes << "  success(last 100) " << std::fixed << std::setprecision(0) << 100 * rate << "%  loss "
-         << std::setprecision(4) << (std::isfinite(r.meanLoss) ? r.meanLoss : 0.0) << "  eps " << std::setprecision(2)
-         << r.epsilon;
-    if (lastEval >= 0) line << "  eval " << std::setprecision(0) << 100 * lastEval << "% (collided " << 100 * lastCollision << "%)";
+         << cfg.episodes << "  success(last 100) " << std::fixed << std::setprecision(0) << 100 * rate
+         << "%  loss " << std::setprecision(4) << (std::isfinite(r.meanLoss) ? r.meanLoss : 0.0) << "  eps "
+         << std::setprecision(2) << r.epsilon;
+    if (lastEval >= 0)
+      line << "  eval " << std::setprecision(0) << 100 * lastEval << "% (collided " << 100 * lastCollision
+           << "%)";
     line << "  ETA " << duration(r.wallTime / done * (1 - done));
     std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
   };
@@ -230,14 +250,16 @@ int trainCommand(const std::vector<std::string>& args) {
     std::cerr << "interrupted: checkpoint written to " << c.output << ".ckpt; continue with --resume\n";
     return 130;
   }
-  trainingFigure(c.output + ".png", trainer.log(), "training: " + c.replay + " replay, seed " + std::to_string(c.seed));
+  trainingFigure(c.output + ".png", trainer.log(),
+                 "training: " + c.replay + " replay, seed " + std::to_string(c.seed));
   const auto& log = trainer.log();
   const double secs = log.empty() ? 0 : log.back().wallTime;
-  std::cout << "trained " << log.size() << " episodes, " << trainer.environmentSteps() << " environment steps, "
-            << trainer.agent().updates() << " updates in " << duration(secs) << " ("
+  std::cout << "trained " << log.size() << " episodes, " << trainer.environmentSteps()
+            << " environment steps, " << trainer.agent().updates() << " updates in " << duration(secs) << " ("
             << static_cast<long>(trainer.environmentSteps() / std::max(secs, 1e-9)) << " steps/s, "
             << static_cast<long>(trainer.agent().updates() / std::max(secs, 1e-9)) << " updates/s)\n"
-            << "wrote " << c.output << ", " << c.output << ".csv, " << c.output << ".ckpt, " << c.output << ".png\n";
+            << "wrote " << c.output << ", " << c.output << ".csv, " << c.output << ".ckpt, " << c.output
+            << ".png\n";
   return 0;
 }
 

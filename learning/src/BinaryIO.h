@@ -3,13 +3,12 @@
 // bounds checks, CRC-32 framing. Not installed.
 
 #include <boost/crc.hpp>
-
+#include <cstdint>
+#include <cstring>
 #include <istream>
 #include <ostream>
 #include <sstream>
 #include <streambuf>
-#include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -44,7 +43,8 @@ class AppendBuf : public std::streambuf {
 };
 
 // Builds a framed file in one buffer: magic (8 bytes), version (u32), total length (u64), payload, CRC-32 of
-// everything before it. The header is reserved up front and filled by finish(), so the payload is never copied.
+// everything before it. The header is reserved up front and filled by finish(), so the payload is never
+// copied.
 class Writer {
  public:
   Writer() : bytes_(20, '\0') {}
@@ -163,7 +163,6 @@ class Reader {
   std::size_t pos_, end_;
 };
 
-
 // Checks magic, version, length and checksum; returns a Reader over the payload.
 inline Reader unframe(const std::string& file, const std::string& bytes, const char (&magic)[9],
                       std::uint32_t version, const char* kind) {
@@ -172,15 +171,16 @@ inline Reader unframe(const std::string& file, const std::string& bytes, const c
   Reader head(file, bytes, 8, bytes.size());
   const auto v = head.pod<std::uint32_t>("version");
   if (v != version)
-    throw ModelFileError(file + ": " + kind + " format version " + std::to_string(v) + ", this build reads version " +
-                         std::to_string(version));
+    throw ModelFileError(file + ": " + kind + " format version " + std::to_string(v) +
+                         ", this build reads version " + std::to_string(version));
   const auto length = head.pod<std::uint64_t>("length");
   if (length != bytes.size())
-    throw ModelFileError(file + ": truncated or padded: header says " + std::to_string(length) + " bytes, file has " +
-                         std::to_string(bytes.size()));
+    throw ModelFileError(file + ": truncated or padded: header says " + std::to_string(length) +
+                         " bytes, file has " + std::to_string(bytes.size()));
   std::uint32_t stored;
   std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
-  if (stored != crc32(bytes, bytes.size() - 4)) throw ModelFileError(file + ": checksum mismatch (corrupt file)");
+  if (stored != crc32(bytes, bytes.size() - 4))
+    throw ModelFileError(file + ": checksum mismatch (corrupt file)");
   return Reader(file, bytes, 20, bytes.size() - 4);
 }
 

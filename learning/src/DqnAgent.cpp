@@ -28,7 +28,8 @@ void EpsilonSchedule::validate() const {
   if (!(start >= 0.0 && start <= 1.0) || !(end >= 0.0 && end <= 1.0))
     throw std::invalid_argument("epsilon start and end must be in [0, 1]");
   if (decaySteps < 1) throw std::invalid_argument("epsilon decay steps must be at least 1");
-  if (exponential && (start <= 0.0 || end <= 0.0)) throw std::invalid_argument("exponential epsilon needs start, end > 0");
+  if (exponential && (start <= 0.0 || end <= 0.0))
+    throw std::invalid_argument("exponential epsilon needs start, end > 0");
 }
 
 namespace {

@@ -11,7 +11,8 @@ namespace ompl_dqn::learning {
 void MdpConfig::validate() const {
   if (maxSteps < 0) throw std::invalid_argument("max_steps must be >= 0 (0: automatic)");
   if (!(gamma > 0.0 && gamma <= 1.0)) throw std::invalid_argument("gamma must be in (0, 1]");
-  if (!(progressScale >= 0.0) || !std::isfinite(progressScale)) throw std::invalid_argument("progress scale must be >= 0");
+  if (!(progressScale >= 0.0) || !std::isfinite(progressScale))
+    throw std::invalid_argument("progress scale must be >= 0");
 }
 
 namespace {
@@ -28,7 +29,8 @@ GridMdp::GridMdp(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell g
   maxSteps_ = config.maxSteps > 0 ? config.maxSteps : 4 * (grid.width() + grid.height());
   visits_.assign(grid.size(), 0);
   visits_[grid.index(start.x, start.y)] = 1;
-  if (config.progressTerm && config.geodesicPotential) goalDistance_ = maps::GridSearch().distancesFrom(grid, goal);
+  if (config.progressTerm && config.geodesicPotential)
+    goalDistance_ = maps::GridSearch().distancesFrom(grid, goal);
 }
 
 double GridMdp::shapedDistanceReward(maps::Cell cell) const {
@@ -44,7 +46,9 @@ double GridMdp::potential(maps::Cell cell) const {
   return -config_.progressScale * b / c_;
 }
 
-bool GridMdp::collides(int a) const { return !maps::moveAllowed(*grid_, agent_, maps::kMoveDx[a], maps::kMoveDy[a]); }
+bool GridMdp::collides(int a) const {
+  return !maps::moveAllowed(*grid_, agent_, maps::kMoveDx[a], maps::kMoveDy[a]);
+}
 
 StepResult GridMdp::step(int a) {
   if (done_) throw std::logic_error("GridMdp::step after the episode ended");
@@ -67,10 +71,11 @@ StepResult GridMdp::step(int a) {
     }
   }
   if (config_.progressTerm) {
-    // Phi is taken at the agent's actual cell after the move: 0 at the goal, and after a collision the cell the
-    // agent stayed in. Over any episode the term sums to gamma^T Phi(s_T) - Phi(s_0) (Ng et al., 1999): returns
-    // of episodes that reach the goal or are truncated shift by the same -Phi(s_0), so their ranking is kept,
-    // and a collision costs gamma^T k b_T / c more than without the term, so collisions only get worse.
+    // Phi is taken at the agent's actual cell after the move: 0 at the goal, and after a collision the cell
+    // the agent stayed in. Over any episode the term sums to gamma^T Phi(s_T) - Phi(s_0) (Ng et al., 1999):
+    // returns of episodes that reach the goal or are truncated shift by the same -Phi(s_0), so their ranking
+    // is kept, and a collision costs gamma^T k b_T / c more than without the term, so collisions only get
+    // worse.
     r.progress = config_.gamma * potential(agent_) - potential(from);
     r.reward += r.progress;
   }

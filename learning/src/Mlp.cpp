@@ -29,7 +29,8 @@ MlpT<S>::MlpT(std::vector<DenseLayer> layers) : layers_(std::move(layers)) {
   if (layers_.empty()) throw std::invalid_argument("network without layers");
   for (std::size_t k = 0; k < layers_.size(); ++k) {
     if (layers_[k].w.rows() != layers_[k].b.size()) throw std::invalid_argument("layer bias size mismatch");
-    if (k > 0 && layers_[k].w.cols() != layers_[k - 1].w.rows()) throw std::invalid_argument("layer size mismatch");
+    if (k > 0 && layers_[k].w.cols() != layers_[k - 1].w.rows())
+      throw std::invalid_argument("layer size mismatch");
   }
 }
 
@@ -84,7 +85,8 @@ template <typename S>
 typename MlpT<S>::Gradients MlpT<S>::zeroGradients() const {
   Gradients g;
   for (const auto& l : layers_)
-    g.push_back({Matrix::Zero(l.w.rows(), l.w.cols()), Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(l.b.size())});
+    g.push_back(
+        {Matrix::Zero(l.w.rows(), l.w.cols()), Eigen::Matrix<S, Eigen::Dynamic, 1>::Zero(l.b.size())});
   return g;
 }
 
@@ -99,7 +101,8 @@ template class MlpT<float>;
 template class MlpT<double>;
 
 void AdamConfig::validate() const {
-  if (!(learningRate > 0.0) || !std::isfinite(learningRate)) throw std::invalid_argument("learning rate must be positive");
+  if (!(learningRate > 0.0) || !std::isfinite(learningRate))
+    throw std::invalid_argument("learning rate must be positive");
   if (!(beta1 >= 0.0 && beta1 < 1.0)) throw std::invalid_argument("adam beta1 must be in [0, 1)");
   if (!(beta2 >= 0.0 && beta2 < 1.0)) throw std::invalid_argument("adam beta2 must be in [0, 1)");
   if (!(epsilon > 0.0)) throw std::invalid_argument("adam epsilon must be positive");
@@ -132,7 +135,8 @@ void Adam::step(Mlp& net, const Gradients& grads) {
 
 double clipGradientNorm(Gradients& grads, double maxNorm) {
   double sq = 0.0;
-  for (const auto& g : grads) sq += static_cast<double>(g.w.squaredNorm()) + static_cast<double>(g.b.squaredNorm());
+  for (const auto& g : grads)
+    sq += static_cast<double>(g.w.squaredNorm()) + static_cast<double>(g.b.squaredNorm());
   const double norm = std::sqrt(sq);
   if (maxNorm > 0.0 && norm > maxNorm) {
     const float s = static_cast<float>(maxNorm / norm);

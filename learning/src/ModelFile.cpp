@@ -34,7 +34,8 @@ void saveModel(const Model& model, const std::string& file) {
     w.str(v);
   }
   const std::string& bytes = w.finish(kMagic, kModelVersion);
-  maps::writeFileAtomically(file, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+  maps::writeFileAtomically(
+      file, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
 Model loadModel(const std::string& file) {

@@ -9,7 +9,8 @@
 
 namespace ompl_dqn::learning {
 
-TransitionStore::TransitionStore(std::size_t capacity, int observationSize) : capacity_(capacity), dim_(observationSize) {
+TransitionStore::TransitionStore(std::size_t capacity, int observationSize)
+    : capacity_(capacity), dim_(observationSize) {
   if (capacity == 0) throw std::invalid_argument("replay buffer capacity must be at least 1");
   if (observationSize < 1) throw std::invalid_argument("observation size must be positive");
   obs_.resize(capacity * dim_);
@@ -115,7 +116,8 @@ SampleStats ScreenedReplay::sample(const TransitionStore& store, std::size_t bat
   while (out.size() < batch && stats.drawn < budget) {
     const std::size_t i = maps::uniformBelow(rng, store.size());
     ++stats.drawn;
-    const std::size_t key = withAction ? store.code(i) * 8u + static_cast<std::size_t>(store.action(i)) : store.code(i);
+    const std::size_t key =
+        withAction ? store.code(i) * 8u + static_cast<std::size_t>(store.action(i)) : store.code(i);
     if (counts_[key] >= config_.maxPerKey) {
       ++stats.dropped;
       continue;

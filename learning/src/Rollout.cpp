@@ -1,8 +1,8 @@
 #include "ompl_dqn/learning/Rollout.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <numeric>
 
 #include "ompl_dqn/maps/GridSearch.h"
@@ -22,8 +22,8 @@ void ranked(const float scores[kActions], int order[kActions]) {
 maps::Cell moved(maps::Cell c, int a) { return {c.x + maps::kMoveDx[a], c.y + maps::kMoveDy[a]}; }
 
 // Depth-first search in score order from the start: complete on the grid (each cell entered once).
-bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal, const ActionScorer& score,
-                    const std::function<bool()>& stop, RolloutResult& r) {
+bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
+                    const ActionScorer& score, const std::function<bool()>& stop, RolloutResult& r) {
   std::vector<std::uint16_t> seen(grid.size(), 0);
   std::vector<maps::Cell> stack{start};
   std::vector<std::array<int, kActions>> orders;
@@ -78,8 +78,9 @@ void greedyDistanceScores(const maps::OccupancyGrid&, maps::Cell agent, maps::Ce
   for (int a = 0; a < kActions; ++a) scores[a] = static_cast<float>(-euclid(moved(agent, a), goal));
 }
 
-RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal, const ActionScorer& score,
-                      const RolloutOptions& options, const std::function<bool()>& stop) {
+RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
+                      const ActionScorer& score, const RolloutOptions& options,
+                      const std::function<bool()>& stop) {
   RolloutResult r;
   r.path.push_back(start);
   r.closest = start;

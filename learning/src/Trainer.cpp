@@ -24,7 +24,8 @@ void TrainingMaps::validate() const {
   if (minObstacles < 0 || maxObstacles < minObstacles || maxObstacles > width * height - 2)
     throw std::invalid_argument("training obstacles: need 0 <= min <= max <= width * height - 2");
   if (pool < 0) throw std::invalid_argument("training pool must be >= 0");
-  if (!(octomapShare >= 0.0 && octomapShare <= 1.0)) throw std::invalid_argument("octomap share must be in [0, 1]");
+  if (!(octomapShare >= 0.0 && octomapShare <= 1.0))
+    throw std::invalid_argument("octomap share must be in [0, 1]");
   if (octomapShare > 0.0 && octomapFiles.empty())
     throw std::invalid_argument("octomap share > 0 needs at least one OctoMap training file");
   projection.validate();
@@ -32,15 +33,18 @@ void TrainingMaps::validate() const {
 
 void TrainerConfig::validate() const {
   if (episodes < 1) throw std::invalid_argument("episodes must be at least 1");
-  if (replay != "uniform" && replay != "screened") throw std::invalid_argument("replay must be uniform or screened");
+  if (replay != "uniform" && replay != "screened")
+    throw std::invalid_argument("replay must be uniform or screened");
   screening.validate();
   if (bufferCapacity < 1) throw std::invalid_argument("buffer capacity must be at least 1");
   if (batchSize < 1) throw std::invalid_argument("batch size must be at least 1");
-  if (batchSize > bufferCapacity) throw std::invalid_argument("batch size must not exceed the buffer capacity");
+  if (batchSize > bufferCapacity)
+    throw std::invalid_argument("batch size must not exceed the buffer capacity");
   if (updateEvery < 1) throw std::invalid_argument("update every must be at least 1 step");
   if (warmup > bufferCapacity) throw std::invalid_argument("warmup must not exceed the buffer capacity");
   if (nStep < 1 || nStep > 64) throw std::invalid_argument("n-step must be in [1, 64]");
-  if (!(curriculumShare > 0.0 && curriculumShare <= 1.0)) throw std::invalid_argument("curriculum share must be in (0, 1]");
+  if (!(curriculumShare > 0.0 && curriculumShare <= 1.0))
+    throw std::invalid_argument("curriculum share must be in (0, 1]");
   if (!(curriculumStart >= 1.0)) throw std::invalid_argument("curriculum start must be at least 1 cell");
   encoder.validate();
   agent.validate();
@@ -138,14 +142,16 @@ std::string fingerprint(const TrainerConfig& c) {
 }
 
 std::string csvHeader() {
-  return "episode,steps,return,success,mean_loss,epsilon,screened_fraction,wall_time,eval_success,eval_collision\n";
+  return "episode,steps,return,success,mean_loss,epsilon,screened_fraction,wall_time,eval_success,eval_"
+         "collision\n";
 }
 
 std::string csvRow(const EpisodeLog& r) {
   std::ostringstream s;
   s << r.episode << ',' << r.steps << ',' << r.episodeReturn << ',' << (r.success ? 1 : 0) << ',';
   if (std::isfinite(r.meanLoss)) s << r.meanLoss;
-  s << ',' << r.epsilon << ',' << r.screened << ',' << std::fixed << std::setprecision(3) << r.wallTime << ',';
+  s << ',' << r.epsilon << ',' << r.screened << ',' << std::fixed << std::setprecision(3) << r.wallTime
+    << ',';
   if (r.evalSuccess >= 0) s << std::setprecision(4) << r.evalSuccess;
   s << ',';
   if (r.evalCollision >= 0) s << std::setprecision(4) << r.evalCollision;
@@ -215,8 +221,8 @@ Trainer::Trainer(const TrainerConfig& config) : s_(std::make_unique<State>(confi
       maps::RandomWorldOptions o;
       o.width = c.maps.width;
       o.height = c.maps.height;
-      o.obstacles = c.maps.minObstacles +
-                    static_cast<int>(maps::uniformBelow(poolRng, c.maps.maxObstacles - c.maps.minObstacles + 1));
+      o.obstacles = c.maps.minObstacles + static_cast<int>(maps::uniformBelow(
+                                              poolRng, c.maps.maxObstacles - c.maps.minObstacles + 1));
       const maps::RandomWorld w = maps::generateRandomWorld(o, poolRng);
       std::ostringstream name;
       name << "world_" << std::setw(5) << std::setfill('0') << i << ".bt";
@@ -294,8 +300,9 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     w.network(s.best);
     w.pod(s.wallTime());
     const std::string& bytes = w.finish(kCheckpointMagic, kCheckpointVersion);
-    maps::writeFileAtomically(s.checkpointPath(),
-                              [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+    maps::writeFileAtomically(s.checkpointPath(), [&](std::ostream& out) {
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    });
     std::string csv = csvHeader();
     for (const EpisodeLog& r : s.log) csv += csvRow(r);
     maps::writeFileAtomically(s.csvPath(), [&](std::ostream& out) { out << csv; });
@@ -320,8 +327,8 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
       maps::RandomWorldOptions o;
       o.width = c.maps.width;
       o.height = c.maps.height;
-      o.obstacles = c.maps.minObstacles +
-                    static_cast<int>(maps::uniformBelow(s.rng, c.maps.maxObstacles - c.maps.minObstacles + 1));
+      o.obstacles = c.maps.minObstacles + static_cast<int>(maps::uniformBelow(
+                                              s.rng, c.maps.maxObstacles - c.maps.minObstacles + 1));
       fresh = maps::generateRandomWorld(o, s.rng);
       grid = &fresh.grid;
     }
@@ -382,8 +389,9 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
         const UpdateStats u = s.agent.update(s.store, s.indices);
         if (!std::isfinite(u.loss))
           throw std::runtime_error("training diverged: the TD loss became " + num(u.loss) + " in episode " +
-                                   std::to_string(row.episode) + " (update " + std::to_string(s.agent.updates()) +
-                                   "); the last checkpoint " + s.checkpointPath() + " is intact");
+                                   std::to_string(row.episode) + " (update " +
+                                   std::to_string(s.agent.updates()) + "); the last checkpoint " +
+                                   s.checkpointPath() + " is intact");
         s.lossSum += u.loss;
         ++s.lossCount;
       }
@@ -433,13 +441,15 @@ void Trainer::resume() {
   const std::string bytes = detail::readWholeFile(file);
   detail::Reader r = detail::unframe(file, bytes, kCheckpointMagic, kCheckpointVersion, "checkpoint");
   if (r.str("fingerprint") != fingerprint(s.config))
-    r.fail("was written by a run with other options; resume with the same options (only --episodes may change)");
+    r.fail(
+        "was written by a run with other options; resume with the same options (only --episodes may change)");
   s.episode = r.pod<std::int32_t>("episode");
   s.envSteps = r.pod<std::int64_t>("steps");
   const auto updates = r.pod<std::int64_t>("updates");
   const auto adamSteps = r.pod<std::int64_t>("optimiser steps");
   Mlp online = r.network(), target = r.network();
-  if (online.sizes() != s.agent.online().sizes() || target.sizes() != online.sizes()) r.fail("network shape differs");
+  if (online.sizes() != s.agent.online().sizes() || target.sizes() != online.sizes())
+    r.fail("network shape differs");
   s.agent.onlineMutable() = std::move(online);
   s.agent.targetMutable() = std::move(target);
   s.agent.setUpdates(updates);

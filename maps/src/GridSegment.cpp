@@ -72,7 +72,8 @@ WorldPoint toCells(const OccupancyGrid& grid, WorldPoint w) {
 
 bool segmentFree(const OccupancyGrid& grid, WorldPoint a, WorldPoint b) {
   if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return false;
-  return forEachTouchedCell(toCells(grid, a), toCells(grid, b), [&](int x, int y) { return !blocked(grid, x, y); });
+  return forEachTouchedCell(toCells(grid, a), toCells(grid, b),
+                            [&](int x, int y) { return !blocked(grid, x, y); });
 }
 
 double freeFraction(const OccupancyGrid& grid, WorldPoint a, WorldPoint b) {

@@ -50,8 +50,9 @@ class PnmCursor {
     if (at >= data_.size()) throw FormatError(file_, at, false, std::string("truncated: expected ") + what);
     if (digits == 0) throw FormatError(file_, at, false, std::string("expected a number for ") + what);
     if (v < lo || v > hi)
-      throw FormatError(file_, at, false,
-                        std::string(what) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      throw FormatError(
+          file_, at, false,
+          std::string(what) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
   std::size_t pos() const { return pos_; }
@@ -102,7 +103,8 @@ Image readPng(const std::string& file) {
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> s(
       cairo_image_surface_create_from_png(file.c_str()), &cairo_surface_destroy);
   if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS)
-    throw FormatError(file, std::string("not a readable PNG: ") + cairo_status_to_string(cairo_surface_status(s.get())));
+    throw FormatError(
+        file, std::string("not a readable PNG: ") + cairo_status_to_string(cairo_surface_status(s.get())));
   cairo_surface_flush(s.get());
   Image img;
   img.width = cairo_image_surface_get_width(s.get());
@@ -137,7 +139,8 @@ Image readPng(const std::string& file) {
 Image readImage(const std::string& file) {
   const std::string data = readAll(file);
   if (data.size() >= 8 && data.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return readPng(file);
-  if (data.size() >= 2 && data[0] == 'P' && (data[1] == '2' || data[1] == '3' || data[1] == '5' || data[1] == '6'))
+  if (data.size() >= 2 && data[0] == 'P' &&
+      (data[1] == '2' || data[1] == '3' || data[1] == '5' || data[1] == '6'))
     return readPnm(file, data);
   throw FormatError(file, 0, false, "not a PGM (P2/P5), PPM (P3/P6) or PNG image (wrong magic)");
 }

@@ -35,7 +35,8 @@ LoadedMap loadMap(const std::string& file, const OctoMapProjection& projection) 
   } else if (ext == ".pgm" || ext == ".ppm" || ext == ".png") {
     m.grid = readImageMap(file);
   } else {
-    throw InvalidArgument(file + ": unknown map format '" + ext + "' (supported: " + supportedMapExtensions() + ")");
+    throw InvalidArgument(file + ": unknown map format '" + ext +
+                          "' (supported: " + supportedMapExtensions() + ")");
   }
   if (projection.unknownAsFree) replaceUnknown(m.grid, CellState::Free);
   inflate(m.grid, projection.inflateRadius);

@@ -32,22 +32,24 @@ OccupancyGrid readMovingAIMap(const std::string& file) {
       row0 = i + 1;
       break;
     } else {
-      throw FormatError(file, i + 1, true, "expected 'type', 'height', 'width' or 'map', got '" + lines[i] + "'");
+      throw FormatError(file, i + 1, true,
+                        "expected 'type', 'height', 'width' or 'map', got '" + lines[i] + "'");
     }
   }
   if (row0 == 0) throw FormatError(file, "no 'map' line: not a MovingAI .map file");
   if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide)
     throw FormatError(file, "header must give width and height in [1, " + std::to_string(kMaxSide) + "]");
   if (lines.size() < row0 + height)
-    throw FormatError(file, lines.size(), true,
-                      "header says " + std::to_string(height) + " rows, file has " +
-                          std::to_string(lines.size() - row0));
+    throw FormatError(
+        file, lines.size(), true,
+        "header says " + std::to_string(height) + " rows, file has " + std::to_string(lines.size() - row0));
   OccupancyGrid grid(width, height);
   for (int r = 0; r < height; ++r) {
     const std::string& line = lines[row0 + r];
     if (static_cast<int>(line.size()) != width)
-      throw FormatError(file, row0 + r + 1, true,
-                        "row has " + std::to_string(line.size()) + " cells, header says " + std::to_string(width));
+      throw FormatError(
+          file, row0 + r + 1, true,
+          "row has " + std::to_string(line.size()) + " cells, header says " + std::to_string(width));
     for (int x = 0; x < width; ++x) {
       const char c = line[x];
       CellState s;
@@ -56,8 +58,8 @@ OccupancyGrid readMovingAIMap(const std::string& file) {
       else if (c == '@' || c == 'O' || c == 'T' || c == 'W')
         s = CellState::Occupied;
       else
-        throw FormatError(file, row0 + r + 1, true, std::string("unknown terrain '") + c + "' in column " +
-                                                         std::to_string(x + 1));
+        throw FormatError(file, row0 + r + 1, true,
+                          std::string("unknown terrain '") + c + "' in column " + std::to_string(x + 1));
       grid.set(x, height - 1 - r, s);
     }
   }
@@ -94,7 +96,8 @@ std::vector<Scenario> readMovingAIScenarios(const std::string& file) {
     const int sx = parseInt(file, ln, f[4], "start x"), sy = parseInt(file, ln, f[5], "start y");
     const int gx = parseInt(file, ln, f[6], "goal x"), gy = parseInt(file, ln, f[7], "goal y");
     const auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < sc.mapWidth && y < sc.mapHeight; };
-    if (!inside(sx, sy) || !inside(gx, gy)) throw FormatError(file, ln, true, "start or goal outside the map");
+    if (!inside(sx, sy) || !inside(gx, gy))
+      throw FormatError(file, ln, true, "start or goal outside the map");
     sc.start = {sx, sc.mapHeight - 1 - sy};
     sc.goal = {gx, sc.mapHeight - 1 - gy};
     sc.optimalLength = parseDouble(file, ln, f[8], "optimal length");

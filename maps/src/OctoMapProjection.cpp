@@ -1,10 +1,9 @@
 #include "ompl_dqn/maps/OctoMapProjection.h"
 
+#include <fcntl.h>
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 #include <octomap/OcTreeStamped.h>
-
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -23,8 +22,8 @@ namespace ompl_dqn::maps {
 
 void OctoMapProjection::validate() const {
   if (std::isnan(zmin) || std::isnan(zmax) || !(zmin < zmax))
-    throw InvalidArgument("OctoMap projection: z band must have zmin < zmax, got [" + std::to_string(zmin) + ", " +
-                          std::to_string(zmax) + ")");
+    throw InvalidArgument("OctoMap projection: z band must have zmin < zmax, got [" + std::to_string(zmin) +
+                          ", " + std::to_string(zmax) + ")");
   if (!(inflateRadius >= 0.0) || !std::isfinite(inflateRadius))
     throw InvalidArgument("OctoMap projection: inflation radius must be >= 0");
 }
@@ -108,7 +107,8 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
   in.seekg(0);
   if (ext == ".bt") {
     if (firstLine.rfind("# Octomap OcTree binary file", 0) != 0)
-      throw FormatError(file, 0, false, "not an OctoMap binary tree (expected '# Octomap OcTree binary file')");
+      throw FormatError(file, 0, false,
+                        "not an OctoMap binary tree (expected '# Octomap OcTree binary file')");
     octomap::OcTree tree(0.1);
     // OctoMap's reader reports faults on stderr and returns false; a short read may also leave the
     // stream failed while returning true. Both become one FormatError here.
@@ -120,7 +120,8 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
       said = quiet.said();
     }
     if (!ok || in.fail())
-      throw FormatError(file, "corrupt or truncated OctoMap binary tree" + (said.empty() ? std::string() : " (" + said + ")"));
+      throw FormatError(file, "corrupt or truncated OctoMap binary tree" +
+                                  (said.empty() ? std::string() : " (" + said + ")"));
     return project(tree, file, projection);
   }
   if (ext == ".ot") {
@@ -182,7 +183,8 @@ void writeOctoMap(const OccupancyGrid& grid, const std::string& file, const Octo
 
 std::string findGeb079() {
   std::vector<std::string> places;
-  if (const char* env = std::getenv("OMPL_DQN_OCTOMAP_DATA")) places.push_back(std::string(env) + "/geb079.bt");
+  if (const char* env = std::getenv("OMPL_DQN_OCTOMAP_DATA"))
+    places.push_back(std::string(env) + "/geb079.bt");
   places.push_back("/usr/share/doc/liboctomap-dev/examples/data/geb079.bt");
   for (const auto& p : places)
     if (std::filesystem::exists(p)) return p;

@@ -35,13 +35,16 @@ void renderPng(const OccupancyGrid& grid, const std::string& file, const RenderO
   const int margin = 4;
 
   // Cells go into an image of one pixel per cell (row 0 = top = highest y), scaled up without smoothing.
-  Surface cells(cairo_image_surface_create(CAIRO_FORMAT_RGB24, grid.width(), grid.height()), &cairo_surface_destroy);
+  Surface cells(cairo_image_surface_create(CAIRO_FORMAT_RGB24, grid.width(), grid.height()),
+                &cairo_surface_destroy);
   const int stride = cairo_image_surface_get_stride(cells.get());
   unsigned char* data = cairo_image_surface_get_data(cells.get());
   for (int r = 0; r < grid.height(); ++r)
     for (int x = 0; x < grid.width(); ++x) {
       const CellState s = grid.cells()[grid.index(x, grid.height() - 1 - r)];
-      const std::uint32_t v = s == CellState::Free ? 0xffffff : s == CellState::Occupied ? 0x202020 : 0x9a9a9a;
+      const std::uint32_t v = s == CellState::Free       ? 0xffffff
+                              : s == CellState::Occupied ? 0x202020
+                                                         : 0x9a9a9a;
       *reinterpret_cast<std::uint32_t*>(data + r * stride + 4 * x) = v;
     }
   cairo_surface_mark_dirty(cells.get());

@@ -29,7 +29,8 @@ T scalar(const std::string& file, const YAML::Node& root, const char* key, const
 }
 
 template <typename T>
-T optionalScalar(const std::string& file, const YAML::Node& root, const char* key, const char* type, T fallback) {
+T optionalScalar(const std::string& file, const YAML::Node& root, const char* key, const char* type,
+                 T fallback) {
   return root[key] ? scalar<T>(file, root, key, type) : fallback;
 }
 
@@ -48,7 +49,8 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
   } catch (const YAML::BadFile&) {
     throw FileError(yamlFile, "cannot open for reading");
   } catch (const YAML::ParserException& e) {
-    throw FormatError(yamlFile, static_cast<std::size_t>(e.mark.line + 1), true, "YAML syntax error: " + e.msg);
+    throw FormatError(yamlFile, static_cast<std::size_t>(e.mark.line + 1), true,
+                      "YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw FormatError(yamlFile, "not a map_server YAML file (expected key: value pairs)");
   for (const char* key : {"image", "resolution", "origin"})
@@ -72,7 +74,8 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
     }
     if (!std::isfinite(o[i])) throw FormatError(yamlFile, "'origin' must be finite");
   }
-  if (std::abs(o[2]) > 1e-12) throw FormatError(yamlFile, "'origin' yaw must be 0 (rotated maps are not supported)");
+  if (std::abs(o[2]) > 1e-12)
+    throw FormatError(yamlFile, "'origin' yaw must be 0 (rotated maps are not supported)");
   const int negate = optionalScalar<int>(yamlFile, root, "negate", "0 or 1", 0);
   const double occTh = optionalScalar<double>(yamlFile, root, "occupied_thresh", "a number", 0.65);
   const double freeTh = optionalScalar<double>(yamlFile, root, "free_thresh", "a number", 0.196);
@@ -86,7 +89,8 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
   fs::path imagePath(image);
   if (imagePath.is_relative()) imagePath = fs::path(yamlFile).parent_path() / imagePath;
   if (!fs::exists(imagePath))
-    throw FileError(yamlFile, "names image '" + image + "', which does not exist (" + imagePath.string() + ")");
+    throw FileError(yamlFile,
+                    "names image '" + image + "', which does not exist (" + imagePath.string() + ")");
   const Image img = readImage(imagePath.string());
 
   OccupancyGrid grid(img.width, img.height, resolution, {o[0], o[1]});
@@ -99,9 +103,10 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
       if (negate) avg = 255.0 - avg;
       CellState s;
       if (mode == "raw") {
-        s = avg > 100.0 ? CellState::Unknown
-                        : avg >= occTh * 100.0 ? CellState::Occupied
-                                               : avg <= freeTh * 100.0 ? CellState::Free : CellState::Unknown;
+        s = avg > 100.0             ? CellState::Unknown
+            : avg >= occTh * 100.0  ? CellState::Occupied
+            : avg <= freeTh * 100.0 ? CellState::Free
+                                    : CellState::Unknown;
       } else {
         // trinary, and scale whose in-between values (graded occupancy) this tri-state grid keeps as unknown
         const double occ = (255.0 - avg) / 255.0;

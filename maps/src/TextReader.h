@@ -34,7 +34,8 @@ inline std::vector<std::string> splitWords(const std::string& line) {
 }
 
 /// Parses a whole token as an int; throws FormatError naming \p what at \p line.
-inline int parseInt(const std::string& file, std::size_t line, const std::string& token, const std::string& what) {
+inline int parseInt(const std::string& file, std::size_t line, const std::string& token,
+                    const std::string& what) {
   std::size_t used = 0;
   long v = 0;
   try {

@@ -6,7 +6,8 @@
 
 namespace ompl_dqn::plugin {
 
-DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name) : RolloutPlanner(si, name) {
+DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name)
+    : RolloutPlanner(si, name) {
   declareParam<std::string>("model", this, &DQNPlanner::setModel, &DQNPlanner::getModel);
 }
 
@@ -25,7 +26,8 @@ void DQNPlanner::setModel(const std::string& file) {
 
 void DQNPlanner::setup() {
   RolloutPlanner::setup();
-  if (!agent_) throw ompl::Exception(getName(), "no model: set the 'model' parameter to a file from ompl_dqn train");
+  if (!agent_)
+    throw ompl::Exception(getName(), "no model: set the 'model' parameter to a file from ompl_dqn train");
 }
 
 int DQNPlanner::revealRadius() const {

@@ -23,7 +23,8 @@ namespace ot = ompl::tools;
 std::string GridBenchmarkConfig::modelOf(const std::string& planner) const {
   if (const auto it = models.find(planner); it != models.end()) return it->second;
   const std::string suffix = "_plain";
-  if (planner.size() > suffix.size() && planner.compare(planner.size() - suffix.size(), suffix.size(), suffix) == 0)
+  if (planner.size() > suffix.size() &&
+      planner.compare(planner.size() - suffix.size(), suffix.size(), suffix) == 0)
     if (const auto it = models.find(planner.substr(0, planner.size() - suffix.size())); it != models.end())
       return it->second;
   return {};
@@ -133,13 +134,15 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
     run["optimal length REAL"] = std::isfinite(optimal[q]) ? std::to_string(optimal[q]) : "inf";
     const bool exact = flag(run, "solved BOOLEAN") && !flag(run, "approximate solution BOOLEAN");
     const double len = real(run, "solution length REAL", std::numeric_limits<double>::quiet_NaN());
-    if (exact && std::isfinite(optimal[q]) && optimal[q] > 0.0) run["length ratio REAL"] = std::to_string(len / optimal[q]);
+    if (exact && std::isfinite(optimal[q]) && optimal[q] > 0.0)
+      run["length ratio REAL"] = std::to_string(len / optimal[q]);
     if (onPath) {
       std::vector<maps::WorldPoint> points;
       const ob::ProblemDefinitionPtr& pdef = planner->getProblemDefinition();
       if (exact && pdef->hasSolution())
         if (auto* path = dynamic_cast<ompl::geometric::PathGeometric*>(pdef->getSolutionPath().get()))
-          for (std::size_t i = 0; i < path->getStateCount(); ++i) points.push_back(toWorld(path->getState(i)));
+          for (std::size_t i = 0; i < path->getStateCount(); ++i)
+            points.push_back(toWorld(path->getState(i)));
       onPath(planner->getName(), q, points);
     }
   });
@@ -171,7 +174,8 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   return result;
 }
 
-std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs, const std::vector<std::string>& planners) {
+std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
+                                      const std::vector<std::string>& planners) {
   std::vector<PlannerSummary> out;
   for (const std::string& name : planners) {
     PlannerSummary s;
@@ -200,7 +204,8 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs, const 
 std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries) {
   std::ostringstream md;
   md << "### " << title << "\n\n"
-     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | incorrect paths | "
+     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | incorrect "
+        "paths | "
         "solutions of unsolvable queries |\n"
      << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   const auto num = [](double v, int digits) {
@@ -211,12 +216,15 @@ std::string summaryMarkdown(const std::string& title, const std::vector<PlannerS
   };
   for (const PlannerSummary& s : summaries)
     md << "| " << s.planner << " | " << s.runs << " | "
-       << num(s.runs ? 100.0 * s.successes / s.runs : std::nan(""), 1) << " % | " << num(1e3 * s.medianTime, 3)
-       << " | " << num(s.medianLength, 2) << " | " << num(s.medianRatio, 3) << " | " << s.incorrectPaths << " | "
-       << s.falseSolutions << " |\n";
-  md << "\nSuccess: an exact solution, accepted by OMPL's `correct solution strict` check, of a query the grid "
-        "proves solvable. Length / optimal: median over successes of the solution length over the grid-optimal "
-        "(8-connected, no corner cutting) length. Incorrect paths: exact solutions OMPL's strict check rejects. "
+       << num(s.runs ? 100.0 * s.successes / s.runs : std::nan(""), 1) << " % | "
+       << num(1e3 * s.medianTime, 3) << " | " << num(s.medianLength, 2) << " | " << num(s.medianRatio, 3)
+       << " | " << s.incorrectPaths << " | " << s.falseSolutions << " |\n";
+  md << "\nSuccess: an exact solution, accepted by OMPL's `correct solution strict` check, of a query the "
+        "grid "
+        "proves solvable. Length / optimal: median over successes of the solution length over the "
+        "grid-optimal "
+        "(8-connected, no corner cutting) length. Incorrect paths: exact solutions OMPL's strict check "
+        "rejects. "
         "Solutions of unsolvable queries: paths reported where the grid proves none exists (slips through "
         "pinches).\n";
   return md.str();

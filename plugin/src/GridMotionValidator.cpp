@@ -26,7 +26,8 @@ bool GridMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::b
   }
   ++invalid_;
   lastValid.second = t < 0.0 ? 0.0 : t;
-  if (lastValid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+  if (lastValid.first != nullptr)
+    si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
   return false;
 }
 

@@ -5,7 +5,8 @@
 
 namespace ompl_dqn::plugin {
 
-GridDijkstra::GridDijkstra(const ompl::base::SpaceInformationPtr& si) : GridSearchPlanner(si, "GridDijkstra", 0.0) {}
+GridDijkstra::GridDijkstra(const ompl::base::SpaceInformationPtr& si)
+    : GridSearchPlanner(si, "GridDijkstra", 0.0) {}
 
 GridAStar::GridAStar(const ompl::base::SpaceInformationPtr& si) : GridSearchPlanner(si, "GridAStar", 1.0) {
   declareParam<double>("weight", this, &GridAStar::setWeight, &GridAStar::getWeight, "1.:0.1:10.");

@@ -13,7 +13,8 @@ namespace ompl_dqn::plugin {
 
 namespace ob = ompl::base;
 
-GridSearchPlanner::GridSearchPlanner(const ob::SpaceInformationPtr& si, const std::string& name, double weight)
+GridSearchPlanner::GridSearchPlanner(const ob::SpaceInformationPtr& si, const std::string& name,
+                                     double weight)
     : ob::Planner(si, name), weight_(weight) {
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = true;  // optimal on the grid
@@ -47,9 +48,8 @@ ob::PlannerStatus GridSearchPlanner::solve(const ob::PlannerTerminationCondition
   const maps::WorldPoint ws = toWorld(start), wg = toWorld(goalState.get());
   const maps::Cell sc = grid.worldToCell(ws), gc = grid.worldToCell(wg);
 
-  const maps::SearchResult r =
-      weight_ > 0.0 ? search_.astar(grid, sc, gc, weight_, [&] { return ptc(); })
-                    : search_.dijkstra(grid, sc, gc, [&] { return ptc(); });
+  const maps::SearchResult r = weight_ > 0.0 ? search_.astar(grid, sc, gc, weight_, [&] { return ptc(); })
+                                             : search_.dijkstra(grid, sc, gc, [&] { return ptc(); });
   lastExpansions_ = r.expansions;
   switch (r.status) {
     case maps::SearchStatus::InvalidStart:

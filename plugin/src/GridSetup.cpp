@@ -15,7 +15,8 @@ maps::WorldPoint toWorld(const ob::State* state) {
 }
 
 ompl::geometric::SimpleSetupPtr makeGridSetup(std::shared_ptr<const maps::OccupancyGrid> grid,
-                                              std::optional<maps::Cell> start, std::optional<maps::Cell> goal) {
+                                              std::optional<maps::Cell> start,
+                                              std::optional<maps::Cell> goal) {
   if (!grid || grid->size() == 0) throw ompl::Exception("makeGridSetup", "needs a non-empty grid");
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
@@ -47,7 +48,8 @@ void setGridStartAndGoal(ompl::geometric::SimpleSetup& ss, maps::Cell start, map
 
 const GridStateValidityChecker& gridCheckerOf(const ompl::geometric::SimpleSetup& ss) {
   const GridStateValidityChecker* c = gridChecker(*ss.getSpaceInformation());
-  if (c == nullptr) throw ompl::Exception("gridCheckerOf", "the setup's validity checker is not a grid checker");
+  if (c == nullptr)
+    throw ompl::Exception("gridCheckerOf", "the setup's validity checker is not a grid checker");
   return *c;
 }
 

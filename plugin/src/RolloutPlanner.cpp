@@ -15,17 +15,21 @@ namespace ompl_dqn::plugin {
 
 namespace ob = ompl::base;
 
-RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::string& name) : ob::Planner(si, name) {
+RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::string& name)
+    : ob::Planner(si, name) {
   specs_.approximateSolutions = true;
   specs_.optimizingPaths = false;
   specs_.directed = false;
-  declareParam<int>("max_steps", this, &RolloutPlanner::setMaxSteps, &RolloutPlanner::getMaxSteps, "0:1:1000000");
-  declareParam<bool>("mask_invalid", this, &RolloutPlanner::setMaskInvalid, &RolloutPlanner::getMaskInvalid, "0,1");
-  declareParam<bool>("avoid_revisits", this, &RolloutPlanner::setAvoidRevisits, &RolloutPlanner::getAvoidRevisits,
+  declareParam<int>("max_steps", this, &RolloutPlanner::setMaxSteps, &RolloutPlanner::getMaxSteps,
+                    "0:1:1000000");
+  declareParam<bool>("mask_invalid", this, &RolloutPlanner::setMaskInvalid, &RolloutPlanner::getMaskInvalid,
                      "0,1");
+  declareParam<bool>("avoid_revisits", this, &RolloutPlanner::setAvoidRevisits,
+                     &RolloutPlanner::getAvoidRevisits, "0,1");
   declareParam<std::string>("fallback", this, &RolloutPlanner::setFallback, &RolloutPlanner::getFallback,
                             "none,search");
-  declareParam<double>("cell_size", this, &RolloutPlanner::setCellSize, &RolloutPlanner::getCellSize, "0.:0.01:100.");
+  declareParam<double>("cell_size", this, &RolloutPlanner::setCellSize, &RolloutPlanner::getCellSize,
+                       "0.:0.01:100.");
 }
 
 void RolloutPlanner::setMaxSteps(int steps) {
@@ -111,7 +115,8 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   const learning::ActionScorer policy = scorer();
   const int radius = std::max(1, revealRadius());
   const learning::ActionScorer scored = [&](const maps::OccupancyGrid& g, maps::Cell agent, maps::Cell target,
-                                            const std::vector<std::uint16_t>& visits, float s[learning::kActions]) {
+                                            const std::vector<std::uint16_t>& visits,
+                                            float s[learning::kActions]) {
     reveal(agent, radius);
     policy(g, agent, target, visits, s);
   };

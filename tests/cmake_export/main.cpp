@@ -13,8 +13,8 @@ int main() {
   options.solvableOnly = true;
   auto world = ompl_dqn::maps::generateRandomWorld(options, rng);
   const double optimal = ompl_dqn::maps::dijkstra(world.grid, world.start, world.goal).length;
-  auto ss = ompl_dqn::plugin::makeGridSetup(std::make_shared<ompl_dqn::maps::OccupancyGrid>(world.grid), world.start,
-                                            world.goal);
+  auto ss = ompl_dqn::plugin::makeGridSetup(std::make_shared<ompl_dqn::maps::OccupancyGrid>(world.grid),
+                                            world.start, world.goal);
   ss->setPlanner(std::make_shared<ompl_dqn::plugin::GridAStar>(ss->getSpaceInformation()));
   if (ss->solve(1.0) != ompl::base::PlannerStatus::EXACT_SOLUTION) return 1;
   const double length = ss->getSolutionPath().length();

@@ -22,7 +22,7 @@ learning::MdpConfig plain() {
 TEST(GridMdp, RewardIsEquationOne) {
   maps::OccupancyGrid g(5, 5);
   GridMdp m(g, {0, 0}, {4, 0}, plain());  // c = 4
-  StepResult r = m.step(N);                // to (0, 1): a = 1, b = sqrt(17)
+  StepResult r = m.step(N);               // to (0, 1): a = 1, b = sqrt(17)
   EXPECT_NEAR(r.reward, 1.0 - (1.0 + std::sqrt(17.0)) / 4.0, 1e-12);
   EXPECT_FALSE(r.terminal);
   r = m.step(SE);  // to (1, 0): on the start-goal line, a + b = c
@@ -128,11 +128,11 @@ TEST(ObservationEncoder, WindowVisitedChannelAndGoalFeatures) {
   for (int k = 0; k < 9; ++k) EXPECT_EQ(o[k], k == 5 ? 1.0f : 0.0f) << k;
   EXPECT_EQ(o[9 + 4], 1.0f);  // the start is visited
   EXPECT_FLOAT_EQ(o[18], 0.0f);
-  EXPECT_FLOAT_EQ(o[19], 1.0f);   // goal straight north (+y)
-  EXPECT_FLOAT_EQ(o[20], 0.2f);   // 2 / 10
-  m.step(0);                      // N to (2, 3)
+  EXPECT_FLOAT_EQ(o[19], 1.0f);  // goal straight north (+y)
+  EXPECT_FLOAT_EQ(o[20], 0.2f);  // 2 / 10
+  m.step(0);                     // N to (2, 3)
   enc.encode(m, o.data());
-  EXPECT_EQ(o[9 + 1], 1.0f);      // (2, 2) is now below: dy = -1, dx = 0 -> index 1
+  EXPECT_EQ(o[9 + 1], 1.0f);  // (2, 2) is now below: dy = -1, dx = 0 -> index 1
   GridMdp corner(g, {0, 0}, {4, 4}, {});
   enc.encode(corner, o.data());
   EXPECT_EQ(o[0], 1.0f);  // out of bounds is an obstacle
@@ -144,7 +144,8 @@ TEST(ObservationEncoder, WindowVisitedChannelAndGoalFeatures) {
 
 TEST(ObservationEncoder, CoarseViewHoldsBlockedFractions) {
   maps::OccupancyGrid g(9, 9);
-  for (int x = 6; x < 9; ++x) g.set(x, 4, maps::CellState::Occupied);  // 3 cells in the block east of the centre
+  for (int x = 6; x < 9; ++x)
+    g.set(x, 4, maps::CellState::Occupied);  // 3 cells in the block east of the centre
   learning::EncoderConfig ec;
   ec.radius = 1;
   ec.visitedChannel = false;
@@ -155,7 +156,7 @@ TEST(ObservationEncoder, CoarseViewHoldsBlockedFractions) {
   GridMdp m(g, {4, 4}, {0, 0}, {});
   std::vector<float> o(enc.size());
   enc.encode(m, o.data());
-  const float* coarse = o.data() + 9;  // block (bx, by) at index (by + 1) * 3 + (bx + 1)
+  const float* coarse = o.data() + 9;       // block (bx, by) at index (by + 1) * 3 + (bx + 1)
   EXPECT_FLOAT_EQ(coarse[5], 3.0f / 9.0f);  // east block: x 6..8, y 3..5
   EXPECT_FLOAT_EQ(coarse[4], 0.0f);
   EXPECT_FLOAT_EQ(coarse[3], 0.0f);

@@ -62,7 +62,7 @@ TEST(Screening, ABatchNeverHoldsMoreThanTheCapPerKey) {
       for (std::size_t i : batch) ++perCode[store.at(i).code];
       for (const auto& [code, n] : perCode) EXPECT_LE(n, cap) << "code " << code;
       EXPECT_EQ(batch.size(), static_cast<std::size_t>(3 * cap));  // three codes exist
-      EXPECT_EQ(st.drawn, 256u);                                  // budget 4 x 64 spent: the batch cannot fill
+      EXPECT_EQ(st.drawn, 256u);  // budget 4 x 64 spent: the batch cannot fill
       EXPECT_EQ(st.dropped, st.drawn - batch.size());
     }
   }

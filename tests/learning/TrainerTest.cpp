@@ -1,14 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "../maps/TempDir.h"
 #include "ompl_dqn/learning/Trainer.h"
 #include "ompl_dqn/maps/GridSearch.h"
-
-#include <cmath>
-#include <iostream>
 
 using namespace ompl_dqn;
 using namespace ompl_dqn::learning;

@@ -41,7 +41,8 @@ TEST(DqnAgent, LearnsQStarOfATinyGrid) {
           continue;
         }
         const auto& next = q[g.index(n.x, n.y)];
-        q[g.index(c.x, c.y)][a] = rewards.shapedDistanceReward(n) + gamma * *std::max_element(next.begin(), next.end());
+        q[g.index(c.x, c.y)][a] =
+            rewards.shapedDistanceReward(n) + gamma * *std::max_element(next.begin(), next.end());
       }
 
   EncoderConfig ec;
@@ -59,7 +60,8 @@ TEST(DqnAgent, LearnsQStarOfATinyGrid) {
       enc.encode(g, n, goal, noVisits, o2.data());
       const bool terminal = !ok || n == goal;
       const double r = !ok ? -1.0 : n == goal ? 1.0 : rewards.shapedDistanceReward(n);
-      store.push({o.data(), o2.data(), a, static_cast<float>(r), terminal ? 0.0f : static_cast<float>(gamma), 0});
+      store.push(
+          {o.data(), o2.data(), a, static_cast<float>(r), terminal ? 0.0f : static_cast<float>(gamma), 0});
     }
 
   AgentConfig c;

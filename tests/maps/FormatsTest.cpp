@@ -65,8 +65,9 @@ TEST(RosMap, ImageRowZeroIsTheTopOfTheMap) {
 TEST(RosMap, BadInputIsNamed) {
   TempDir dir;
   dir.write("a.pgm", "P2\n1 1\n255\n0\n");
-  expectError([&] { readRosMap(dir.write("m.yaml", "image: nope.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n")); },
-              {"m.yaml", "nope.pgm", "does not exist"});
+  expectError(
+      [&] { readRosMap(dir.write("m.yaml", "image: nope.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n")); },
+      {"m.yaml", "nope.pgm", "does not exist"});
   expectError([&] { readRosMap(dir.write("m.yaml", "image: a.pgm\norigin: [0, 0, 0]\n")); },
               {"m.yaml", "resolution"});
   expectError([&] { readRosMap(dir.write("m.yaml", "image: a.pgm\nresolution: abc\norigin: [0, 0, 0]\n")); },
@@ -162,8 +163,8 @@ TEST(OmplGridText, ReadsOmplsXMajorLayout) {
   TempDir dir;
   dir.write("env.txt",
             "discretization(cells): 3 2\nstart(cells): 0 0\nend(cells): 2 1\nenvironment:\n"
-            "0 1\n"   // x = 0: (0,0) free, (0,1) obstacle
-            "0 0\n"   // x = 1
+            "0 1\n"    // x = 0: (0,0) free, (0,1) obstacle
+            "0 0\n"    // x = 1
             "1 0\n");  // x = 2: (2,0) obstacle
   const GridProblem p = readOmplGridText(dir.file("env.txt"));
   EXPECT_EQ(p.grid.width(), 3);
@@ -180,11 +181,14 @@ TEST(OmplGridText, ReadsOmplsXMajorLayout) {
 TEST(OmplGridText, BadInputIsNamedWithItsLine) {
   TempDir dir;
   const std::string head = "discretization(cells): 2 2\nstart(cells): 0 0\nend(cells): 1 1\nenvironment:\n";
-  expectError([&] { readOmplGridText(dir.write("a.txt", head + "0 0\n0\n")); }, {"a.txt", "4 cells", "has 3"});
+  expectError([&] { readOmplGridText(dir.write("a.txt", head + "0 0\n0\n")); },
+              {"a.txt", "4 cells", "has 3"});
   expectError([&] { readOmplGridText(dir.write("b.txt", head + "0 x\n0 0\n")); }, {"b.txt:5", "'x'"});
-  expectError([&] { readOmplGridText(dir.write("c.txt", "discretization(cells): 2 q\n")); }, {"c.txt:1", "height"});
+  expectError([&] { readOmplGridText(dir.write("c.txt", "discretization(cells): 2 q\n")); },
+              {"c.txt:1", "height"});
   expectError([&] { readOmplGridText(dir.write("d.txt", "hello\n")); }, {"d.txt:1", "unexpected"});
-  expectError([&] { readOmplGridText(dir.write("e.txt", head + "0 0\n0 0\n0\n")); }, {"e.txt:7", "more values"});
+  expectError([&] { readOmplGridText(dir.write("e.txt", head + "0 0\n0 0\n0\n")); },
+              {"e.txt:7", "more values"});
 }
 
 TEST(MapFile, DispatchesOnExtensionAndRejectsUnknownOnes) {

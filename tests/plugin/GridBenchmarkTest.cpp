@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 #include <ompl/util/RandomNumbers.h>
+#include <sqlite3.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -44,9 +44,8 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   c.logFile = dir.file("b.log");
   std::size_t pathsSeen = 0;
   const plugin::GridBenchmarkResult r =
-      plugin::runGridBenchmark(c, [&](const std::string&, std::size_t, const std::vector<maps::WorldPoint>& p) {
-        pathsSeen += !p.empty();
-      });
+      plugin::runGridBenchmark(c, [&](const std::string&, std::size_t,
+                                      const std::vector<maps::WorldPoint>& p) { pathsSeen += !p.empty(); });
   ASSERT_EQ(r.runs.size(), 18u);
   EXPECT_EQ(pathsSeen, 18u);
   for (const auto& s : r.summaries) {

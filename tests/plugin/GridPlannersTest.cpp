@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Exception.h>
@@ -69,7 +69,8 @@ TEST(GridPlanners, ExactStartAndGoalStatesEndThePath) {
   og::PathGeometric& path = ss->getSolutionPath();
   EXPECT_TRUE(path.check());
   EXPECT_EQ(path.getState(0)->as<ob::RealVectorStateSpace::StateType>()->values[0], 0.1);
-  EXPECT_EQ(path.getState(path.getStateCount() - 1)->as<ob::RealVectorStateSpace::StateType>()->values[1], 3.2);
+  EXPECT_EQ(path.getState(path.getStateCount() - 1)->as<ob::RealVectorStateSpace::StateType>()->values[1],
+            3.2);
 }
 
 TEST(GridPlanners, BlockedOrOutsideEndpoints) {

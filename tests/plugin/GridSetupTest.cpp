@@ -81,8 +81,9 @@ TEST(GridSetup, SampledPlannersReturnPathsThatPassCheck) {
     auto grid = world(seed, &s, &g);
     auto ss = plugin::makeGridSetup(grid, s, g);
     const auto si = ss->getSpaceInformation();
-    for (const ob::PlannerPtr& planner : std::vector<ob::PlannerPtr>{
-             std::make_shared<og::RRTConnect>(si), std::make_shared<og::RRT>(si), std::make_shared<og::PRM>(si)}) {
+    for (const ob::PlannerPtr& planner :
+         std::vector<ob::PlannerPtr>{std::make_shared<og::RRTConnect>(si), std::make_shared<og::RRT>(si),
+                                     std::make_shared<og::PRM>(si)}) {
       ss->clear();
       ss->setPlanner(planner);
       const ob::PlannerStatus st = ss->solve(1.0);
@@ -90,7 +91,8 @@ TEST(GridSetup, SampledPlannersReturnPathsThatPassCheck) {
       og::PathGeometric& path = ss->getSolutionPath();
       EXPECT_TRUE(path.check()) << planner->getName() << " world " << seed;
       for (std::size_t i = 1; i < path.getStateCount(); ++i)
-        EXPECT_TRUE(maps::segmentFree(*grid, plugin::toWorld(path.getState(i - 1)), plugin::toWorld(path.getState(i))));
+        EXPECT_TRUE(maps::segmentFree(*grid, plugin::toWorld(path.getState(i - 1)),
+                                      plugin::toWorld(path.getState(i))));
       // No path is shorter than the straight line (any-angle paths may beat the 8-connected optimum).
       const maps::WorldPoint a = grid->cellCenter(s), b = grid->cellCenter(g);
       EXPECT_GE(path.length() + 1e-9, std::hypot(b.x - a.x, b.y - a.y));

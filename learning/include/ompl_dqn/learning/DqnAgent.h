@@ -34,9 +34,9 @@ struct AgentConfig {
 
 /// \brief Epsilon-greedy schedule over environment steps.
 struct EpsilonSchedule {
-  double start{1.0};       ///< Epsilon at step 0.
-  double end{0.05};        ///< Final epsilon.
-  long decaySteps{50000};  ///< Steps over which it decays.
+  double start{1.0};        ///< Epsilon at step 0.
+  double end{0.05};         ///< Final epsilon.
+  long decaySteps{50000};   ///< Steps over which it decays.
   bool exponential{false};  ///< Exponential instead of linear decay.
   /// \brief Epsilon after \p step environment steps.
   double value(long step) const;
@@ -47,10 +47,10 @@ struct EpsilonSchedule {
 /// \brief TD targets y_j = r_j + discount_j * Q_target(s'_j, a*_j) with a*_j = argmax_a Q_target(s'_j, a), or
 /// argmax_a Q_online(s'_j, a) with Double DQN (\p qNextOnline non-null). discount_j is 0 for terminal s'_j.
 template <typename S>
-Eigen::Matrix<S, Eigen::Dynamic, 1> tdTargets(const Eigen::Matrix<S, Eigen::Dynamic, 1>& rewards,
-                                             const Eigen::Matrix<S, Eigen::Dynamic, 1>& discounts,
-                                             const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& qNextTarget,
-                                             const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>* qNextOnline) {
+Eigen::Matrix<S, Eigen::Dynamic, 1> tdTargets(
+    const Eigen::Matrix<S, Eigen::Dynamic, 1>& rewards, const Eigen::Matrix<S, Eigen::Dynamic, 1>& discounts,
+    const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& qNextTarget,
+    const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>* qNextOnline) {
   Eigen::Matrix<S, Eigen::Dynamic, 1> y(rewards.size());
   for (Eigen::Index j = 0; j < rewards.size(); ++j) {
     Eigen::Index a;

@@ -17,7 +17,8 @@ struct MdpConfig {
   /// \brief Steps after which an episode is truncated (it still bootstraps). 0: 4 * (width + height).
   int maxSteps{0};
   /// \brief Add the potential-based progress term gamma * Phi(s') - Phi(s), Phi = -k b / c, to reward (1);
-  /// Phi(s') is taken at the agent's cell after the move (0 at the goal; the unchanged cell after a collision).
+  /// Phi(s') is taken at the agent's cell after the move (0 at the goal; the unchanged cell after a
+  /// collision).
   bool progressTerm{true};
   /// \brief Scale k of the potential Phi = -k b / c (any k keeps the term potential-based).
   double progressScale{1.0};
@@ -32,12 +33,12 @@ struct MdpConfig {
 
 /// \brief What one step did.
 struct StepResult {
-  double reward{0.0};      ///< Reward (1), plus the progress term when enabled.
-  double progress{0.0};    ///< The progress term alone (0 when disabled).
-  bool terminal{false};    ///< Goal reached or collision: the target does not bootstrap.
-  bool truncated{false};   ///< Step limit reached: the episode ends, the target bootstraps.
+  double reward{0.0};       ///< Reward (1), plus the progress term when enabled.
+  double progress{0.0};     ///< The progress term alone (0 when disabled).
+  bool terminal{false};     ///< Goal reached or collision: the target does not bootstrap.
+  bool truncated{false};    ///< Step limit reached: the episode ends, the target bootstraps.
   bool reachedGoal{false};  ///< The move entered the goal cell.
-  bool collided{false};    ///< The move entered an obstacle, left the map or cut a corner.
+  bool collided{false};     ///< The move entered an obstacle, left the map or cut a corner.
 };
 
 /// \brief One episode on one grid from a start to a goal cell. The grid must outlive the MDP.
@@ -49,7 +50,8 @@ class GridMdp {
   /// \brief Applies action \p a (0..7). On a collision the agent stays where it was.
   StepResult step(int a);
 
-  /// \brief The paper's reward (1) for being at \p cell: max(-1, 1 - (a + b) / c), without the terminal cases.
+  /// \brief The paper's reward (1) for being at \p cell: max(-1, 1 - (a + b) / c), without the terminal
+  /// cases.
   double shapedDistanceReward(maps::Cell cell) const;
   /// \brief Phi = -k b / c at \p cell (b geodesic when configured; Euclidean where the goal is unreachable).
   double potential(maps::Cell cell) const;

@@ -3,7 +3,6 @@
 /// \brief A multilayer perceptron on Eigen (float): ReLU hidden layers, a linear output layer, batch-wise.
 
 #include <Eigen/Core>
-
 #include <random>
 #include <vector>
 
@@ -30,8 +29,8 @@ class MlpT {
 
   /// \brief An empty network.
   MlpT() = default;
-  /// \brief He-uniform initialised weights, zero biases, from \p rng. Throws std::invalid_argument on fewer than
-  /// two sizes or a size < 1.
+  /// \brief He-uniform initialised weights, zero biases, from \p rng. Throws std::invalid_argument on fewer
+  /// than two sizes or a size < 1.
   MlpT(const std::vector<int>& sizes, std::mt19937_64& rng);
   /// \brief A network with the given layers (shapes are checked).
   explicit MlpT(std::vector<DenseLayer> layers);
@@ -67,7 +66,8 @@ class MlpT {
 
  private:
   std::vector<DenseLayer> layers_;
-  std::vector<Matrix> activations_;  // activations_[0] = input, [k] = output of layer k-1 (after ReLU if hidden)
+  std::vector<Matrix>
+      activations_;  // activations_[0] = input, [k] = output of layer k-1 (after ReLU if hidden)
   Matrix delta_, next_;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file ModelFile.h
-/// \brief The model file: a versioned binary with magic, version, length, encoder configuration, layer shapes,
-/// weights, training metadata and a CRC-32.
+/// \brief The model file: a versioned binary with magic, version, length, encoder configuration, layer
+/// shapes, weights, training metadata and a CRC-32.
 
 #include <map>
 #include <stdexcept>
@@ -30,8 +30,8 @@ inline constexpr std::uint32_t kModelVersion = 2;  // 2: coarse view in the enco
 
 /// \brief Writes \p model to \p file atomically.
 void saveModel(const Model& model, const std::string& file);
-/// \brief Reads a model; throws ModelFileError naming the file and the fault (not a model file, wrong version,
-/// truncated, checksum mismatch, inconsistent shapes).
+/// \brief Reads a model; throws ModelFileError naming the file and the fault (not a model file, wrong
+/// version, truncated, checksum mismatch, inconsistent shapes).
 Model loadModel(const std::string& file);
 
 }  // namespace ompl_dqn::learning

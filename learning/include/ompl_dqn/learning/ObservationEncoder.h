@@ -17,8 +17,8 @@ struct EncoderConfig {
   bool visitedChannel{true};
   /// \brief Distance in cells at which the goal-distance feature saturates at 1.
   double distanceScale{32.0};
-  /// \brief A coarse view of a larger area: (2 * coarseRadius + 1)^2 blocks of coarseBlock x coarseBlock cells
-  /// centred on the agent's block, each the fraction of its cells that are blocked (0: no coarse view).
+  /// \brief A coarse view of a larger area: (2 * coarseRadius + 1)^2 blocks of coarseBlock x coarseBlock
+  /// cells centred on the agent's block, each the fraction of its cells that are blocked (0: no coarse view).
   int coarseRadius{0};
   /// \brief Cells a side of one coarse block.
   int coarseBlock{5};
@@ -29,8 +29,9 @@ struct EncoderConfig {
   int size() const;
   /// \brief Same fields.
   friend bool operator==(const EncoderConfig& a, const EncoderConfig& b) {
-    return a.radius == b.radius && a.visitedChannel == b.visitedChannel && a.distanceScale == b.distanceScale &&
-           a.coarseRadius == b.coarseRadius && a.coarseBlock == b.coarseBlock;
+    return a.radius == b.radius && a.visitedChannel == b.visitedChannel &&
+           a.distanceScale == b.distanceScale && a.coarseRadius == b.coarseRadius &&
+           a.coarseBlock == b.coarseBlock;
   }
 };
 
@@ -47,7 +48,9 @@ class ObservationEncoder {
   void encode(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
               const std::vector<std::uint16_t>& visits, float* out) const;
   /// \brief encode() of the MDP's current state.
-  void encode(const GridMdp& mdp, float* out) const { encode(mdp.grid(), mdp.agent(), mdp.goal(), mdp.visits(), out); }
+  void encode(const GridMdp& mdp, float* out) const {
+    encode(mdp.grid(), mdp.agent(), mdp.goal(), mdp.visits(), out);
+  }
 
  private:
   EncoderConfig config_;

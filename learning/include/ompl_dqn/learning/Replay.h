@@ -1,6 +1,7 @@
 #pragma once
 /// \file Replay.h
-/// \brief Experience replay: the paper's baseline (uniform) and its similarity screening, behind one interface.
+/// \brief Experience replay: the paper's baseline (uniform) and its similarity screening, behind one
+/// interface.
 
 #include <cstdint>
 #include <memory>
@@ -92,9 +93,9 @@ struct ScreeningConfig {
   void validate() const;
 };
 
-/// \brief The paper's similarity screening (section 2.1): candidates are drawn uniformly and one is dropped when
-/// the batch already holds maxPerKey samples of its key; drawing stops when the batch is full or the budget
-/// is spent, so a batch may come out smaller than asked.
+/// \brief The paper's similarity screening (section 2.1): candidates are drawn uniformly and one is dropped
+/// when the batch already holds maxPerKey samples of its key; drawing stops when the batch is full or the
+/// budget is spent, so a batch may come out smaller than asked.
 class ScreenedReplay : public Replay {
  public:
   /// \brief Validates \p config.

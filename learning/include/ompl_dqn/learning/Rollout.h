@@ -17,32 +17,36 @@ using ActionScorer = std::function<void(const maps::OccupancyGrid& grid, maps::C
 
 /// \brief Safeguards. With all of them off the rollout is the plain greedy policy.
 struct RolloutOptions {
-  int maxSteps{0};          ///< Step limit (0: 4 * (width + height)).
-  bool maskInvalid{true};   ///< Never take a move that collides: take the best one that does not.
+  int maxSteps{0};           ///< Step limit (0: 4 * (width + height)).
+  bool maskInvalid{true};    ///< Never take a move that collides: take the best one that does not.
   bool avoidRevisits{true};  ///< Prefer the best move to a cell not yet visited.
-  bool fallback{false};     ///< When the rollout fails, search depth-first in score order (complete on the grid).
+  bool fallback{
+      false};  ///< When the rollout fails, search depth-first in score order (complete on the grid).
 };
 
 /// \brief What a rollout did.
 struct RolloutResult {
-  std::vector<maps::Cell> path;  ///< Cells from the start; ends at the goal when reached, else where it stopped.
-  bool reached{false};           ///< The path ends at the goal.
-  bool collided{false};          ///< The greedy move collided (only without maskInvalid).
-  bool stopped{false};           ///< The stop callback fired.
-  int steps{0};                  ///< Greedy steps taken.
-  int maskedMoves{0};            ///< Steps where the best-scoring move was masked because it collides.
-  int revisits{0};               ///< Steps into an already visited cell.
-  bool fallbackUsed{false};      ///< The fallback search ran.
-  std::size_t expansions{0};     ///< Cells the fallback expanded.
-  maps::Cell closest;            ///< The visited cell nearest the goal (Euclidean).
+  std::vector<maps::Cell>
+      path;                   ///< Cells from the start; ends at the goal when reached, else where it stopped.
+  bool reached{false};        ///< The path ends at the goal.
+  bool collided{false};       ///< The greedy move collided (only without maskInvalid).
+  bool stopped{false};        ///< The stop callback fired.
+  int steps{0};               ///< Greedy steps taken.
+  int maskedMoves{0};         ///< Steps where the best-scoring move was masked because it collides.
+  int revisits{0};            ///< Steps into an already visited cell.
+  bool fallbackUsed{false};   ///< The fallback search ran.
+  std::size_t expansions{0};  ///< Cells the fallback expanded.
+  maps::Cell closest;         ///< The visited cell nearest the goal (Euclidean).
 };
 
 /// \brief Rolls \p score out from \p start towards \p goal on \p grid (start and goal must be free).
 /// \p stop is polled every step and every fallback expansion.
-RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal, const ActionScorer& score,
-                      const RolloutOptions& options, const std::function<bool()>& stop = {});
+RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
+                      const ActionScorer& score, const RolloutOptions& options,
+                      const std::function<bool()>& stop = {});
 
-/// \brief The non-learned control: the score of a move is minus the Euclidean distance from its cell to the goal.
+/// \brief The non-learned control: the score of a move is minus the Euclidean distance from its cell to the
+/// goal.
 void greedyDistanceScores(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
                           const std::vector<std::uint16_t>& visits, float scores[kActions]);
 

@@ -11,8 +11,8 @@ namespace ompl_dqn::learning {
 /// \brief The screening matrix W of the paper's Figure 1; row 0 is the row y - 1, column 0 the column x - 1.
 inline constexpr int kScreeningMatrix[3][3] = {{1, 2, 4}, {128, 0, 8}, {64, 32, 16}};
 
-/// \brief code = sum(W o N) over the 3 x 3 neighbourhood N of \p cell (1 = obstacle; out of bounds and unknown
-/// count as obstacles): a number 0..255 that identifies the local obstacle pattern.
+/// \brief code = sum(W o N) over the 3 x 3 neighbourhood N of \p cell (1 = obstacle; out of bounds and
+/// unknown count as obstacles): a number 0..255 that identifies the local obstacle pattern.
 std::uint8_t screeningCode(const maps::OccupancyGrid& grid, maps::Cell cell);
 
 }  // namespace ompl_dqn::learning

@@ -20,12 +20,12 @@ namespace ompl_dqn::learning {
 
 /// \brief Where training episodes come from.
 struct TrainingMaps {
-  int width{20};            ///< Random world width.
-  int height{20};           ///< Random world height.
-  int minObstacles{40};     ///< Obstacles of a random world are drawn uniformly in [min, max]
-  int maxObstacles{75};     ///< (the paper's two kinds: 40 simple, 75 complex).
-  int pool{1000};           ///< Random worlds generated once, written as .bt and read back (0: a fresh world
-                            ///< in memory every episode).
+  int width{20};         ///< Random world width.
+  int height{20};        ///< Random world height.
+  int minObstacles{40};  ///< Obstacles of a random world are drawn uniformly in [min, max]
+  int maxObstacles{75};  ///< (the paper's two kinds: 40 simple, 75 complex).
+  int pool{1000};        ///< Random worlds generated once, written as .bt and read back (0: a fresh world
+                         ///< in memory every episode).
   std::vector<std::string> octomapFiles;  ///< Real .bt/.ot maps (e.g. geb079.bt), random start/goal pairs.
   maps::OctoMapProjection projection;     ///< How the real maps are projected.
   double octomapShare{0.0};               ///< Fraction of episodes on the real maps (when given).
@@ -46,23 +46,23 @@ struct TrainerConfig {
   int nStep{1};                       ///< n-step returns (1: one-step TD).
   bool hindsight{false};              ///< Also store each episode relabelled with its final cell as goal.
   bool fixedCorners{false};           ///< Train from top-left to bottom-right only (the paper's setting).
-  bool curriculum{true};              ///< Start/goal distance grows over the first curriculumShare of episodes.
-  double curriculumShare{0.5};        ///< Fraction of the episodes over which the curriculum widens.
-  double curriculumStart{3.0};        ///< Largest start-goal distance (cells) at episode 0.
-  EncoderConfig encoder;              ///< Observation.
-  AgentConfig agent;                  ///< Learner.
-  EpsilonSchedule epsilon;            ///< Exploration.
-  MdpConfig mdp;                      ///< Reward and step limit (gamma is taken from agent).
-  TrainingMaps maps;                  ///< Training set.
-  int evalEvery{100};                 ///< Episodes between greedy evaluations (0: never).
-  int evalMaps{100};                  ///< Unseen solvable paper maps of the evaluation (half complex, half simple).
-  std::uint64_t evalSeed{1000003};    ///< Seed of the evaluation maps (never used for training maps).
-  int checkpointEvery{500};           ///< Episodes between checkpoints (0: only at the end and on interrupt).
-  std::string output;                 ///< Model file; the log is OUTPUT.csv, the checkpoint OUTPUT.ckpt.
+  bool curriculum{true};        ///< Start/goal distance grows over the first curriculumShare of episodes.
+  double curriculumShare{0.5};  ///< Fraction of the episodes over which the curriculum widens.
+  double curriculumStart{3.0};  ///< Largest start-goal distance (cells) at episode 0.
+  EncoderConfig encoder;        ///< Observation.
+  AgentConfig agent;            ///< Learner.
+  EpsilonSchedule epsilon;      ///< Exploration.
+  MdpConfig mdp;                ///< Reward and step limit (gamma is taken from agent).
+  TrainingMaps maps;            ///< Training set.
+  int evalEvery{100};           ///< Episodes between greedy evaluations (0: never).
+  int evalMaps{100};            ///< Unseen solvable paper maps of the evaluation (half complex, half simple).
+  std::uint64_t evalSeed{1000003};  ///< Seed of the evaluation maps (never used for training maps).
+  int checkpointEvery{500};         ///< Episodes between checkpoints (0: only at the end and on interrupt).
+  std::string output;               ///< Model file; the log is OUTPUT.csv, the checkpoint OUTPUT.ckpt.
   /// \brief Throws std::invalid_argument naming the option (batch larger than the buffer, ...).
   void validate() const;
-  /// \brief The paper's setting exactly as written: fixed corners, reward (1) alone, squared loss, no Double DQN,
-  /// no curriculum, no hindsight, one-step targets.
+  /// \brief The paper's setting exactly as written: fixed corners, reward (1) alone, squared loss, no Double
+  /// DQN, no curriculum, no hindsight, one-step targets.
   static TrainerConfig paper();
 };
 
@@ -76,7 +76,8 @@ struct EpisodeLog {
   double epsilon{0.0};        ///< Epsilon at the episode's end.
   double screened{0.0};       ///< Fraction of candidates screening dropped in the episode.
   double wallTime{0.0};       ///< Seconds since the run began (across resumes).
-  double evalSuccess{-1.0};   ///< Greedy success on the evaluation maps after this episode (-1: not evaluated).
+  double evalSuccess{
+      -1.0};  ///< Greedy success on the evaluation maps after this episode (-1: not evaluated).
   double evalCollision{-1.0};  ///< Fraction of evaluation rollouts that collided (-1: not evaluated).
 };
 
@@ -97,11 +98,12 @@ class Trainer {
   explicit Trainer(const TrainerConfig& config);
   ~Trainer();
 
-  /// \brief Resumes from OUTPUT.ckpt; throws ModelFileError when it is missing, corrupt or from another config.
+  /// \brief Resumes from OUTPUT.ckpt; throws ModelFileError when it is missing, corrupt or from another
+  /// config.
   void resume();
-  /// \brief Runs until config.episodes episodes are done or \p stop becomes true (then a checkpoint is written).
-  /// Writes the CSV log, checkpoints and, at the end, the model file (the best evaluated network). Throws
-  /// std::runtime_error when the loss turns NaN or infinite (the last checkpoint stays good).
+  /// \brief Runs until config.episodes episodes are done or \p stop becomes true (then a checkpoint is
+  /// written). Writes the CSV log, checkpoints and, at the end, the model file (the best evaluated network).
+  /// Throws std::runtime_error when the loss turns NaN or infinite (the last checkpoint stays good).
   void run(const std::atomic<bool>* stop = nullptr, const ProgressFn& progress = {});
 
   /// \brief Greedy rollouts (no safeguards) of \p agent on the paper's protocol over \p maps.

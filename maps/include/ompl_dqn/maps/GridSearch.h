@@ -71,12 +71,14 @@ class GridSearch {
 
  private:
   // toAll: ignore goal and settle every reachable cell (distancesFrom).
-  SearchResult run(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight, const StopFn& stop);
+  SearchResult run(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight,
+                   const StopFn& stop);
   void reset(const OccupancyGrid& grid);
 
   std::vector<double> g_;
   std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> stamp_;  // g_/parent_/closed_ are valid where stamp_ == current_ (padded indices)
+  std::vector<std::uint32_t>
+      stamp_;  // g_/parent_/closed_ are valid where stamp_ == current_ (padded indices)
   std::vector<std::uint8_t> closed_;
   std::vector<std::uint8_t> free_;  // passability with a blocked border
   std::uint32_t current_{0};

@@ -12,7 +12,7 @@ namespace ompl_dqn::maps {
 
 /// \brief A map read from a file, with the start and goal the file names, if it names any.
 struct LoadedMap {
-  OccupancyGrid grid;        ///< The map.
+  OccupancyGrid grid;         ///< The map.
   std::optional<Cell> start;  ///< Start from the file (OMPL grid text only).
   std::optional<Cell> goal;   ///< Goal from the file (OMPL grid text only).
 };

@@ -39,7 +39,8 @@ class OccupancyGrid {
  public:
   /// \brief An empty 0 x 0 grid.
   OccupancyGrid() = default;
-  /// \brief A width x height grid filled with \p fill. Throws InvalidArgument on non-positive sizes or resolution.
+  /// \brief A width x height grid filled with \p fill. Throws InvalidArgument on non-positive sizes or
+  /// resolution.
   OccupancyGrid(int width, int height, double resolution = 1.0, WorldPoint origin = {},
                 CellState fill = CellState::Free);
 

@@ -14,8 +14,8 @@ namespace ompl_dqn::plugin {
 
 /// \brief Deep Q-network planner after "Deep Q network algorithm based on sample screening" (the paper in
 /// shared/paper.md): each step takes the move of highest Q-value for the egocentric observation, under the
-/// safeguards of RolloutPlanner. The model (a file written by `ompl_dqn train`) is loaded once, when the `model`
-/// parameter is set, and kept by clear().
+/// safeguards of RolloutPlanner. The model (a file written by `ompl_dqn train`) is loaded once, when the
+/// `model` parameter is set, and kept by clear().
 class DQNPlanner : public RolloutPlanner {
  public:
   /// \brief Planner named "DQN" without a model (set one before setup()).

@@ -15,10 +15,11 @@ namespace ompl_dqn::plugin {
 
 /// \brief One planning query: a map, a start and a goal cell.
 struct GridQuery {
-  std::shared_ptr<const maps::OccupancyGrid> grid;  ///< The map (every query of an experiment has the same extent).
-  maps::Cell start;                                 ///< Start cell.
-  maps::Cell goal;                                  ///< Goal cell.
-  std::string label;                                ///< Shown in logs, e.g. "world 3" or "scen line 12".
+  std::shared_ptr<const maps::OccupancyGrid>
+      grid;           ///< The map (every query of an experiment has the same extent).
+  maps::Cell start;   ///< Start cell.
+  maps::Cell goal;    ///< Goal cell.
+  std::string label;  ///< Shown in logs, e.g. "world 3" or "scen line 12".
 };
 
 /// \brief What to run.
@@ -29,15 +30,17 @@ struct GridBenchmarkConfig {
   /// \brief Learned planners: name -> model file. A planner named NAME is a DQNPlanner with the default
   /// safeguards, NAME_plain the same model without any (the paper's plain greedy policy).
   std::map<std::string, std::string> models;
-  /// \brief Planners under another name: name -> planner type of PlannerFactory (e.g. "fast" -> "RRTConnect").
+  /// \brief Planners under another name: name -> planner type of PlannerFactory (e.g. "fast" ->
+  /// "RRTConnect").
   std::map<std::string, std::string> types;
-  /// \brief Parameters set on a planner after it is made: name -> (parameter -> value), as declareParam names them.
+  /// \brief Parameters set on a planner after it is made: name -> (parameter -> value), as declareParam names
+  /// them.
   std::map<std::string, std::map<std::string, std::string>> parameters;
-  unsigned runsPerQuery{1};                ///< Runs of each planner on each query.
-  double timeLimit{1.0};                   ///< Seconds a run.
-  double memoryLimit{4096.0};              ///< MB a run.
-  std::string logFile;                     ///< OMPL benchmark log to write ("" for none).
-  bool progress{false};                    ///< Show OMPL's progress display.
+  unsigned runsPerQuery{1};    ///< Runs of each planner on each query.
+  double timeLimit{1.0};       ///< Seconds a run.
+  double memoryLimit{4096.0};  ///< MB a run.
+  std::string logFile;         ///< OMPL benchmark log to write ("" for none).
+  bool progress{false};        ///< Show OMPL's progress display.
   /// \brief Check motions exactly on the grid (GridMotionValidator). false: OMPL's default
   /// DiscreteMotionValidator, which samples segments and can slip through pinches; for comparison only.
   bool exactMotions{true};
@@ -49,14 +52,14 @@ struct GridBenchmarkConfig {
 
 /// \brief One run as this project reads it back from the benchmark.
 struct RunRecord {
-  std::string planner;        ///< Planner name.
-  std::size_t query{0};       ///< Index into GridBenchmarkConfig::queries.
-  bool success{false};        ///< Exact, strictly correct solution of a solvable query.
-  bool solved{false};         ///< OMPL's "solved" (may be approximate).
+  std::string planner;          ///< Planner name.
+  std::size_t query{0};         ///< Index into GridBenchmarkConfig::queries.
+  bool success{false};          ///< Exact, strictly correct solution of a solvable query.
+  bool solved{false};           ///< OMPL's "solved" (may be approximate).
   bool strictlyCorrect{false};  ///< OMPL's "correct solution strict".
-  double time{0.0};           ///< Seconds.
-  double length{0.0};         ///< Solution length in metres (when solved).
-  double optimal{0.0};        ///< Grid-optimal length in metres (infinity when unsolvable).
+  double time{0.0};             ///< Seconds.
+  double length{0.0};           ///< Solution length in metres (when solved).
+  double optimal{0.0};          ///< Grid-optimal length in metres (infinity when unsolvable).
 };
 
 /// \brief Per-planner summary.
@@ -72,8 +75,8 @@ struct PlannerSummary {
 };
 
 /// \brief Called after each run with the planner's solution path (world points; empty when unsolved).
-using PathCallback =
-    std::function<void(const std::string& planner, std::size_t query, const std::vector<maps::WorldPoint>& path)>;
+using PathCallback = std::function<void(const std::string& planner, std::size_t query,
+                                        const std::vector<maps::WorldPoint>& path)>;
 
 /// \brief What a benchmark produced.
 struct GridBenchmarkResult {
@@ -87,7 +90,8 @@ struct GridBenchmarkResult {
 GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const PathCallback& onPath = {});
 
 /// \brief Summaries of \p runs for \p planners (in that order).
-std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs, const std::vector<std::string>& planners);
+std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
+                                      const std::vector<std::string>& planners);
 
 /// \brief A Markdown table of \p summaries with a heading line \p title.
 std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries);

@@ -17,7 +17,8 @@ namespace ompl_dqn::plugin {
 class GridMotionValidator : public ompl::base::MotionValidator {
  public:
   /// \brief Validates motions of \p si on the grid of \p checker (followed when its grid is replaced).
-  GridMotionValidator(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const GridStateValidityChecker> checker);
+  GridMotionValidator(const ompl::base::SpaceInformationPtr& si,
+                      std::shared_ptr<const GridStateValidityChecker> checker);
 
   /// \brief True when the segment s1-s2 touches only free cells.
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;

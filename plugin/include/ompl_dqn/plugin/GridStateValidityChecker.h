@@ -16,7 +16,8 @@ namespace ompl_dqn::plugin {
 class GridStateValidityChecker : public ompl::base::StateValidityChecker {
  public:
   /// \brief Checks states of \p si against \p grid.
-  GridStateValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const maps::OccupancyGrid> grid);
+  GridStateValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                           std::shared_ptr<const maps::OccupancyGrid> grid);
 
   /// \brief True when the state's cell is in bounds and free.
   bool isValid(const ompl::base::State* state) const override;

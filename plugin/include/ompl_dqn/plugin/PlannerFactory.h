@@ -17,8 +17,8 @@ std::vector<std::string> plannerNames();
 /// the known planners when \p name is unknown. RRTstar needs a path-length objective on the problem.
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si);
 
-/// \brief A DQNPlanner named \p name with the model \p file: the default safeguards, or none when \p plain (the
-/// paper's greedy policy). Throws ompl::Exception when the model cannot be loaded.
+/// \brief A DQNPlanner named \p name with the model \p file: the default safeguards, or none when \p plain
+/// (the paper's greedy policy). Throws ompl::Exception when the model cannot be loaded.
 ompl::base::PlannerPtr makeDqnPlanner(const std::string& name, const std::string& file, bool plain,
                                       const ompl::base::SpaceInformationPtr& si);
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file RolloutPlanner.h
-/// \brief The shared machinery of DQNPlanner and GridGreedy: a policy rolled out cell by cell with safeguards.
+/// \brief The shared machinery of DQNPlanner and GridGreedy: a policy rolled out cell by cell with
+/// safeguards.
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -21,13 +22,13 @@ namespace ompl_dqn::plugin {
 /// needs them, and each move of the path is checked with the motion validator (a move that fails blocks its
 /// cell and the rollout is repeated).
 /// Parameters: `max_steps` (0: 4 (W + H)), `mask_invalid`, `avoid_revisits`, `fallback` ("none" or "search",
-/// a depth-first search in score order that is complete on the grid), `cell_size` (metres, for problems without
-/// a grid checker). With every safeguard off it is the plain greedy policy.
-/// Statuses: INVALID_START / INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals
-/// that cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
-/// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
-/// PlannerData holds the last path; its properties "steps INTEGER", "masked moves INTEGER", "revisits INTEGER",
-/// "fallback used BOOLEAN" and "expansions INTEGER" go into OMPL benchmark logs.
+/// a depth-first search in score order that is complete on the grid), `cell_size` (metres, for problems
+/// without a grid checker). With every safeguard off it is the plain greedy policy. Statuses: INVALID_START /
+/// INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that cannot be sampled,
+/// TIMEOUT when the termination condition stops it before it reaches anything, APPROXIMATE_SOLUTION (the path
+/// to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION. PlannerData holds the last
+/// path; its properties "steps INTEGER", "masked moves INTEGER", "revisits INTEGER", "fallback used BOOLEAN"
+/// and "expansions INTEGER" go into OMPL benchmark logs.
 class RolloutPlanner : public ompl::base::Planner {
  public:
   /// \brief A planner named \p name.
