@@ -7,6 +7,7 @@ option(OMPL_DQN_BUILD_BENCHMARKS "Build the Google Benchmark programs under benc
 option(OMPL_DQN_BUILD_DEMOS "Build the ompl_dqn command-line tool and example programs" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(OMPL_DQN_NATIVE "Compile the learning hot paths for this machine's CPU (-march=native)" ON)
+option(OMPL_DQN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -46,6 +47,11 @@ set(OMPL_DQN_ARCH_FLAGS "")
 if(OMPL_DQN_NATIVE)
   set(OMPL_DQN_ARCH_FLAGS -march=native)
   add_compile_options(-march=native)
+endif()
+
+if(OMPL_DQN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # ---- libraries -------------------------------------------------------------

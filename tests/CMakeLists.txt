@@ -1,11 +1,16 @@
 include(GoogleTest)
 find_package(SQLite3 REQUIRED)
 
+# Under the sanitizers, fontconfig's process-lifetime caches (via cairo's text) are not leaks of ours.
+set(OMPL_DQN_TEST_ENV "")
+if(OMPL_DQN_SANITIZE)
+  set(OMPL_DQN_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+
 function(ompl_dqn_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ompl_dqn::plugin GTest::gtest_main ompl_dqn_warnings)
-  target_compile_definitions(${name} PRIVATE OMPL_DQN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
 endfunction()
 
 ompl_dqn_test(test_maps
@@ -37,9 +42,10 @@ target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
 
 if(OMPL_DQN_BUILD_DEMOS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/cli_test.sh $<TARGET_FILE:ompl_dqn>)
+  set_tests_properties(cli PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
 endif()
 
-if(OMPL_DQN_BUILD_DEMOS)
+if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE)
   # A downstream project finds the installed package and links ompl_dqn::plugin.
   add_test(NAME cmake_export
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake_export
