@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "../ExpectError.h"
 #include "../maps/TempDir.h"
 #include "ompl_dqn/learning/ModelFile.h"
 
@@ -26,13 +27,7 @@ std::string bytesOf(const std::string& f) {
 }
 
 void expectRejected(const std::string& file, const std::string& part) {
-  try {
-    loadModel(file);
-    ADD_FAILURE() << "loaded a bad model";
-  } catch (const ModelFileError& e) {
-    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
+  expectErrorNaming<ModelFileError>([&] { loadModel(file); }, {file, part});
 }
 
 }  // namespace

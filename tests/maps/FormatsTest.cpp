@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "../ExpectError.h"
 #include "TempDir.h"
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/GridSearch.h"
@@ -18,15 +19,9 @@ using namespace ompl_dqn::maps;
 
 namespace {
 
-// EXPECT that \p f throws a MapError whose message contains every one of \p parts.
 template <typename F>
 void expectError(F&& f, const std::vector<std::string>& parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception";
-  } catch (const MapError& e) {
-    for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-  }
+  expectErrorNaming<MapError>(f, parts);
 }
 
 OccupancyGrid mixedGrid() {

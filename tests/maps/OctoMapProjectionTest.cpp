@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../ExpectError.h"
 #include "TempDir.h"
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
@@ -118,13 +119,7 @@ TEST(OctoMapProjection, RealScanGeb079) {
 TEST(OctoMapProjection, BadInputIsNamed) {
   TempDir dir;
   const auto expectError = [](const std::string& file, const std::string& part) {
-    try {
-      readOctoMap(file);
-      ADD_FAILURE() << "no exception for " << file;
-    } catch (const MapError& e) {
-      EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
+    expectErrorNaming<MapError>([&] { readOctoMap(file); }, {file, part});
   };
   expectError(dir.write("text.bt", "hello world\n"), "not an OctoMap binary tree");
   expectError(dir.file("missing.bt"), "cannot open");
