@@ -44,6 +44,14 @@ std::vector<int> parseSizes(const std::string& text) {
   return out;
 }
 
+std::string onOffText(bool b) { return b ? "on" : "off"; }
+
+std::string sizesText(const std::vector<int>& sizes) {
+  std::string s;
+  for (int h : sizes) s += (s.empty() ? "" : ",") + std::to_string(h);
+  return s;
+}
+
 std::string duration(double s) {
   std::ostringstream o;
   if (s >= 3600) o << static_cast<int>(s / 3600) << "h";
@@ -82,57 +90,82 @@ int trainCommand(const std::vector<std::string>& args) {
       "seed", po::value<std::uint64_t>()->default_value(d.seed), "the one seed of the run")(
       "replay", po::value<std::string>()->default_value(d.replay), "uniform (the paper's DQN) or screened")(
       "paper", po::bool_switch(),
-      "the paper's setting exactly as written: fixed corners, reward (1) alone, squared "
-      "loss, no Double DQN, no curriculum (other options still apply after it)")(
+      "the paper's setting exactly as written: top-left to bottom-right, reward (1) alone, squared loss, no "
+      "Double DQN, plain epsilon-greedy, a constant learning rate (options given after it still apply)")(
       "checkpoint-every", po::value<int>()->default_value(d.checkpointEvery), "episodes between checkpoints")(
       "resume", po::bool_switch(), "continue from OUTPUT.ckpt (same options; --episodes may grow)")(
       "eval-every", po::value<int>()->default_value(d.evalEvery),
       "episodes between greedy evaluations (0: none)")("eval-maps",
                                                        po::value<int>()->default_value(d.evalMaps),
                                                        "unseen solvable paper maps of the evaluation")(
-      "eval-seed", po::value<std::uint64_t>()->default_value(d.evalSeed), "seed of the evaluation maps");
+      "eval-seed", po::value<std::uint64_t>()->default_value(d.evalSeed), "seed of the evaluation maps")(
+      "eval-obstacles", po::value<int>()->default_value(d.evalObstacles),
+      "obstacles of the evaluation maps (0: alternately 75 and 40)");
   po::options_description learn("Learner");
-  learn.add_options()("hidden", po::value<std::string>()->default_value("128,128"), "hidden layer sizes")(
+  learn.add_options()("hidden", po::value<std::string>()->default_value(sizesText(d.agent.hidden)),
+                      "hidden layer sizes")(
       "lr", po::value<double>()->default_value(d.agent.adam.learningRate), "Adam learning rate")(
+      "lr-end", po::value<double>()->default_value(d.learningRateEnd),
+      "learning rate at the last episode, as a fraction of --lr (linear decay; 1: constant)")(
+      "weight-average", po::value<double>()->default_value(d.weightAverage),
+      "Polyak averaging tau of the evaluated and saved network (0: off)")(
       "gamma", po::value<double>()->default_value(d.agent.gamma), "discount")(
-      "loss", po::value<std::string>()->default_value("huber"), "huber or squared (the paper's step 5)")(
+      "loss",
+      po::value<std::string>()->default_value(d.agent.loss == learning::TdLoss::Huber ? "huber" : "squared"),
+      "huber or squared (the paper's step 5)")(
       "grad-clip", po::value<double>()->default_value(d.agent.gradientClip), "gradient-norm limit (0: none)")(
       "target-sync", po::value<int>()->default_value(d.agent.targetSync), "updates between target syncs (M)")(
-      "double-dqn", po::value<std::string>()->default_value("on"), "on or off")(
+      "double-dqn", po::value<std::string>()->default_value(onOffText(d.agent.doubleDqn)), "on or off")(
+      "advantage-learning", po::value<double>()->default_value(d.agent.advantageLearning),
+      "alpha of advantage learning, which widens action gaps (0: plain DQN)")(
       "batch", po::value<std::size_t>()->default_value(d.batchSize), "minibatch size")(
       "buffer", po::value<std::size_t>()->default_value(d.bufferCapacity), "replay capacity (N)")(
       "warmup", po::value<std::size_t>()->default_value(d.warmup), "transitions before the first update")(
       "update-every", po::value<int>()->default_value(d.updateEvery),
       "environment steps between updates (k)")("n-step", po::value<int>()->default_value(d.nStep),
                                                "n-step returns")(
-      "hindsight", po::value<std::string>()->default_value("off"),
+      "hindsight", po::value<std::string>()->default_value(onOffText(d.hindsight)),
       "relabel failed episodes with their final cell")(
       "epsilon-start", po::value<double>()->default_value(d.epsilon.start), "initial exploration")(
       "epsilon-end", po::value<double>()->default_value(d.epsilon.end), "final exploration")(
       "epsilon-decay", po::value<long>()->default_value(d.epsilon.decaySteps),
       "environment steps of the decay")("epsilon-exponential", po::bool_switch(),
                                         "exponential instead of linear decay")(
+      "safe-exploration", po::value<double>()->default_value(d.epsilon.safeShare),
+      "probability that an exploratory move is drawn among the moves that do not collide")(
       "screen-key", po::value<std::string>()->default_value("code"), "screening key: code or code+action")(
       "max-per-code", po::value<int>()->default_value(d.screening.maxPerKey),
       "samples of one key in a batch")(
       "draw-budget", po::value<double>()->default_value(d.screening.drawBudget), "candidates per batch slot");
   po::options_description env("Environment and observation");
   env.add_options()("radius", po::value<int>()->default_value(d.encoder.radius), "observation window radius")(
-      "visited", po::value<std::string>()->default_value("on"), "visited-cells channel: on or off")(
-      "coarse-radius", po::value<int>()->default_value(d.encoder.coarseRadius),
-      "coarse view: (2K+1)^2 blocks around the agent (0: off)")(
+      "visited", po::value<std::string>()->default_value(onOffText(d.encoder.visitedChannel)),
+      "visited-cells channel: on or off")("coarse-radius",
+                                          po::value<int>()->default_value(d.encoder.coarseRadius),
+                                          "coarse view: (2K+1)^2 blocks around the agent (0: off)")(
       "coarse-block", po::value<int>()->default_value(d.encoder.coarseBlock),
-      "cells a side of a coarse block")("progress-term", po::value<std::string>()->default_value("on"),
-                                        "potential-based progress term: on or off")(
-      "progress-scale", po::value<double>()->default_value(d.mdp.progressScale),
-      "k of the potential -k b / c")(
+      "cells a side of a coarse block")(
+      "progress-term", po::value<std::string>()->default_value(onOffText(d.mdp.progressTerm)),
+      "potential-based progress term: on or off")("progress-scale",
+                                                  po::value<double>()->default_value(d.mdp.progressScale),
+                                                  "k of the potential -k b / c")(
       "potential",
       po::value<std::string>()->default_value(d.mdp.geodesicPotential ? "geodesic" : "euclidean"),
       "b of the potential: euclidean (as the crow flies) or geodesic (along the grid, training only)")(
       "max-steps", po::value<int>()->default_value(d.mdp.maxSteps), "step limit (0: 4 * (W + H))")(
-      "curriculum", po::value<std::string>()->default_value("on"),
-      "start/goal distance curriculum: on or off")("fixed-corners", po::bool_switch(),
-                                                   "train from top-left to bottom-right only")(
+      "curriculum", po::value<std::string>()->default_value(onOffText(d.curriculum)),
+      "start/goal distance curriculum: on or off")(
+      "curriculum-start", po::value<double>()->default_value(d.curriculumStart),
+      "largest start-goal distance (cells) at the first episode")(
+      "curriculum-share", po::value<double>()->default_value(d.curriculumShare),
+      "fraction of the episodes over which the curriculum widens")(
+      "min-pair-distance", po::value<double>()->default_value(d.minPairDistance),
+      "smallest start-goal distance (cells) of a training pair")(
+      "pairs",
+      po::value<std::string>()->default_value(
+          d.fixedCorners ? (d.cornerOrientations == 4 ? "corners" : "paper") : "free"),
+      "training start/goal pairs: paper (top-left to bottom-right), corners (one of the four diagonals "
+      "each episode) or free (drawn over free space, see --curriculum)")(
       "size", po::value<int>()->default_value(d.maps.width), "training worlds are SIZE x SIZE")(
       "min-obstacles", po::value<int>()->default_value(d.maps.minObstacles), "obstacles drawn in [min, max]")(
       "max-obstacles", po::value<int>()->default_value(d.maps.maxObstacles), "")(
@@ -160,8 +193,16 @@ int trainCommand(const std::vector<std::string>& args) {
   c.evalEvery = vm["eval-every"].as<int>();
   c.evalMaps = vm["eval-maps"].as<int>();
   c.evalSeed = vm["eval-seed"].as<std::uint64_t>();
+  c.evalObstacles = vm["eval-obstacles"].as<int>();
+  if (given("safe-exploration") || !vm["paper"].as<bool>())
+    c.epsilon.safeShare = vm["safe-exploration"].as<double>();
+  c.curriculumStart = vm["curriculum-start"].as<double>();
+  c.curriculumShare = vm["curriculum-share"].as<double>();
+  c.minPairDistance = vm["min-pair-distance"].as<double>();
   c.agent.hidden = parseSizes(vm["hidden"].as<std::string>());
   c.agent.adam.learningRate = vm["lr"].as<double>();
+  if (given("lr-end") || !vm["paper"].as<bool>()) c.learningRateEnd = vm["lr-end"].as<double>();
+  c.weightAverage = vm["weight-average"].as<double>();
   c.agent.gamma = vm["gamma"].as<double>();
   if (given("loss") || !vm["paper"].as<bool>()) {
     const std::string loss = vm["loss"].as<std::string>();
@@ -169,6 +210,7 @@ int trainCommand(const std::vector<std::string>& args) {
     c.agent.loss = loss == "huber" ? learning::TdLoss::Huber : learning::TdLoss::Squared;
   }
   c.agent.gradientClip = vm["grad-clip"].as<double>();
+  c.agent.advantageLearning = vm["advantage-learning"].as<double>();
   c.agent.targetSync = vm["target-sync"].as<int>();
   if (given("double-dqn") || !vm["paper"].as<bool>()) c.agent.doubleDqn = onOff(vm, "double-dqn");
   c.batchSize = vm["batch"].as<std::size_t>();
@@ -198,7 +240,13 @@ int trainCommand(const std::vector<std::string>& args) {
     throw UsageError("--potential must be euclidean or geodesic");
   c.mdp.geodesicPotential = potential == "geodesic";
   if (given("curriculum") || !vm["paper"].as<bool>()) c.curriculum = onOff(vm, "curriculum");
-  if (vm["fixed-corners"].as<bool>()) c.fixedCorners = true;
+  if (given("pairs") || !vm["paper"].as<bool>()) {
+    const std::string pairs = vm["pairs"].as<std::string>();
+    if (pairs != "paper" && pairs != "corners" && pairs != "free")
+      throw UsageError("--pairs must be paper, corners or free, got '" + pairs + "'");
+    c.fixedCorners = pairs != "free";
+    c.cornerOrientations = pairs == "corners" ? 4 : 1;
+  }
   c.maps.width = c.maps.height = vm["size"].as<int>();
   c.maps.minObstacles = vm["min-obstacles"].as<int>();
   c.maps.maxObstacles = vm["max-obstacles"].as<int>();

@@ -15,6 +15,8 @@ void AgentConfig::validate() const {
   if (!(gamma > 0.0 && gamma <= 1.0)) throw std::invalid_argument("gamma must be in (0, 1]");
   if (!(gradientClip >= 0.0)) throw std::invalid_argument("gradient clip must be >= 0");
   if (targetSync < 1) throw std::invalid_argument("target sync must be at least 1 update");
+  if (!(advantageLearning >= 0.0 && advantageLearning < 1.0))
+    throw std::invalid_argument("advantage learning alpha must be in [0, 1)");
 }
 
 double EpsilonSchedule::value(long step) const {
@@ -30,6 +32,8 @@ void EpsilonSchedule::validate() const {
   if (decaySteps < 1) throw std::invalid_argument("epsilon decay steps must be at least 1");
   if (exponential && (start <= 0.0 || end <= 0.0))
     throw std::invalid_argument("exponential epsilon needs start, end > 0");
+  if (!(safeShare >= 0.0 && safeShare <= 1.0))
+    throw std::invalid_argument("safe exploration share must be in [0, 1]");
 }
 
 namespace {
@@ -73,6 +77,9 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
   } else {
     y = tdTargets<float>(r, disc, qNextTarget, nullptr);
   }
+  if (config_.advantageLearning > 0.0)
+    advantageLearningCorrection<float>(y, target_.predict(s_), actions_,
+                                       static_cast<float>(config_.advantageLearning));
   const Matrix& q = online_.forward(s_);
   UpdateStats stats;
   stats.batch = indices.size();
@@ -116,6 +123,18 @@ int DqnAgent::act(const float* observation, double epsilon, std::mt19937_64& rng
   const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
   if (u < epsilon) return static_cast<int>(maps::uniformBelow(rng, kActions));
   return greedyAction(observation);
+}
+
+int DqnAgent::act(const float* observation, double epsilon, double safeShare, const bool allowed[kActions],
+                  std::mt19937_64& rng) const {
+  const auto u01 = [&] { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); };
+  if (u01() >= epsilon) return greedyAction(observation);
+  int choices[kActions], n = 0;
+  if (safeShare > 0.0 && u01() < safeShare)
+    for (int a = 0; a < kActions; ++a)
+      if (allowed[a]) choices[n++] = a;
+  if (n == 0) return static_cast<int>(maps::uniformBelow(rng, kActions));
+  return choices[maps::uniformBelow(rng, static_cast<std::uint64_t>(n))];
 }
 
 }  // namespace ompl_dqn::learning

@@ -46,6 +46,13 @@ void TrainerConfig::validate() const {
   if (!(curriculumShare > 0.0 && curriculumShare <= 1.0))
     throw std::invalid_argument("curriculum share must be in (0, 1]");
   if (!(curriculumStart >= 1.0)) throw std::invalid_argument("curriculum start must be at least 1 cell");
+  if (cornerOrientations != 1 && cornerOrientations != 4)
+    throw std::invalid_argument("corner orientations must be 1 (the paper's) or 4");
+  if (!(minPairDistance >= 0.0)) throw std::invalid_argument("min pair distance must be >= 0");
+  if (!(weightAverage >= 0.0 && weightAverage < 1.0))
+    throw std::invalid_argument("weight average tau must be in [0, 1)");
+  if (!(learningRateEnd > 0.0 && learningRateEnd <= 1.0))
+    throw std::invalid_argument("learning rate end fraction must be in (0, 1]");
   encoder.validate();
   agent.validate();
   epsilon.validate();
@@ -53,6 +60,8 @@ void TrainerConfig::validate() const {
   maps.validate();
   if (evalEvery < 0 || evalMaps < 0) throw std::invalid_argument("evaluation options must be >= 0");
   if (evalEvery > 0 && evalMaps < 1) throw std::invalid_argument("evaluation needs at least one map");
+  if (evalObstacles < 0 || evalObstacles > 398)
+    throw std::invalid_argument("evaluation obstacles must be in [0, 398] (0: alternately 75 and 40)");
   if (checkpointEvery < 0) throw std::invalid_argument("checkpoint every must be >= 0");
   if (output.empty()) throw std::invalid_argument("output: the model file must be named");
 }
@@ -60,6 +69,11 @@ void TrainerConfig::validate() const {
 TrainerConfig TrainerConfig::paper() {
   TrainerConfig c;
   c.fixedCorners = true;
+  c.cornerOrientations = 1;
+  c.epsilon.safeShare = 0.0;
+  c.learningRateEnd = 1.0;
+  c.agent.advantageLearning = 0.0;
+  c.weightAverage = 0.0;
   c.curriculum = false;
   c.mdp.progressTerm = false;
   c.agent.loss = TdLoss::Squared;
@@ -73,7 +87,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr char kCheckpointMagic[9] = "OMPLDQNc";
-constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 double uniform01(maps::Rng& rng) { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); }
 
@@ -83,8 +97,9 @@ std::string num(double v) {
   return s.str();
 }
 
-// Every option that shapes the run, as text: the model's metadata, and the checkpoint's fingerprint.
-std::vector<std::pair<std::string, std::string>> describe(const TrainerConfig& c) {
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> describeConfig(const TrainerConfig& c) {
   std::string hidden, files;
   for (int h : c.agent.hidden) hidden += (hidden.empty() ? "" : ",") + std::to_string(h);
   for (const auto& f : c.maps.octomapFiles) files += (files.empty() ? "" : ",") + f;
@@ -101,9 +116,11 @@ std::vector<std::pair<std::string, std::string>> describe(const TrainerConfig& c
       {"n_step", std::to_string(c.nStep)},
       {"hindsight", std::to_string(c.hindsight)},
       {"fixed_corners", std::to_string(c.fixedCorners)},
+      {"corner_orientations", std::to_string(c.cornerOrientations)},
       {"curriculum", std::to_string(c.curriculum)},
       {"curriculum_share", num(c.curriculumShare)},
       {"curriculum_start", num(c.curriculumStart)},
+      {"min_pair_distance", num(c.minPairDistance)},
       {"window_radius", std::to_string(c.encoder.radius)},
       {"visited_channel", std::to_string(c.encoder.visitedChannel)},
       {"distance_scale", num(c.encoder.distanceScale)},
@@ -111,15 +128,19 @@ std::vector<std::pair<std::string, std::string>> describe(const TrainerConfig& c
       {"coarse_block", std::to_string(c.encoder.coarseBlock)},
       {"hidden", hidden},
       {"learning_rate", num(c.agent.adam.learningRate)},
+      {"learning_rate_end", num(c.learningRateEnd)},
+      {"weight_average", num(c.weightAverage)},
       {"gamma", num(c.agent.gamma)},
       {"loss", c.agent.loss == TdLoss::Huber ? "huber" : "squared"},
       {"gradient_clip", num(c.agent.gradientClip)},
       {"target_sync", std::to_string(c.agent.targetSync)},
       {"double_dqn", std::to_string(c.agent.doubleDqn)},
+      {"advantage_learning", num(c.agent.advantageLearning)},
       {"epsilon_start", num(c.epsilon.start)},
       {"epsilon_end", num(c.epsilon.end)},
       {"epsilon_decay_steps", std::to_string(c.epsilon.decaySteps)},
       {"epsilon_exponential", std::to_string(c.epsilon.exponential)},
+      {"epsilon_safe_share", num(c.epsilon.safeShare)},
       {"max_steps", std::to_string(c.mdp.maxSteps)},
       {"progress_term", std::to_string(c.mdp.progressTerm)},
       {"progress_scale", num(c.mdp.progressScale)},
@@ -132,12 +153,15 @@ std::vector<std::pair<std::string, std::string>> describe(const TrainerConfig& c
       {"eval_every", std::to_string(c.evalEvery)},
       {"eval_maps", std::to_string(c.evalMaps)},
       {"eval_seed", std::to_string(c.evalSeed)},
+      {"eval_obstacles", std::to_string(c.evalObstacles)},
   };
 }
 
+namespace {
+
 std::string fingerprint(const TrainerConfig& c) {
   std::string f;
-  for (const auto& [k, v] : describe(c)) f += k + "=" + v + "\n";
+  for (const auto& [k, v] : describeConfig(c)) f += k + "=" + v + "\n";
   return f;
 }
 
@@ -177,6 +201,7 @@ struct Trainer::State {
   double bestEval{-1.0};
   int bestEpisode{0};
   Mlp best;
+  Mlp averaged;  // Polyak average of the online network (weightAverage > 0)
   double wallOffset{0.0};
   Clock::time_point started{Clock::now()};
   // per-episode accumulators
@@ -236,10 +261,12 @@ Trainer::Trainer(const TrainerConfig& config) : s_(std::make_unique<State>(confi
   maps::Rng evalRng(c.evalSeed);
   for (int i = 0; i < c.evalMaps; ++i) {
     maps::RandomWorldOptions o = i % 2 == 0 ? maps::complexWorld() : maps::simpleWorld();
+    if (c.evalObstacles > 0) o.obstacles = c.evalObstacles;
     o.solvableOnly = true;
     s.evalWorlds.push_back(maps::generateRandomWorld(o, evalRng));
   }
   s.best = s.agent.online();
+  s.averaged = s.agent.online();
 }
 
 Trainer::~Trainer() = default;
@@ -298,6 +325,7 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     w.pod(s.bestEval);
     w.pod(static_cast<std::int32_t>(s.bestEpisode));
     w.network(s.best);
+    w.network(s.averaged);
     w.pod(s.wallTime());
     const std::string& bytes = w.finish(kCheckpointMagic, kCheckpointVersion);
     maps::writeFileAtomically(s.checkpointPath(), [&](std::ostream& out) {
@@ -334,11 +362,21 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     }
     // Start and goal: the paper's corners, or a reachable pair within the curriculum's distance.
     maps::Cell start{0, grid->height() - 1}, goal{grid->width() - 1, 0};
+    if (c.fixedCorners && c.cornerOrientations == 4) {
+      const int w = grid->width() - 1, h = grid->height() - 1;
+      const maps::Cell corners[4] = {{0, h}, {w, 0}, {w, h}, {0, 0}};  // TL->BR, BR->TL, TR->BL, BL->TR
+      int k = static_cast<int>(maps::uniformBelow(s.rng, 4));
+      // Random worlds keep only the paper's two corners free; another blocked pair falls back to them.
+      if (!grid->isFree(corners[k]) || !grid->isFree(corners[k ^ 1])) k &= 1;
+      start = corners[k];
+      goal = corners[k ^ 1];
+    }
     bool ok = c.fixedCorners && grid->isFree(start) && grid->isFree(goal);
     if (!ok) {
       const double diag = std::hypot(grid->width(), grid->height());
       const double progress01 = std::min(1.0, s.episode / (c.curriculumShare * c.episodes));
       const double maxD = c.curriculum ? c.curriculumStart + (diag - c.curriculumStart) * progress01 : diag;
+      const double minD = std::min(c.minPairDistance, maxD);
       std::vector<std::size_t> free;
       for (std::size_t i = 0; i < grid->size(); ++i)
         if (grid->cells()[i] == maps::CellState::Free) free.push_back(i);
@@ -349,7 +387,7 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
         for (std::size_t i : free) {
           const maps::Cell g = grid->cellOf(i);
           const double e = std::hypot(double(g.x - start.x), double(g.y - start.y));
-          if (std::isfinite(d[i]) && g != start && e <= maxD) goals.push_back(i);
+          if (std::isfinite(d[i]) && g != start && e <= maxD && e >= minD) goals.push_back(i);
         }
         if (goals.empty()) continue;
         goal = grid->cellOf(goals[maps::uniformBelow(s.rng, goals.size())]);
@@ -361,6 +399,9 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
       continue;
     }
 
+    const double progress01 = static_cast<double>(s.episode) / std::max(1, c.episodes - 1);
+    s.agent.optimiser().setLearningRate(c.agent.adam.learningRate *
+                                        (1.0 - (1.0 - c.learningRateEnd) * std::min(1.0, progress01)));
     GridMdp mdp(*grid, start, goal, mdpc);
     NStepReturns nstep(c.nStep, gamma);
     std::vector<int> actions;
@@ -372,7 +413,9 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     s.encoder.encode(mdp, obs.data());
     while (!mdp.done()) {
       const double eps = c.epsilon.value(s.envSteps);
-      const int a = s.agent.act(obs.data(), eps, s.rng);
+      bool allowed[kActions];
+      for (int m = 0; m < kActions; ++m) allowed[m] = !mdp.collides(m);
+      const int a = s.agent.act(obs.data(), eps, c.epsilon.safeShare, allowed, s.rng);
       const std::uint8_t code = screeningCode(*grid, mdp.agent());
       const StepResult r = mdp.step(a);
       actions.push_back(a);
@@ -394,6 +437,15 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
                                    s.checkpointPath() + " is intact");
         s.lossSum += u.loss;
         ++s.lossCount;
+        if (c.weightAverage > 0.0) {
+          const float tau = static_cast<float>(c.weightAverage);
+          auto& avg = s.averaged.layers();
+          const auto& cur = s.agent.online().layers();
+          for (std::size_t k = 0; k < avg.size(); ++k) {
+            avg[k].w += tau * (cur[k].w - avg[k].w);
+            avg[k].b += tau * (cur[k].b - avg[k].b);
+          }
+        }
       }
     }
     // Hindsight: the same actions, replayed with the final cell as the goal.
@@ -416,13 +468,15 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     row.screened = s.drawn ? static_cast<double>(s.dropped) / static_cast<double>(s.drawn) : 0.0;
     ++s.episode;
     if (c.evalEvery > 0 && (s.episode % c.evalEvery == 0 || s.episode == c.episodes)) {
-      const Evaluation e = evaluate(s.agent, s.encoder, s.evalWorlds, mdpc);
+      const DqnAgent averagedAgent(c.weightAverage > 0.0 ? s.averaged : s.agent.online(), c.agent);
+      const DqnAgent& judged = c.weightAverage > 0.0 ? averagedAgent : s.agent;
+      const Evaluation e = evaluate(judged, s.encoder, s.evalWorlds, mdpc);
       row.evalSuccess = e.success;
       row.evalCollision = e.collision;
       if (row.evalSuccess > s.bestEval) {
         s.bestEval = row.evalSuccess;
         s.bestEpisode = s.episode;
-        s.best = s.agent.online();
+        s.best = judged.online();
       }
     }
     row.wallTime = s.wallTime();
@@ -432,7 +486,8 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     if (c.checkpointEvery > 0 && s.episode % c.checkpointEvery == 0) writeCheckpoint();
   }
   writeCheckpoint();
-  saveModel(makeModel(c.evalEvery > 0 ? DqnAgent(s.best, c.agent) : s.agent, c, s.log), c.output);
+  const Mlp& final = c.evalEvery > 0 ? s.best : c.weightAverage > 0.0 ? s.averaged : s.agent.online();
+  saveModel(makeModel(DqnAgent(final, c.agent), c, s.log), c.output);
 }
 
 void Trainer::resume() {
@@ -469,6 +524,8 @@ void Trainer::resume() {
   s.bestEval = r.pod<double>("best evaluation");
   s.bestEpisode = r.pod<std::int32_t>("best episode");
   s.best = r.network();
+  s.averaged = r.network();
+  if (s.averaged.sizes() != s.agent.online().sizes()) r.fail("network shape differs");
   s.wallOffset = r.pod<double>("wall time");
   s.started = Clock::now();
   std::string csv = csvHeader();
@@ -480,7 +537,7 @@ Model makeModel(const DqnAgent& agent, const TrainerConfig& config, const std::v
   Model m;
   m.encoder = config.encoder;
   m.network = agent.online();
-  for (const auto& [k, v] : describe(config)) m.metadata[k] = v;
+  for (const auto& [k, v] : describeConfig(config)) m.metadata[k] = v;
   m.metadata["episodes"] = std::to_string(log.size());
   double best = -1.0;
   int bestEpisode = 0;

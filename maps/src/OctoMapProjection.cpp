@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "ompl_dqn/maps/AtomicFile.h"
@@ -32,10 +33,11 @@ namespace {
 
 // OctoMap reports progress and faults with fprintf(stderr) and std::cerr ("Writing 17 nodes ... done.").
 // This silences both for the scope of one OctoMap call; what it said is kept for error messages.
-// Not thread-safe: it redirects the process's stderr.
+// It redirects the process's stderr, so one process-wide lock serialises every quiet scope (training runs in
+// threads of one process read their pools concurrently).
 class QuietOctoMap {
  public:
-  QuietOctoMap() : saved_(std::cerr.rdbuf(said_.rdbuf())) {
+  QuietOctoMap() : lock_(mutex()), saved_(std::cerr.rdbuf(said_.rdbuf())) {
     std::fflush(stderr);
     fd_ = ::dup(STDERR_FILENO);
     const int null = ::open("/dev/null", O_WRONLY);
@@ -53,6 +55,11 @@ class QuietOctoMap {
   std::string said() const { return said_.str().substr(0, 200); }
 
  private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;  // first member: held before stderr is touched, released after
   std::ostringstream said_;
   std::streambuf* saved_;
   int fd_{-1};

@@ -114,6 +114,21 @@ TEST(TdTargets, TerminalTruncatedAndDoubleDqnByHand) {
   EXPECT_DOUBLE_EQ(dbl(2), 0.5 + 0.9 * 3.0);  // target's value of the online net's choice
 }
 
+TEST(AdvantageLearning, LowersTargetsOfNonGreedyActionsByAlphaTimesTheGap) {
+  // Bellemare et al. (2016): y -= alpha (max_b Q(s, b) - Q(s, a)). The greedy action's target is unchanged.
+  VecD y(3);
+  y << 1.0, 0.5, -0.2;
+  MatD qs = MatD::Zero(8, 3);
+  qs(4, 0) = 0.8;  // column 0: action 4 is greedy and taken
+  qs(2, 1) = 0.6;  // column 1: greedy 2 (0.6), taken 5 (0.1): gap 0.5
+  qs(5, 1) = 0.1;
+  qs(0, 2) = -0.3;  // column 2: all others 0, so greedy is any zero; taken 0: gap 0.3
+  advantageLearningCorrection<double>(y, qs, {4, 5, 0}, 0.9);
+  EXPECT_DOUBLE_EQ(y(0), 1.0);
+  EXPECT_DOUBLE_EQ(y(1), 0.5 - 0.9 * 0.5);
+  EXPECT_DOUBLE_EQ(y(2), -0.2 - 0.9 * 0.3);
+}
+
 TEST(Adam, FirstStepMovesEachWeightByTheLearningRate) {
   std::mt19937_64 rng(1);
   Mlp net({3, 2}, rng);

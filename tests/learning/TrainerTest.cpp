@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "../maps/TempDir.h"
+#include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/Trainer.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
@@ -138,58 +139,26 @@ TEST(TrainerConfig, EveryBadValueIsNamed) {
   rejects([](TrainerConfig& c) { c.epsilon.end = 2; }, "epsilon");
 }
 
-namespace {
-
-// Greedy success (no safeguards) on unseen simple 20 x 20 worlds, from a random free cell to a reachable goal
-// 4 to 8 cells away (seed 99: never a training seed).
-double greedyOnUnseenPairs(const DqnAgent& agent, const ObservationEncoder& enc) {
-  maps::Rng rng(99);
-  maps::GridSearch search;
-  std::vector<float> o(enc.size());
-  int success = 0, total = 0;
-  while (total < 200) {
-    maps::RandomWorldOptions opt = maps::simpleWorld();
-    const maps::RandomWorld w = maps::generateRandomWorld(opt, rng);
-    const maps::Cell s = w.grid.cellOf(maps::uniformBelow(rng, w.grid.size()));
-    if (!w.grid.isFree(s)) continue;
-    const std::vector<double> d = search.distancesFrom(w.grid, s);
-    std::vector<maps::Cell> goals;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const maps::Cell g = w.grid.cellOf(i);
-      const double e = std::hypot(double(g.x - s.x), double(g.y - s.y));
-      if (std::isfinite(d[i]) && e >= 4 && e <= 8) goals.push_back(g);
-    }
-    if (goals.empty()) continue;
-    GridMdp m(w.grid, s, goals[maps::uniformBelow(rng, goals.size())]);
-    StepResult r;
-    while (!m.done()) {
-      enc.encode(m, o.data());
-      r = m.step(agent.greedyAction(o.data()));
-    }
-    success += r.reachedGoal;
-    ++total;
-  }
-  return success / double(total);
-}
-
-}  // namespace
-
 TEST(Trainer, AShortRunBeatsTheUntrainedNetworkOnUnseenMaps) {
+  // The defaults train for the paper's protocol; 1,500 episodes (about 15 s) already lift the plain greedy
+  // policy on unseen simple maps (seed 555, never a training seed) far above the untrained network.
   TempDir dir;
   TrainerConfig c;
-  c.episodes = 2500;
-  c.maps.pool = 200;
+  c.episodes = 1500;
+  c.maps.maxObstacles = 40;
   c.evalEvery = 0;
-  c.epsilon.decaySteps = 15000;
   c.output = dir.file("short.model");
   Trainer t(c);
   t.run();
   const ObservationEncoder enc(c.encoder);
   std::mt19937_64 rng(c.seed);
   const DqnAgent untrained(enc.size(), c.agent, rng);
-  const double before = greedyOnUnseenPairs(untrained, enc), after = greedyOnUnseenPairs(t.agent(), enc);
+  const auto maps = protocolMaps(40, 200, 555);
+  const double before = evaluatePolicy(maps, networkScorer(untrained, enc), plainGreedy()).successRate();
+  const double after = evaluatePolicy(maps, networkScorer(t.agent(), enc), plainGreedy()).successRate();
   RecordProperty("untrained", std::to_string(before));
   RecordProperty("trained", std::to_string(after));
-  std::cout << "greedy success on unseen pairs: untrained " << before << ", trained " << after << "\n";
+  std::cout << "plain greedy success on 200 unseen simple maps: untrained " << before << ", trained " << after
+            << "\n";
   EXPECT_GE(after - before, 0.25);
 }

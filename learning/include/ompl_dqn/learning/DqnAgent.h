@@ -26,8 +26,12 @@ struct AgentConfig {
   double gamma{0.97};                 ///< Discount.
   TdLoss loss{TdLoss::Huber};         ///< TD loss.
   double gradientClip{10.0};          ///< Global gradient-norm limit (0: none).
-  int targetSync{500};                ///< Updates between hard target syncs (the paper's M).
+  int targetSync{2000};               ///< Updates between hard target syncs (the paper's M).
   bool doubleDqn{true};               ///< Select the next action with the online network.
+  /// \brief Advantage learning (Bellemare et al., 2016, "Increasing the action gap"): the target of Q(s, a)
+  /// is lowered by alpha (max_b Q_target(s, b) - Q_target(s, a)). It keeps the optimal policy and widens the
+  /// gaps between actions, which reward (1) makes a few hundredths wide far from the goal (0: plain DQN).
+  double advantageLearning{0.0};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
 };
@@ -36,8 +40,12 @@ struct AgentConfig {
 struct EpsilonSchedule {
   double start{1.0};        ///< Epsilon at step 0.
   double end{0.05};         ///< Final epsilon.
-  long decaySteps{50000};   ///< Steps over which it decays.
+  long decaySteps{20000};   ///< Steps over which it decays.
   bool exponential{false};  ///< Exponential instead of linear decay.
+  /// \brief Probability that an exploratory move is drawn among the moves that do not collide (the agent sees
+  /// its 3 x 3 neighbourhood) rather than among all 8. Q-learning is off-policy, so this changes only which
+  /// transitions are collected; collisions of greedy moves are still taken and learned.
+  double safeShare{1.0};
   /// \brief Epsilon after \p step environment steps.
   double value(long step) const;
   /// \brief Throws std::invalid_argument naming the option.
@@ -61,6 +69,16 @@ Eigen::Matrix<S, Eigen::Dynamic, 1> tdTargets(
     y(j) = rewards(j) + discounts(j) * qNextTarget(a, j);
   }
   return y;
+}
+
+/// \brief Advantage learning's correction, in place: y_j -= alpha (max_b qState(b, j) - qState(actions_j,
+/// j)), where qState holds the target network's Q-values of the states s_j themselves.
+template <typename S>
+void advantageLearningCorrection(Eigen::Matrix<S, Eigen::Dynamic, 1>& y,
+                                 const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& qState,
+                                 const std::vector<int>& actions, S alpha) {
+  for (Eigen::Index j = 0; j < y.size(); ++j)
+    y(j) -= alpha * (qState.col(j).maxCoeff() - qState(actions[static_cast<std::size_t>(j)], j));
 }
 
 /// \brief Mean TD loss over the batch of Q(s_j, a_j) = q(actions_j, j) against \p targets, and its gradient
@@ -108,6 +126,10 @@ class DqnAgent {
   void qValues(const float* observation, float* q) const;
   /// \brief Epsilon-greedy: a uniformly random action with probability \p epsilon, else greedyAction().
   int act(const float* observation, double epsilon, std::mt19937_64& rng) const;
+  /// \brief As act(), but an exploratory move is drawn, with probability \p safeShare, among the moves
+  /// \p allowed marks (all 8 when none is allowed).
+  int act(const float* observation, double epsilon, double safeShare, const bool allowed[kActions],
+          std::mt19937_64& rng) const;
 
   /// \brief The online network.
   const Mlp& online() const { return online_; }

@@ -112,6 +112,8 @@ class Adam {
   void setSteps(long t) { t_ = t; }
   /// \brief The configuration.
   const AdamConfig& config() const { return config_; }
+  /// \brief Changes the step size (learning-rate schedules).
+  void setLearningRate(double lr) { config_.learningRate = lr; }
 
  private:
   AdamConfig config_;

@@ -22,10 +22,10 @@ namespace ompl_dqn::learning {
 struct TrainingMaps {
   int width{20};         ///< Random world width.
   int height{20};        ///< Random world height.
-  int minObstacles{40};  ///< Obstacles of a random world are drawn uniformly in [min, max]
+  int minObstacles{0};   ///< Obstacles of a random world are drawn uniformly in [min, max]
   int maxObstacles{75};  ///< (the paper's two kinds: 40 simple, 75 complex).
-  int pool{1000};        ///< Random worlds generated once, written as .bt and read back (0: a fresh world
-                         ///< in memory every episode).
+  int pool{0};  ///< Random worlds generated once, written as .bt and read back (0: a fresh world in memory
+                ///< every episode, so that no training map is seen twice).
   std::vector<std::string> octomapFiles;  ///< Real .bt/.ot maps (e.g. geb079.bt), random start/goal pairs.
   maps::OctoMapProjection projection;     ///< How the real maps are projected.
   double octomapShare{0.0};               ///< Fraction of episodes on the real maps (when given).
@@ -35,7 +35,7 @@ struct TrainingMaps {
 
 /// \brief Every option of a training run. Each component validates its own part.
 struct TrainerConfig {
-  int episodes{10000};                ///< Episodes to run.
+  int episodes{6000};                 ///< Episodes to run.
   std::uint64_t seed{1};              ///< The one seed of the run.
   std::string replay{"screened"};     ///< "uniform" (the paper's DQN) or "screened".
   ScreeningConfig screening;          ///< Screening rule.
@@ -45,20 +45,39 @@ struct TrainerConfig {
   std::size_t warmup{1000};           ///< Transitions stored before the first update.
   int nStep{1};                       ///< n-step returns (1: one-step TD).
   bool hindsight{false};              ///< Also store each episode relabelled with its final cell as goal.
-  bool fixedCorners{false};           ///< Train from top-left to bottom-right only (the paper's setting).
-  bool curriculum{true};        ///< Start/goal distance grows over the first curriculumShare of episodes.
+  /// \brief Train on corner-to-corner pairs, as the paper tests (start top-left, goal bottom-right), instead
+  /// of pairs drawn over free space. With reward (1) the start-goal distance c scales every penalty, and only
+  /// long pairs keep detours cheap; safe exploration (epsilon.safeShare) is what lets such episodes reach
+  /// the goal at all.
+  bool fixedCorners{true};
+  /// \brief With fixedCorners: 1 uses only the paper's orientation; 4 draws one of the map's four diagonals
+  /// and directions each episode (goals in every direction, the same distance structure).
+  int cornerOrientations{1};
+  bool curriculum{false};       ///< Start/goal distance grows over the first curriculumShare of episodes.
   double curriculumShare{0.5};  ///< Fraction of the episodes over which the curriculum widens.
   double curriculumStart{3.0};  ///< Largest start-goal distance (cells) at episode 0.
-  EncoderConfig encoder;        ///< Observation.
-  AgentConfig agent;            ///< Learner.
-  EpsilonSchedule epsilon;      ///< Exploration.
-  MdpConfig mdp;                ///< Reward and step limit (gamma is taken from agent).
-  TrainingMaps maps;            ///< Training set.
-  int evalEvery{100};           ///< Episodes between greedy evaluations (0: never).
-  int evalMaps{100};            ///< Unseen solvable paper maps of the evaluation (half complex, half simple).
+  /// \brief Smallest start-goal distance (cells, as the crow flies) of a drawn pair, capped by the
+  /// curriculum's largest. Reward (1) scales deviations by that distance c, so very near pairs make every
+  /// detour cost the full -1 a step.
+  double minPairDistance{0.0};
+  EncoderConfig encoder;  ///< Observation.
+  AgentConfig agent;      ///< Learner.
+  /// \brief The learning rate falls linearly from agent.adam.learningRate at the first episode to this
+  /// fraction of it at the last (1: constant). Late small steps keep the greedy policy from flipping between
+  /// evaluations: its action gaps are a few hundredths far from the goal.
+  double learningRateEnd{0.05};
+  /// \brief Polyak averaging: after every update the averaged network moves a fraction tau towards the online
+  /// one; evaluations, the best network and the model use the average (0: off, the online network is used).
+  double weightAverage{0.0};
+  EpsilonSchedule epsilon;  ///< Exploration.
+  MdpConfig mdp;            ///< Reward and step limit (gamma is taken from agent).
+  TrainingMaps maps;        ///< Training set.
+  int evalEvery{100};       ///< Episodes between greedy evaluations (0: never).
+  int evalMaps{100};        ///< Unseen solvable paper maps of the evaluation (half complex, half simple).
   std::uint64_t evalSeed{1000003};  ///< Seed of the evaluation maps (never used for training maps).
-  int checkpointEvery{500};         ///< Episodes between checkpoints (0: only at the end and on interrupt).
-  std::string output;               ///< Model file; the log is OUTPUT.csv, the checkpoint OUTPUT.ckpt.
+  int evalObstacles{0};      ///< Obstacles of the evaluation maps (0: alternately complex 75 and simple 40).
+  int checkpointEvery{500};  ///< Episodes between checkpoints (0: only at the end and on interrupt).
+  std::string output;        ///< Model file; the log is OUTPUT.csv, the checkpoint OUTPUT.ckpt.
   /// \brief Throws std::invalid_argument naming the option (batch larger than the buffer, ...).
   void validate() const;
   /// \brief The paper's setting exactly as written: fixed corners, reward (1) alone, squared loss, no Double
@@ -120,6 +139,10 @@ class Trainer {
   struct State;
   std::unique_ptr<State> s_;
 };
+
+/// \brief Every option of \p config that shapes a run, as (name, value) text: the model's metadata and the
+/// checkpoint's fingerprint.
+std::vector<std::pair<std::string, std::string>> describeConfig(const TrainerConfig& config);
 
 /// \brief The model file content for \p agent under \p config.
 Model makeModel(const DqnAgent& agent, const TrainerConfig& config, const std::vector<EpisodeLog>& log);
