@@ -24,6 +24,7 @@ target_include_directories(test_maps SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(test_maps PRIVATE ${OCTOMAP_LIBRARIES} PkgConfig::CAIRO)
 
 ompl_dqn_test(test_learning
+  learning/ExperimentTest.cpp
   learning/GridMdpTest.cpp
   learning/ModelFileTest.cpp
   learning/NetworkTest.cpp
@@ -43,6 +44,8 @@ target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
 if(OMPL_DQN_BUILD_DEMOS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/cli_test.sh $<TARGET_FILE:ompl_dqn>)
   set_tests_properties(cli PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
+  add_test(NAME interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/interrupt_test.sh $<TARGET_FILE:ompl_dqn>)
+  set_tests_properties(interrupt PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
 endif()
 
 if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE)

@@ -41,5 +41,7 @@ int convertCommand(const std::vector<std::string>& args);
 int benchmarkCommand(const std::vector<std::string>& args);
 int trainCommand(const std::vector<std::string>& args);
 int planCommand(const std::vector<std::string>& args);
+int reproduceCommand(const std::vector<std::string>& args);
+int inspectCommand(const std::vector<std::string>& args);
 
 }  // namespace ompl_dqn::cli

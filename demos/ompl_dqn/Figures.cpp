@@ -118,11 +118,15 @@ void writeLineChart(const std::string& file, const std::string& title, const std
     const Panel& panel = panels[p];
     const double x0 = left + p * (panelW + gap);
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+    const auto include = [&](double x, double y) {
+      if (!std::isfinite(y) || (panel.logY && y <= 0)) return;
+      xlo = std::min(xlo, x), xhi = std::max(xhi, x);
+      ylo = std::min(ylo, y), yhi = std::max(yhi, y);
+    };
     for (const Series& s : panel.series)
       for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-        if (!std::isfinite(s.y[i]) || (panel.logY && s.y[i] <= 0)) continue;
-        xlo = std::min(xlo, s.x[i]), xhi = std::max(xhi, s.x[i]);
-        ylo = std::min(ylo, s.y[i]), yhi = std::max(yhi, s.y[i]);
+        include(s.x[i], s.y[i]);
+        if (i < s.low.size() && i < s.high.size()) include(s.x[i], s.low[i]), include(s.x[i], s.high[i]);
       }
     if (!(xlo < xhi)) xlo = 0, xhi = std::max(1.0, xhi);
     if (std::isfinite(panel.ymin)) ylo = panel.ymin;
@@ -156,6 +160,29 @@ void writeLineChart(const std::string& file, const std::string& title, const std
     cairo_stroke(cr);
     text(cr, x0 + panelW / 2, top + panelH + 40, panel.xlabel, 0.5);
     rotatedText(cr, x0 - 56, top + panelH / 2, panel.ylabel);
+    // Bands first, under every line: each run of finite points is one translucent polygon.
+    for (const Series& s : panel.series) {
+      const std::size_t n = std::min({s.x.size(), s.low.size(), s.high.size()});
+      const auto ok = [&](std::size_t i) {
+        return std::isfinite(s.low[i]) && std::isfinite(s.high[i]) && !(panel.logY && s.low[i] <= 0);
+      };
+      cairo_set_source_rgba(cr, s.colour.r, s.colour.g, s.colour.b, 0.22);
+      for (std::size_t i = 0; i < n;) {
+        if (!ok(i)) {
+          ++i;
+          continue;
+        }
+        std::size_t j = i;
+        while (j < n && ok(j)) ++j;
+        cairo_move_to(cr, fx(s.x[i]), fy(std::clamp(s.high[i], ylo, yhi)));
+        for (std::size_t k = i + 1; k < j; ++k)
+          cairo_line_to(cr, fx(s.x[k]), fy(std::clamp(s.high[k], ylo, yhi)));
+        for (std::size_t k = j; k-- > i;) cairo_line_to(cr, fx(s.x[k]), fy(std::clamp(s.low[k], ylo, yhi)));
+        cairo_close_path(cr);
+        cairo_fill(cr);
+        i = j;
+      }
+    }
     int legend = 0;
     for (const Series& s : panel.series) {
       cairo_set_source_rgb(cr, s.colour.r, s.colour.g, s.colour.b);

@@ -21,11 +21,12 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
 
 /// One line of a line chart.
 struct Series {
-  std::string name;       ///< Legend text.
-  std::vector<double> x;  ///< Abscissae.
-  std::vector<double> y;  ///< Ordinates (NaN: gap).
-  maps::Colour colour;    ///< Colour.
-  bool points{false};     ///< Draw markers instead of a line.
+  std::string name;               ///< Legend text.
+  std::vector<double> x;          ///< Abscissae.
+  std::vector<double> y;          ///< Ordinates (NaN: gap).
+  maps::Colour colour;            ///< Colour.
+  bool points{false};             ///< Draw markers instead of a line.
+  std::vector<double> low, high;  ///< A band around the line, shaded (empty: none).
 };
 
 /// One panel of a line chart.

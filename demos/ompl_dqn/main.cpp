@@ -25,6 +25,10 @@ const char* kUsage =
     "  benchmark   run an OMPL benchmark of RRT, RRTConnect, PRM, RRT*, GridDijkstra, GridAStar, GridGreedy\n"
     "              and trained models (--model NAME=FILE) on a map set; writes the OMPL log, its SQLite\n"
     "              database, a Markdown summary and figures\n"
+    "  reproduce   the paper's comparison (uniform vs screened replay, complex and simple maps) with K "
+    "seeds,\n"
+    "              in the paper's setting and the project's defaults; writes RESULTS.md, tables and figures\n"
+    "  inspect     what a model file holds: observation, network, training options, a CRC of its weights\n"
     "\n"
     "Run 'ompl_dqn COMMAND --help' for the options of a command.\n";
 
@@ -43,6 +47,8 @@ int main(int argc, char** argv) {
     if (command == "benchmark") return ompl_dqn::cli::benchmarkCommand(args);
     if (command == "train") return ompl_dqn::cli::trainCommand(args);
     if (command == "plan") return ompl_dqn::cli::planCommand(args);
+    if (command == "reproduce") return ompl_dqn::cli::reproduceCommand(args);
+    if (command == "inspect") return ompl_dqn::cli::inspectCommand(args);
     std::cerr << "ompl_dqn: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const ompl_dqn::cli::UsageError& e) {

@@ -1,0 +1,42 @@
+// ompl_dqn inspect MODEL: what a model file holds (observation, network, training options and results) and
+// a CRC-32 of its weights, so that two models can be compared without their wall-time metadata.
+
+#include <boost/crc.hpp>
+#include <iomanip>
+#include <iostream>
+
+#include "Cli.h"
+#include "ompl_dqn/learning/ModelFile.h"
+#include "ompl_dqn/learning/ObservationEncoder.h"
+
+namespace ompl_dqn::cli {
+
+int inspectCommand(const std::vector<std::string>& args) {
+  po::options_description o("Options");
+  o.add_options()("model", po::value<std::string>()->required(), "model file from ompl_dqn train");
+  po::positional_options_description pos;
+  pos.add("model", 1);
+  po::variables_map vm;
+  if (!parse("inspect", "MODEL", o, pos, args, vm)) return 0;
+  const std::string file = vm["model"].as<std::string>();
+  const learning::Model m = learning::loadModel(file);
+  boost::crc_32_type crc;
+  std::size_t weights = 0;
+  for (const auto& layer : m.network.layers()) {
+    crc.process_bytes(layer.w.data(), sizeof(float) * static_cast<std::size_t>(layer.w.size()));
+    crc.process_bytes(layer.b.data(), sizeof(float) * static_cast<std::size_t>(layer.b.size()));
+    weights += static_cast<std::size_t>(layer.w.size() + layer.b.size());
+  }
+  const learning::EncoderConfig& e = m.encoder;
+  std::cout << file << "\n  observation: window radius " << e.radius << ", visited channel "
+            << (e.visitedChannel ? "on" : "off") << ", coarse radius " << e.coarseRadius << " (block "
+            << e.coarseBlock << "), distance scale " << e.distanceScale << ": "
+            << learning::ObservationEncoder(e).size() << " inputs\n  network:";
+  for (int s : m.network.sizes()) std::cout << " " << s;
+  std::cout << " (" << weights << " weights)\n  weights_crc32: " << std::hex << std::setw(8)
+            << std::setfill('0') << crc.checksum() << std::dec << "\n";
+  for (const auto& [k, v] : m.metadata) std::cout << "  " << k << ": " << v << "\n";
+  return 0;
+}
+
+}  // namespace ompl_dqn::cli

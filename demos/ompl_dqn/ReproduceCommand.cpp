@@ -1,0 +1,716 @@
+// ompl_dqn reproduce: the paper's comparison (section 3) rerun with K seeds, evaluated on its 20-map protocol
+// and on 1000 unseen maps, in the paper's setting and in the project's defaults; tables with intervals,
+// Figure 3 (loss with a band over seeds), Figures 4-11 (paths of both replays) and RESULTS.md.
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "Cli.h"
+#include "Figures.h"
+#include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ModelFile.h"
+#include "ompl_dqn/learning/Trainer.h"
+#include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Render.h"
+
+namespace ompl_dqn::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using learning::Interval;
+
+std::atomic<bool> gStop{false};
+extern "C" void onReproduceSignal(int) { gStop.store(true); }
+
+// A map kind of the paper, with its reported success rates (20 maps, one run each).
+struct Kind {
+  std::string name;
+  int obstacles;
+  double paperUniform, paperScreened;  // the paper's DQN and improved DQN
+  std::uint64_t protocolSeed, testSeed;
+};
+const std::vector<Kind> kKinds{{"complex", 75, 0.55, 0.70, 20211, 9000001},
+                               {"simple", 40, 0.75, 0.90, 20212, 9000002}};
+
+// The arms beyond the paper's two replays (ablations of the project's defaults, screened replay).
+const std::vector<std::string> kAblations{"key=code+action", "cap=2", "double-dqn=off", "no-progress-term"};
+
+struct Options {
+  int seeds{5};
+  int episodes{0};       // defaults setting (0: TrainerConfig default)
+  int paperEpisodes{0};  // paper setting (0: the same as episodes)
+  int protocolMaps{20};
+  int testMaps{1000};
+  int evalMaps{100};
+  int evalEvery{100};
+  int jobs{2};
+  bool ablations{false};
+  std::vector<std::string> kinds{"complex", "simple"};
+  std::vector<std::string> settings{"paper", "curriculum", "defaults"};
+  int ablationSeeds{3};
+  std::vector<std::string> ablationKinds{"complex"};
+  std::string output{"results"};
+  std::pair<std::size_t, std::size_t> shard{0, 1};
+  bool sharded{false};
+  bool quick{false};
+};
+
+struct RunSpec {
+  std::string setting, kind, replay;
+  std::uint64_t seed{1};
+  std::string name() const {
+    std::string s = setting;
+    for (char& ch : s)
+      if (ch == '=' || ch == '+') ch = '_';
+    return s + "_" + kind + "_" + replay + "_s" + std::to_string(seed);
+  }
+};
+
+// What one trained model did.
+struct RunResult {
+  RunSpec spec;
+  std::map<std::string, double> v;  // metrics by name, as written to NAME.result
+  double get(const std::string& k) const {
+    auto it = v.find(k);
+    return it == v.end() ? NAN : it->second;
+  }
+};
+
+const Kind& kindOf(const std::string& name) {
+  for (const Kind& k : kKinds)
+    if (k.name == name) return k;
+  throw UsageError("--kinds: unknown kind '" + name + "' (complex, simple)");
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::path& runs) {
+  const Kind& kind = kindOf(r.kind);
+  learning::TrainerConfig c =
+      r.setting == "paper" ? learning::TrainerConfig::paper() : learning::TrainerConfig{};
+  if (r.setting ==
+      "curriculum") {  // the project's first defaults: free pairs, a curriculum, plain epsilon-greedy
+    c.fixedCorners = false;
+    c.curriculum = true;
+    c.epsilon.safeShare = 0.0;
+    c.epsilon.decaySteps = 50000;
+    c.agent.targetSync = 500;
+    c.learningRateEnd = 1.0;
+  }
+  if (r.setting == "key=code+action") c.screening.key = learning::ScreeningKey::CodeAndAction;
+  if (r.setting == "cap=2") c.screening.maxPerKey = 2;
+  if (r.setting == "double-dqn=off") c.agent.doubleDqn = false;
+  if (r.setting == "no-progress-term") c.mdp.progressTerm = false;
+  c.replay = r.replay;
+  c.seed = r.seed;
+  const int episodes = o.episodes > 0 ? o.episodes : c.episodes;
+  c.episodes = r.setting == "paper" && o.paperEpisodes > 0 ? o.paperEpisodes : episodes;
+  // The paper trains and tests on one kind; the defaults train on up to the kind's obstacle count.
+  c.maps.maxObstacles = kind.obstacles;
+  c.maps.minObstacles = r.setting == "paper" || r.setting == "curriculum"
+                            ? kind.obstacles
+                            : std::min(c.maps.minObstacles, kind.obstacles);
+  c.evalObstacles = kind.obstacles;
+  c.evalMaps = o.evalMaps;
+  c.evalEvery = o.evalEvery;
+  c.checkpointEvery = std::max(1, c.episodes / 10);
+  c.output = (runs / (r.name() + ".model")).string();
+  return c;
+}
+
+// The options a stored result depends on beyond the training config (which the checkpoint checks).
+std::string signature(const RunSpec& r, const Options& o, const fs::path& runs) {
+  const learning::TrainerConfig c = configFor(r, o, runs);
+  std::ostringstream s;
+  s << "episodes=" << c.episodes << ";protocol=" << o.protocolMaps << ";test=" << o.testMaps
+    << ";eval=" << o.evalMaps << "/" << o.evalEvery << ";replay=" << c.replay << ";seed=" << c.seed;
+  return s.str();
+}
+
+std::string percent(double v, int digits = 1) {
+  if (!std::isfinite(v)) return "–";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << 100.0 * v;
+  return s.str();
+}
+
+std::string withInterval(const Interval& i, bool asPercent = true, int digits = 1) {
+  if (i.n == 0 || !std::isfinite(i.mean)) return "–";
+  std::ostringstream s;
+  const auto f = [&](double x) {
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(digits) << (asPercent ? 100.0 * x : x);
+    return t.str();
+  };
+  s << f(i.mean);
+  if (i.n > 1) s << " [" << f(i.low) << ", " << f(i.high) << "]";
+  return s.str();
+}
+
+// Trains (or resumes) one run, evaluates it and writes NAME.result atomically.
+RunResult runOne(const RunSpec& spec, const Options& o, const fs::path& runs, std::mutex& printMutex) {
+  const Kind& kind = kindOf(spec.kind);
+  const learning::TrainerConfig c = configFor(spec, o, runs);
+  auto trainer = std::make_unique<learning::Trainer>(c);
+  if (fs::exists(c.output + ".ckpt")) {
+    try {
+      trainer->resume();
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(printMutex);
+      std::cerr << "  " << spec.name() << ": not resuming (" << e.what() << "); training from scratch\n";
+      trainer = std::make_unique<learning::Trainer>(c);
+    }
+  }
+  const int every = std::max(1, c.episodes / 4);
+  trainer->run(&gStop, [&](const learning::EpisodeLog& row, const learning::TrainerConfig& cfg) {
+    if (row.episode % every != 0 || row.episode == cfg.episodes) return;
+    std::lock_guard<std::mutex> lock(printMutex);
+    std::cerr << "  " << spec.name() << ": episode " << row.episode << "/" << cfg.episodes << "\n";
+  });
+  RunResult res{spec, {}};
+  if (gStop.load()) return res;
+  const learning::Model model = learning::loadModel(c.output);
+  const learning::ObservationEncoder encoder(model.encoder);
+  const learning::DqnAgent agent(model.network, c.agent);
+  const learning::ActionScorer score = learning::networkScorer(agent, encoder);
+  const auto protocol = learning::protocolMaps(kind.obstacles, o.protocolMaps, kind.protocolSeed);
+  const auto test = learning::protocolMaps(kind.obstacles, o.testMaps, kind.testSeed);
+  const learning::PolicyOutcome pp = learning::evaluatePolicy(protocol, score, learning::plainGreedy());
+  const learning::PolicyOutcome ps = learning::evaluatePolicy(protocol, score, learning::plannerSafeguards());
+  const learning::PolicyOutcome tp = learning::evaluatePolicy(test, score, learning::plainGreedy());
+  const learning::PolicyOutcome ts = learning::evaluatePolicy(test, score, learning::plannerSafeguards());
+  const auto& log = trainer->log();
+  const double threshold = kind.paperScreened;
+  res.v = {{"episodes", static_cast<double>(log.size())},
+           {"steps", static_cast<double>(trainer->environmentSteps())},
+           {"wall_time_s", log.empty() ? 0.0 : log.back().wallTime},
+           {"eval_best", std::stod(model.metadata.count("eval_success") ? model.metadata.at("eval_success")
+                                                                        : std::string("nan"))},
+           {"loss_converged_episode", static_cast<double>(learning::lossConvergenceEpisode(log))},
+           {"eval_first_at_threshold", static_cast<double>(learning::firstEvaluationAtLeast(log, threshold))},
+           {"eval_stays_at_threshold", static_cast<double>(learning::evaluationStaysAtLeast(log, threshold))},
+           {"protocol_plain", pp.successRate()},
+           {"protocol_safeguards", ps.successRate()},
+           {"test_plain", tp.successRate()},
+           {"test_plain_length_ratio", tp.medianLengthRatio()},
+           {"test_safeguards", ts.successRate()},
+           {"test_safeguards_length_ratio", ts.medianLengthRatio()}};
+  std::ostringstream text;
+  text << std::setprecision(10) << "signature " << signature(spec, o, runs) << "\n";
+  for (const auto& [k, v] : res.v) text << k << " " << v << "\n";
+  maps::writeFileAtomically((runs / (spec.name() + ".result")).string(),
+                            [&](std::ostream& out) { out << text.str(); });
+  fs::remove(c.output + ".ckpt");  // the replay buffer inside makes it tens of MB; the run is complete
+  return res;
+}
+
+// NAME.result, when it exists and was made with the same options.
+bool loadResult(const RunSpec& spec, const Options& o, const fs::path& runs, RunResult& res) {
+  std::ifstream in(runs / (spec.name() + ".result"));
+  if (!in) return false;
+  std::string key, sig;
+  if (!(in >> key) || key != "signature" || !(in >> sig) || sig != signature(spec, o, runs)) return false;
+  res = {spec, {}};
+  double v;
+  while (in >> key) {
+    std::string value;
+    in >> value;
+    try {
+      v = std::stod(value);
+    } catch (const std::exception&) {
+      v = NAN;
+    }
+    res.v[key] = v;
+  }
+  return true;
+}
+
+// Per-episode mean loss of a run's CSV log.
+std::vector<double> lossCurve(const std::string& csv) {
+  std::ifstream in(csv);
+  std::vector<double> loss;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string field;
+    for (int k = 0; k < 5 && std::getline(row, field, ','); ++k) {
+    }
+    try {
+      loss.push_back(field.empty() ? NAN : std::stod(field));
+    } catch (const std::exception&) {
+      loss.push_back(NAN);
+    }
+  }
+  return loss;
+}
+
+struct GreedyBaseline {
+  learning::PolicyOutcome protocolPlain, protocolSafe, testPlain, testSafe;
+};
+
+GreedyBaseline gridGreedy(const Kind& kind, const Options& o) {
+  const auto protocol = learning::protocolMaps(kind.obstacles, o.protocolMaps, kind.protocolSeed);
+  const auto test = learning::protocolMaps(kind.obstacles, o.testMaps, kind.testSeed);
+  const learning::ActionScorer g = learning::greedyDistanceScores;
+  return {learning::evaluatePolicy(protocol, g, learning::plainGreedy()),
+          learning::evaluatePolicy(protocol, g, learning::plannerSafeguards()),
+          learning::evaluatePolicy(test, g, learning::plainGreedy()),
+          learning::evaluatePolicy(test, g, learning::plannerSafeguards())};
+}
+
+// The interval clipped to the values the metric can take (a rate lies in [0, 1], a length ratio is >= 1):
+// with few seeds Student's t reaches past them.
+Interval clipped(Interval i, double lo, double hi) {
+  i.low = std::max(i.low, lo);
+  i.high = std::min(i.high, hi);
+  return i;
+}
+
+Interval over(const std::vector<const RunResult*>& rs, const std::string& key, double lo = 0.0,
+              double hi = 1.0) {
+  std::vector<double> v;
+  for (const RunResult* r : rs) v.push_back(r->get(key));
+  return clipped(learning::meanInterval(v), lo, hi);
+}
+
+// Paired differences screened - uniform over the seeds both have.
+Interval pairedDifference(const std::vector<const RunResult*>& screened,
+                          const std::vector<const RunResult*>& uniform, const std::string& key) {
+  std::vector<double> d;
+  for (const RunResult* s : screened)
+    for (const RunResult* u : uniform)
+      if (s->spec.seed == u->spec.seed) d.push_back(s->get(key) - u->get(key));
+  return clipped(learning::meanInterval(d), -1.0, 1.0);
+}
+
+std::string episodeCell(const Interval& i, int never) {
+  std::ostringstream s;
+  s << withInterval(i, false, 0);
+  if (never > 0) s << " (" << never << " never)";
+  return s.str();
+}
+
+void figure3(const std::string& file, const std::string& title,
+             const std::map<std::string, std::vector<std::vector<double>>>& curves) {
+  Panel panel{"episode", "mean TD loss per episode (log)", {}, true};
+  std::size_t colour = 0;
+  for (const auto& [replay, runs] : curves) {
+    std::size_t n = 0;
+    for (const auto& c : runs) n = std::max(n, c.size());
+    if (n == 0) continue;
+    const std::size_t w = std::max<std::size_t>(1, n / 60);
+    std::vector<std::vector<double>> smooth;
+    for (const auto& c : runs) smooth.push_back(movingAverage(c, w));
+    Series s{replay + " (" + std::to_string(runs.size()) + " seeds, 95 % band)",
+             {},
+             {},
+             seriesColour(colour++),
+             false,
+             {},
+             {}};
+    for (std::size_t e = 0; e < n; ++e) {
+      std::vector<double> at;
+      for (const auto& c : smooth)
+        if (e < c.size() && std::isfinite(c[e]) && c[e] > 0) at.push_back(c[e]);
+      const Interval i = learning::meanInterval(at);
+      s.x.push_back(static_cast<double>(e + 1));
+      s.y.push_back(i.mean);
+      s.low.push_back(i.n > 1 ? std::max(i.low, i.mean * 0.05) : NAN);
+      s.high.push_back(i.n > 1 ? i.high : NAN);
+    }
+    panel.series.push_back(std::move(s));
+  }
+  writeLineChart(file, title, {panel});
+}
+
+std::vector<maps::WorldPoint> worldPath(const maps::OccupancyGrid& g, const std::vector<maps::Cell>& cells) {
+  std::vector<maps::WorldPoint> p;
+  for (const maps::Cell& c : cells) p.push_back(g.cellCenter(c));
+  return p;
+}
+
+// Figures 4-11: one test map of the protocol with the plain greedy paths of both replays (seed = first).
+std::vector<std::string> pathFigures(const Kind& kind, const std::string& setting, const Options& o,
+                                     const fs::path& runs, const fs::path& figures, int count) {
+  std::vector<std::string> written;
+  const auto protocol =
+      learning::protocolMaps(kind.obstacles, std::min(count, o.protocolMaps), kind.protocolSeed);
+  std::map<std::string, std::vector<std::vector<maps::Cell>>> paths;
+  for (const std::string replay : {"uniform", "screened"}) {
+    const RunSpec spec{setting, kind.name, replay, 1};
+    const std::string file = (runs / (spec.name() + ".model")).string();
+    if (!fs::exists(file)) return written;
+    const learning::Model m = learning::loadModel(file);
+    const learning::ObservationEncoder enc(m.encoder);
+    const learning::DqnAgent agent(m.network, learning::AgentConfig{});
+    learning::evaluatePolicy(protocol, learning::networkScorer(agent, enc), learning::plainGreedy(),
+                             &paths[replay]);
+  }
+  for (std::size_t i = 0; i < protocol.size(); ++i) {
+    const maps::RandomWorld& w = protocol[i];
+    maps::RenderOptions r;
+    r.cellPixels = 18;
+    r.start = w.start;
+    r.goal = w.goal;
+    r.title = kind.name + " test map " + std::to_string(i + 1) + ", " + setting + " setting";
+    const maps::Colour colours[2] = {{0.9, 0.45, 0.0}, {0.1, 0.35, 0.85}};
+    int k = 0;
+    for (const std::string replay : {"uniform", "screened"}) {
+      const auto& p = paths[replay][i];
+      const bool reached = !p.empty() && p.back() == w.goal;
+      r.paths.push_back({worldPath(w.grid, p), colours[k++], replay + (reached ? ": reached" : ": failed")});
+    }
+    const std::string name = "paths_" + setting + "_" + kind.name + "_" + std::to_string(i + 1) + ".png";
+    maps::renderPng(w.grid, (figures / name).string(), r);
+    written.push_back(name);
+  }
+  return written;
+}
+
+std::string describeDefaults() {
+  std::ostringstream s;
+  for (const auto& [k, v] : learning::describeConfig(learning::TrainerConfig{}))
+    if (k != "seed" && k != "output") s << (s.tellp() > 0 ? ", " : "") << "`" << k << "`=" << v;
+  return s.str();
+}
+
+}  // namespace
+
+int reproduceCommand(const std::vector<std::string>& args) {
+  Options o;
+  const learning::TrainerConfig d;
+  po::options_description opts("Options");
+  opts.add_options()(
+      "output", po::value<std::string>()->default_value(o.output),
+      "directory of RESULTS.md; figures and tables go to OUTPUT/reproduce, the trained runs to "
+      "OUTPUT/reproduce/runs")("seeds", po::value<int>()->default_value(o.seeds),
+                               "training seeds per arm (1..K, the same for both replays)")(
+      "episodes", po::value<int>()->default_value(d.episodes), "training episodes of the defaults setting")(
+      "paper-episodes", po::value<int>()->default_value(0),
+      "training episodes of the paper setting (0: --episodes)")(
+      "protocol-maps", po::value<int>()->default_value(o.protocolMaps), "maps of the paper's test protocol")(
+      "test-maps", po::value<int>()->default_value(o.testMaps), "unseen solvable test maps per kind")(
+      "eval-maps", po::value<int>()->default_value(o.evalMaps),
+      "evaluation maps during training (model selection; never the test maps)")(
+      "eval-every", po::value<int>()->default_value(o.evalEvery), "episodes between evaluations")(
+      "kinds", po::value<std::string>()->default_value("complex,simple"), "map kinds")(
+      "settings", po::value<std::string>()->default_value("paper,curriculum,defaults"),
+      "settings: paper (as written), curriculum (the project's first defaults: free start/goal pairs with a "
+      "distance curriculum, plain epsilon-greedy), defaults (the project's)")(
+      "ablation-seeds", po::value<int>()->default_value(o.ablationSeeds),
+      "seeds of each ablation arm of the defaults (screened replay, complex maps): key=code+action, cap=2, "
+      "double-dqn=off, no-progress-term (0: no ablations)")(
+      "jobs",
+      po::value<int>()->default_value(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))),
+      "runs trained at once")(
+      "shard", po::value<std::string>(),
+      "i/n: train and evaluate only runs i, i+n, ... (no report; run once more without "
+      "--shard to collect)")("quick", po::bool_switch(),
+                             "a reduced run for smoke tests: 2 seeds, 300 episodes, 100 test maps");
+  po::variables_map vm;
+  if (!parse("reproduce", "[--output DIR] [--seeds K] [--quick] [--shard i/n] [--ablations]", opts, {}, args,
+             vm))
+    return 0;
+  o.output = vm["output"].as<std::string>();
+  o.seeds = vm["seeds"].as<int>();
+  o.episodes = vm["episodes"].as<int>();
+  o.paperEpisodes = vm["paper-episodes"].as<int>();
+  o.protocolMaps = vm["protocol-maps"].as<int>();
+  o.testMaps = vm["test-maps"].as<int>();
+  o.evalMaps = vm["eval-maps"].as<int>();
+  o.evalEvery = vm["eval-every"].as<int>();
+  o.jobs = vm["jobs"].as<int>();
+  o.ablationSeeds = vm["ablation-seeds"].as<int>();
+  if (o.ablationSeeds < 0) throw UsageError("--ablation-seeds must be >= 0");
+  o.ablations =
+      o.ablationSeeds > 0 && std::find(o.settings.begin(), o.settings.end(), "defaults") != o.settings.end();
+  o.kinds = splitList(vm["kinds"].as<std::string>());
+  o.settings = splitList(vm["settings"].as<std::string>());
+  o.quick = vm["quick"].as<bool>();
+  if (o.quick) {
+    const auto given = [&](const char* k) { return !vm[k].defaulted(); };
+    if (!given("seeds")) o.seeds = 2;
+    if (!given("episodes")) o.episodes = 300;
+    if (!given("test-maps")) o.testMaps = 100;
+    if (!given("eval-maps")) o.evalMaps = 20;
+    if (!given("eval-every")) o.evalEvery = 50;
+    if (!given("ablation-seeds")) o.ablationSeeds = 1;
+  }
+  if (vm.count("shard")) o.shard = parseShard(vm["shard"].as<std::string>()), o.sharded = true;
+  if (o.seeds < 1 || o.seeds > 1000) throw UsageError("--seeds must be in [1, 1000]");
+  if (o.episodes < 1) throw UsageError("--episodes must be at least 1");
+  if (o.paperEpisodes < 0) throw UsageError("--paper-episodes must be >= 0");
+  if (o.protocolMaps < 1 || o.testMaps < 1) throw UsageError("--protocol-maps and --test-maps must be >= 1");
+  if (o.evalMaps < 1 || o.evalEvery < 1) throw UsageError("--eval-maps and --eval-every must be >= 1");
+  if (o.jobs < 1) throw UsageError("--jobs must be at least 1");
+  if (o.kinds.empty()) throw UsageError("--kinds: name at least one kind");
+  for (const std::string& k : o.kinds) kindOf(k);
+  for (const std::string& s : o.settings)
+    if (s != "paper" && s != "curriculum" && s != "defaults")
+      throw UsageError("--settings: unknown setting '" + s + "' (paper, curriculum, defaults)");
+
+  const fs::path out = o.output, figures = out / "reproduce", runs = figures / "runs";
+  fs::create_directories(runs);
+
+  // Every run: settings x kinds x replays x seeds, then the ablation arms.
+  std::vector<RunSpec> specs;
+  for (const std::string& setting : o.settings)
+    for (const std::string& kind : o.kinds)
+      for (const std::string replay : {"uniform", "screened"})
+        for (int seed = 1; seed <= o.seeds; ++seed)
+          specs.push_back({setting, kind, replay, std::uint64_t(seed)});
+  if (o.ablations)
+    for (const std::string& arm : kAblations)
+      for (const std::string& kind : o.ablationKinds)
+        if (std::find(o.kinds.begin(), o.kinds.end(), kind) != o.kinds.end())
+          for (int seed = 1; seed <= o.ablationSeeds; ++seed)
+            specs.push_back({arm, kind, "screened", std::uint64_t(seed)});
+  for (const RunSpec& s : specs) configFor(s, o, runs).validate();
+
+  std::vector<RunResult> results(specs.size());
+  std::vector<char> have(specs.size(), 0);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (loadResult(specs[i], o, runs, results[i])) {
+      have[i] = 1;
+    } else if (i % o.shard.second == o.shard.first) {
+      todo.push_back(i);
+    }
+  }
+  std::cerr << "reproduce: " << specs.size() << " runs, " << (specs.size() - todo.size())
+            << " already done or in other shards, " << todo.size() << " to train with " << o.jobs
+            << " at a time\n";
+  std::signal(SIGINT, onReproduceSignal);
+  std::signal(SIGTERM, onReproduceSignal);
+  std::mutex printMutex;
+  std::atomic<std::size_t> next{0}, done{0};
+  std::vector<std::string> errors;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto worker = [&] {
+    for (std::size_t k; (k = next++) < todo.size() && !gStop.load();) {
+      const std::size_t i = todo[k];
+      try {
+        results[i] = runOne(specs[i], o, runs, printMutex);
+        if (gStop.load()) break;
+        have[i] = 1;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::lock_guard<std::mutex> lock(printMutex);
+        const std::size_t n = ++done;
+        std::cerr << "[" << n << "/" << todo.size() << "] " << specs[i].name() << ": plain greedy "
+                  << percent(results[i].get("test_plain")) << " %, with safeguards "
+                  << percent(results[i].get("test_safeguards")) << " % on " << o.testMaps << " test maps ("
+                  << std::fixed << std::setprecision(0) << results[i].get("wall_time_s") << " s; ETA "
+                  << elapsed / n * (todo.size() - n) / 60.0 << " min)\n";
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(printMutex);
+        errors.push_back(specs[i].name() + ": " + e.what());
+        std::cerr << "  " << specs[i].name() << " failed: " << e.what() << "\n";
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(o.jobs, static_cast<int>(todo.size())); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (gStop.load()) {
+    std::cerr
+        << "reproduce: interrupted; finished runs are kept, unfinished ones resume from their checkpoints\n";
+    return 130;
+  }
+  if (!errors.empty())
+    throw std::runtime_error(std::to_string(errors.size()) + " run(s) failed, first: " + errors[0]);
+  if (o.sharded) {
+    std::cerr << "reproduce: shard " << o.shard.first << "/" << o.shard.second
+              << " done; run without --shard to write the report\n";
+    return 0;
+  }
+
+  // Report.
+  const auto select = [&](const std::string& setting, const std::string& kind, const std::string& replay) {
+    std::vector<const RunResult*> v;
+    for (std::size_t i = 0; i < specs.size(); ++i)
+      if (have[i] && specs[i].setting == setting && specs[i].kind == kind && specs[i].replay == replay)
+        v.push_back(&results[i]);
+    return v;
+  };
+  std::ostringstream md, csv;
+  csv << "run,setting,kind,replay,seed";
+  const std::vector<std::string> keys{"episodes",
+                                      "steps",
+                                      "wall_time_s",
+                                      "eval_best",
+                                      "loss_converged_episode",
+                                      "eval_first_at_threshold",
+                                      "eval_stays_at_threshold",
+                                      "protocol_plain",
+                                      "protocol_safeguards",
+                                      "test_plain",
+                                      "test_plain_length_ratio",
+                                      "test_safeguards",
+                                      "test_safeguards_length_ratio"};
+  for (const auto& k : keys) csv << "," << k;
+  csv << "\n";
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (!have[i]) continue;
+    const RunSpec& s = specs[i];
+    csv << s.name() << "," << s.setting << "," << s.kind << "," << s.replay << "," << s.seed;
+    for (const auto& k : keys) csv << "," << std::setprecision(8) << results[i].get(k);
+    csv << "\n";
+  }
+  std::string command = "ompl_dqn reproduce";
+  for (const std::string& a : args) command += " " + a;
+  md << "# The paper's experiment, rerun\n\n"
+     << "Made by `" << command << "` (`scripts/run_reproduce.sh` runs the default). Every number below comes "
+     << "from that command; nothing here is typed by hand. Per-run figures: "
+     << "[`reproduce/runs.csv`](reproduce/runs.csv).\n\n"
+     << "- **Protocol.** Test maps are 20 x 20 random worlds with 75 (complex) or 40 (simple) obstacle "
+        "cells, "
+        "start top-left, goal bottom-right, solvable only (as in the paper's figures). \"20 maps\" is the "
+        "paper's protocol ("
+     << o.protocolMaps << " maps, seed " << kKinds[0].protocolSeed << "/" << kKinds[1].protocolSeed << "); \""
+     << o.testMaps << " maps\" are unseen maps from seeds " << kKinds[0].testSeed << "/" << kKinds[1].testSeed
+     << ". Training draws its maps from the run's seed (1.." << o.seeds
+     << "), and chooses the kept network on " << o.evalMaps << " evaluation maps (seed " << d.evalSeed
+     << ", every " << o.evalEvery << " episodes): never on the test maps.\n"
+     << "- **Policies.** *Plain greedy* is the paper's metric: argmax Q at every step, no safeguard; a "
+        "collision or "
+        "the step limit (4 (W + H) = 160 steps) is a failure. *DQNPlanner* is the same network with the "
+        "planner's "
+        "default safeguards (mask colliding moves, avoid revisits, no fallback search). *GridGreedy* is the "
+        "non-learned control (move to the free neighbour nearest the goal) under the same safeguards.\n"
+     << "- **Intervals** are 95 % Student-t intervals over the seeds (mean [low, high]); the difference "
+        "screened - uniform is paired by seed.\n"
+     << "- **Convergence.** *Loss converges*: the first episode from which the 100-episode moving average of "
+        "the "
+        "TD loss stays within +-25 % of its final level (the mean of the last tenth of the episodes). *Eval "
+        "reaches*: the first evaluation at or above the paper's improved success (70 % complex, 90 % "
+        "simple); "
+        "\"never\" counts seeds that did not get there.\n"
+     << "- **Settings.** *paper*: the paper as written (fixed corners, reward (1) alone, squared loss, no "
+        "Double "
+        "DQN, plain epsilon-greedy, one-step targets), "
+     << configFor({"paper", "complex", "uniform", 1}, o, runs).episodes
+     << " episodes. *curriculum*: the project's first defaults (start/goal pairs drawn over free space with "
+        "a "
+        "distance curriculum, plain epsilon-greedy decaying over 50,000 steps, target sync 500, constant "
+        "learning rate), on the kind's maps only, "
+     << configFor({"curriculum", "complex", "uniform", 1}, o, runs).episodes
+     << " episodes: the setting where screening was seen to help. *defaults*: the project's defaults, "
+     << configFor({"defaults", "complex", "uniform", 1}, o, runs).episodes
+     << " episodes, with training worlds of " << d.maps.minObstacles
+     << " up to the kind's obstacle count. All "
+        "defaults (recorded in every model file too): "
+     << describeDefaults() << ".\n\n";
+
+  std::vector<std::string> settingsShown = o.settings;
+  for (const std::string& setting : settingsShown) {
+    md << "## Setting: " << setting << "\n\n";
+    md << "| Kind | Replay | Plain greedy, " << o.protocolMaps << " maps (%) | Plain greedy, " << o.testMaps
+       << " maps (%) | DQNPlanner, " << o.testMaps
+       << " maps (%) | Median length / optimal (DQNPlanner) | "
+          "Loss converges (episode) | Eval reaches paper's improved (episode) | Training time (s) | Paper, "
+          "20 "
+          "maps (%) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const std::string& kn : o.kinds) {
+      const Kind& kind = kindOf(kn);
+      for (const std::string replay : {"uniform", "screened"}) {
+        const auto rs = select(setting, kn, replay);
+        if (rs.empty()) continue;
+        int never = 0;
+        std::vector<double> reach;
+        for (const RunResult* r : rs) {
+          const double e = r->get("eval_first_at_threshold");
+          if (e > 0)
+            reach.push_back(e);
+          else
+            ++never;
+        }
+        md << "| " << kn << " | " << replay << " (" << rs.size() << " seeds) | "
+           << withInterval(over(rs, "protocol_plain")) << " | " << withInterval(over(rs, "test_plain"))
+           << " | " << withInterval(over(rs, "test_safeguards")) << " | "
+           << withInterval(over(rs, "test_safeguards_length_ratio", 1.0, INFINITY), false, 3) << " | "
+           << withInterval(over(rs, "loss_converged_episode", 0.0, INFINITY), false, 0) << " | "
+           << episodeCell(clipped(learning::meanInterval(reach), 0.0, INFINITY), never) << " | "
+           << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " | "
+           << percent(replay == std::string("uniform") ? kind.paperUniform : kind.paperScreened, 0) << " |\n";
+      }
+      const auto s = select(setting, kn, "screened"), u = select(setting, kn, "uniform");
+      if (!s.empty() && !u.empty())
+        md << "| " << kn << " | **screened - uniform** (paired) | "
+           << withInterval(pairedDifference(s, u, "protocol_plain")) << " | "
+           << withInterval(pairedDifference(s, u, "test_plain")) << " | "
+           << withInterval(pairedDifference(s, u, "test_safeguards")) << " | | | | | "
+           << percent(kind.paperScreened - kind.paperUniform, 0) << " |\n";
+      const GreedyBaseline g = gridGreedy(kind, o);
+      md << "| " << kn << " | GridGreedy (no learning) | " << percent(g.protocolPlain.successRate()) << " | "
+         << percent(g.testPlain.successRate()) << " | " << percent(g.testSafe.successRate()) << " | "
+         << std::fixed << std::setprecision(3) << g.testSafe.medianLengthRatio() << " | | | | |\n";
+    }
+    md << "\n";
+    for (const std::string& kn : o.kinds) {
+      std::map<std::string, std::vector<std::vector<double>>> curves;
+      for (const std::string replay : {"uniform", "screened"})
+        for (const RunResult* r : select(setting, kn, replay))
+          curves[replay].push_back(lossCurve((runs / (r->spec.name() + ".model.csv")).string()));
+      if (curves.empty()) continue;
+      const std::string name = "figure3_" + setting + "_" + kn + ".png";
+      figure3((figures / name).string(), "Figure 3 form: TD loss, " + kn + " maps, " + setting + " setting",
+              curves);
+      md << "![Figure 3, " << kn << ", " << setting << "](reproduce/" << name << ")\n";
+    }
+    md << "\n";
+    for (const std::string& kn : o.kinds) {
+      const auto names = pathFigures(kindOf(kn), setting, o, runs, figures, 4);
+      if (names.empty()) continue;
+      md << "Plain greedy paths of seed 1 on the first " << names.size() << " " << kn
+         << " test maps (Figures 4-11 form; the paper draws only successes, these show both):\n\n";
+      for (const std::string& n : names) md << "<img src=\"reproduce/" << n << "\" width=\"240\"> ";
+      md << "\n\n";
+    }
+  }
+  if (o.ablations) {
+    md << "## Ablations of the defaults (screened replay)\n\n| Kind | Arm | Plain greedy, " << o.testMaps
+       << " maps (%) | DQNPlanner, " << o.testMaps
+       << " maps (%) | Median length / optimal | Training time (s) |\n|---|---|---|---|---|---|\n";
+    for (const std::string& kn : o.ablationKinds)
+      for (const std::string& arm : std::vector<std::string>{"defaults", "key=code+action", "cap=2",
+                                                             "double-dqn=off", "no-progress-term"}) {
+        const auto rs = select(arm, kn, "screened");
+        if (rs.empty()) continue;
+        md << "| " << kn << " | " << arm << " (" << rs.size() << " seeds) | "
+           << withInterval(over(rs, "test_plain")) << " | " << withInterval(over(rs, "test_safeguards"))
+           << " | " << withInterval(over(rs, "test_safeguards_length_ratio", 1.0, INFINITY), false, 3)
+           << " | " << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " |\n";
+      }
+    md << "\n";
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  md << "This invocation took " << std::fixed << std::setprecision(1) << total / 60.0 << " minutes with "
+     << o.jobs << " jobs (runs already on disk are reused, not retrained).\n";
+  maps::writeFileAtomically((figures / "runs.csv").string(), [&](std::ostream& f) { f << csv.str(); });
+  maps::writeFileAtomically((out / "RESULTS.md").string(), [&](std::ostream& f) { f << md.str(); });
+  std::cout << "wrote " << (out / "RESULTS.md").string() << ", " << (figures / "runs.csv").string()
+            << " and the figures in " << figures.string() << "\n";
+  return 0;
+}
+
+}  // namespace ompl_dqn::cli

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/maps/GridSearch.h"
+
+using namespace ompl_dqn;
+using namespace ompl_dqn::learning;
+
+TEST(MeanInterval, StudentTIntervalByHand) {
+  // Mean 3, sample sd sqrt(2.5), t(4; 0.975) = 2.7764451: half width 2.7764451 * 1.5811388 / sqrt(5).
+  const Interval r = meanInterval({1, 2, 3, 4, 5});
+  EXPECT_EQ(r.n, 5);
+  EXPECT_DOUBLE_EQ(r.mean, 3.0);
+  EXPECT_NEAR(r.low, 3.0 - 1.9632432, 1e-6);
+  EXPECT_NEAR(r.high, 3.0 + 1.9632432, 1e-6);
+}
+
+TEST(MeanInterval, OneSampleNoSamplesAndNaNs) {
+  const Interval one = meanInterval({0.7, NAN});
+  EXPECT_EQ(one.n, 1);
+  EXPECT_DOUBLE_EQ(one.low, 0.7);
+  EXPECT_DOUBLE_EQ(one.high, 0.7);
+  EXPECT_TRUE(std::isnan(meanInterval({}).mean));
+  EXPECT_THROW(meanInterval({1, 2}, 1.0), std::invalid_argument);
+}
+
+TEST(PolicyOutcome, RateAndMedian) {
+  PolicyOutcome o;
+  o.maps = 4;
+  o.successes = 3;
+  o.lengthRatios = {1.2, 1.0, 1.1};
+  EXPECT_DOUBLE_EQ(o.successRate(), 0.75);
+  EXPECT_DOUBLE_EQ(o.medianLengthRatio(), 1.1);
+  o.lengthRatios = {4, 1, 3, 2};
+  EXPECT_DOUBLE_EQ(o.medianLengthRatio(), 2.5);
+  EXPECT_TRUE(std::isnan(PolicyOutcome{}.medianLengthRatio()));
+}
+
+TEST(PathLength, StraightAndDiagonalSteps) {
+  EXPECT_DOUBLE_EQ(pathLength({{0, 0}, {1, 1}, {1, 2}, {1, 3}}), std::sqrt(2.0) + 2.0);
+  EXPECT_DOUBLE_EQ(pathLength({{3, 3}}), 0.0);
+}
+
+TEST(ProtocolMaps, SolvableCornerWorldsFromTheirSeed) {
+  const auto a = protocolMaps(75, 5, 42), b = protocolMaps(75, 5, 42), c = protocolMaps(75, 5, 43);
+  ASSERT_EQ(a.size(), 5u);
+  maps::GridSearch search;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].grid.cells(), b[i].grid.cells());
+    EXPECT_EQ(a[i].start, (maps::Cell{0, 19}));
+    EXPECT_EQ(a[i].goal, (maps::Cell{19, 0}));
+    EXPECT_TRUE(search.astar(a[i].grid, a[i].start, a[i].goal).solved());
+    std::size_t blocked = 0;
+    for (auto s : a[i].grid.cells()) blocked += s == maps::CellState::Occupied;
+    EXPECT_EQ(blocked, 75u);
+  }
+  EXPECT_NE(a[0].grid.cells(), c[0].grid.cells());
+}
+
+TEST(EvaluatePolicy, GreedyOnAnEmptyWorldIsOptimal) {
+  const auto worlds = protocolMaps(0, 2, 1);
+  std::vector<std::vector<maps::Cell>> paths;
+  const PolicyOutcome o = evaluatePolicy(worlds, greedyDistanceScores, plainGreedy(), &paths);
+  EXPECT_EQ(o.maps, 2);
+  EXPECT_EQ(o.successes, 2);
+  ASSERT_EQ(o.lengthRatios.size(), 2u);
+  EXPECT_NEAR(o.lengthRatios[0], 1.0, 1e-12);  // 19 diagonal steps
+  ASSERT_EQ(paths.size(), 2u);
+  EXPECT_EQ(paths[0].size(), 20u);
+}
+
+TEST(EvaluatePolicy, SafeguardsDifferFromPlainGreedy) {
+  // A wall between start and goal with a gap: plain greedy walks into it, the safeguards go around.
+  maps::OccupancyGrid g(5, 5, 1.0);
+  for (int y = 1; y < 5; ++y) g.set({2, y}, maps::CellState::Occupied);
+  const std::vector<maps::RandomWorld> w{{g, {0, 4}, {4, 4}, 1}};
+  EXPECT_EQ(evaluatePolicy(w, greedyDistanceScores, plainGreedy()).successes, 0);
+  EXPECT_EQ(evaluatePolicy(w, greedyDistanceScores, plannerSafeguards()).successes, 1);
+}
+
+namespace {
+std::vector<EpisodeLog> lossLog() {
+  std::vector<EpisodeLog> log(1000);
+  for (int i = 0; i < 1000; ++i) {
+    log[i].episode = i + 1;
+    log[i].meanLoss = i < 500 ? 1.0 : 0.1;
+  }
+  return log;
+}
+}  // namespace
+
+TEST(Convergence, LossCriterionIsTheFirstEpisodeWhoseWindowStaysInTheBand) {
+  // Final level 0.1; a 10-episode window holds no 1.0 from episode 510 on.
+  EXPECT_EQ(lossConvergenceEpisode(lossLog(), 10, 0.25), 510);
+  std::vector<EpisodeLog> log = lossLog();
+  log[799].meanLoss = 5.0;  // a late spike leaves the band until it leaves the window
+  EXPECT_EQ(lossConvergenceEpisode(log, 10, 0.25), 810);
+  EXPECT_EQ(lossConvergenceEpisode({}, 10, 0.25), 0);
+}
+
+TEST(Convergence, EvaluationThresholds) {
+  std::vector<EpisodeLog> log(5);
+  const double s[5] = {0.5, 0.8, 0.6, 0.75, 0.9};
+  for (int i = 0; i < 5; ++i) log[i].episode = 100 * (i + 1), log[i].evalSuccess = s[i];
+  EXPECT_EQ(firstEvaluationAtLeast(log, 0.7), 200);
+  EXPECT_EQ(evaluationStaysAtLeast(log, 0.7), 400);
+  EXPECT_EQ(firstEvaluationAtLeast(log, 0.95), 0);
+  EXPECT_EQ(evaluationStaysAtLeast(log, 0.95), 0);
+}
