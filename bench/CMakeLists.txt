@@ -2,3 +2,7 @@
 add_executable(ompl_dqn_bench GridSearchBench.cpp LearningBench.cpp ValidityBench.cpp OctoMapBench.cpp)
 target_link_libraries(ompl_dqn_bench PRIVATE ompl_dqn::plugin ompl_dqn::learning benchmark::benchmark benchmark::benchmark_main
                                              ompl_dqn_warnings)
+
+# The planners under stress (time limits, memory, solve/clear, threads): build/bench/ompl_dqn_stress
+add_executable(ompl_dqn_stress PlannerStress.cpp)
+target_link_libraries(ompl_dqn_stress PRIVATE ompl_dqn::plugin ompl_dqn::learning ompl_dqn_warnings)

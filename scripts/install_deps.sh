@@ -13,6 +13,7 @@ packages=(
   libcairo2-dev fonts-dejavu-core
   sqlite3 libsqlite3-dev libyaml-cpp-dev
   clang-format
+  clang libclang-rt-14-dev
 )
 
 missing=()
