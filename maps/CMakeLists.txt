@@ -1,5 +1,6 @@
 ompl_dqn_library(maps
   src/AtomicFile.cpp
+  src/FileInput.cpp
   src/Errors.cpp
   src/GridSearch.cpp
   src/GridSegment.cpp

@@ -2,6 +2,7 @@
 
 #include <ompl/base/PlannerData.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -48,6 +49,12 @@ int planCommand(const std::vector<std::string>& args) {
   if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
   const std::string plannerName = vm["planner"].as<std::string>();
   if (plannerName == "DQN" && !vm.count("model")) throw UsageError("the DQN planner needs --model FILE");
+  const std::vector<std::string> known = plugin::plannerNames();
+  if (plannerName != "DQN" && std::find(known.begin(), known.end(), plannerName) == known.end()) {
+    std::string list = "DQN";
+    for (const std::string& n : known) list += ", " + n;
+    throw UsageError("--planner: unknown planner '" + plannerName + "' (known: " + list + ")");
+  }
   const std::string fallback = vm["fallback"].as<std::string>();
   if (fallback != "none" && fallback != "search") throw UsageError("--fallback must be none or search");
 

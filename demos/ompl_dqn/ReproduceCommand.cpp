@@ -303,9 +303,19 @@ Interval pairedDifference(const std::vector<const RunResult*>& screened,
   return clipped(learning::meanInterval(d), -1.0, 1.0);
 }
 
-std::string episodeCell(const Interval& i, int never) {
+// Mean [interval] of an episode metric over the seeds that reached it, and how many never did.
+std::string episodeCell(const std::vector<const RunResult*>& rs, const std::string& key) {
+  std::vector<double> reached;
+  int never = 0;
+  for (const RunResult* r : rs) {
+    const double e = r->get(key);
+    if (e > 0)
+      reached.push_back(e);
+    else
+      ++never;
+  }
   std::ostringstream s;
-  s << withInterval(i, false, 0);
+  s << withInterval(clipped(learning::meanInterval(reached), 0.0, INFINITY), false, 0);
   if (never > 0) s << " (" << never << " never)";
   return s.str();
 }
@@ -600,25 +610,22 @@ int reproduceCommand(const std::vector<std::string>& args) {
      << "- **Intervals** are 95 % Student-t intervals over the seeds (mean [low, high]); the difference "
         "screened - uniform is paired by seed.\n"
      << "- **Convergence.** *Loss converges*: the first episode from which the 100-episode moving average of "
-        "the "
-        "TD loss stays within +-25 % of its final level (the mean of the last tenth of the episodes). *Eval "
-        "reaches*: the first evaluation at or above the paper's improved success (70 % complex, 90 % "
-        "simple); "
-        "\"never\" counts seeds that did not get there.\n"
+        "the TD loss stays within +-25 % of its final level (the mean of the last tenth of the episodes). "
+        "*Evaluation at paper's improved*: the first greedy evaluation (on the evaluation maps, of the kind) "
+        "at "
+        "or above the paper's improved success (70 % complex, 90 % simple), and the evaluation from which "
+        "every later one stays there; \"never\" counts seeds that did not get there.\n"
      << "- **Settings.** *paper*: the paper as written (fixed corners, reward (1) alone, squared loss, no "
-        "Double "
-        "DQN, plain epsilon-greedy, one-step targets), "
+        "Double DQN, plain epsilon-greedy, one-step targets), "
      << configFor({"paper", "complex", "uniform", 1}, o, runs).episodes
      << " episodes. *curriculum*: the project's first defaults (start/goal pairs drawn over free space with "
-        "a "
-        "distance curriculum, plain epsilon-greedy decaying over 50,000 steps, target sync 500, constant "
+        "a distance curriculum, plain epsilon-greedy decaying over 50,000 steps, target sync 500, constant "
         "learning rate), on the kind's maps only, "
      << configFor({"curriculum", "complex", "uniform", 1}, o, runs).episodes
      << " episodes: the setting where screening was seen to help. *defaults*: the project's defaults, "
      << configFor({"defaults", "complex", "uniform", 1}, o, runs).episodes
      << " episodes, with training worlds of " << d.maps.minObstacles
-     << " up to the kind's obstacle count. All "
-        "defaults (recorded in every model file too): "
+     << " up to the kind's obstacle count. All defaults (recorded in every model file too): "
      << describeDefaults() << ".\n\n";
 
   std::vector<std::string> settingsShown = o.settings;
@@ -627,29 +634,21 @@ int reproduceCommand(const std::vector<std::string>& args) {
     md << "| Kind | Replay | Plain greedy, " << o.protocolMaps << " maps (%) | Plain greedy, " << o.testMaps
        << " maps (%) | DQNPlanner, " << o.testMaps
        << " maps (%) | Median length / optimal (DQNPlanner) | "
-          "Loss converges (episode) | Eval reaches paper's improved (episode) | Training time (s) | Paper, "
-          "20 "
-          "maps (%) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+          "Loss converges (episode) | Best evaluation success (%) | Evaluation at paper's improved: first / "
+          "stays from (episode) | Training time (s) | Paper, 20 maps (%) |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string& kn : o.kinds) {
       const Kind& kind = kindOf(kn);
       for (const std::string replay : {"uniform", "screened"}) {
         const auto rs = select(setting, kn, replay);
         if (rs.empty()) continue;
-        int never = 0;
-        std::vector<double> reach;
-        for (const RunResult* r : rs) {
-          const double e = r->get("eval_first_at_threshold");
-          if (e > 0)
-            reach.push_back(e);
-          else
-            ++never;
-        }
         md << "| " << kn << " | " << replay << " (" << rs.size() << " seeds) | "
            << withInterval(over(rs, "protocol_plain")) << " | " << withInterval(over(rs, "test_plain"))
            << " | " << withInterval(over(rs, "test_safeguards")) << " | "
            << withInterval(over(rs, "test_safeguards_length_ratio", 1.0, INFINITY), false, 3) << " | "
            << withInterval(over(rs, "loss_converged_episode", 0.0, INFINITY), false, 0) << " | "
-           << episodeCell(clipped(learning::meanInterval(reach), 0.0, INFINITY), never) << " | "
+           << withInterval(over(rs, "eval_best")) << " | " << episodeCell(rs, "eval_first_at_threshold")
+           << " / " << episodeCell(rs, "eval_stays_at_threshold") << " | "
            << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " | "
            << percent(replay == std::string("uniform") ? kind.paperUniform : kind.paperScreened, 0) << " |\n";
       }
@@ -658,12 +657,12 @@ int reproduceCommand(const std::vector<std::string>& args) {
         md << "| " << kn << " | **screened - uniform** (paired) | "
            << withInterval(pairedDifference(s, u, "protocol_plain")) << " | "
            << withInterval(pairedDifference(s, u, "test_plain")) << " | "
-           << withInterval(pairedDifference(s, u, "test_safeguards")) << " | | | | | "
+           << withInterval(pairedDifference(s, u, "test_safeguards")) << " | | | | | | "
            << percent(kind.paperScreened - kind.paperUniform, 0) << " |\n";
       const GreedyBaseline g = gridGreedy(kind, o);
       md << "| " << kn << " | GridGreedy (no learning) | " << percent(g.protocolPlain.successRate()) << " | "
          << percent(g.testPlain.successRate()) << " | " << percent(g.testSafe.successRate()) << " | "
-         << std::fixed << std::setprecision(3) << g.testSafe.medianLengthRatio() << " | | | | |\n";
+         << std::fixed << std::setprecision(3) << g.testSafe.medianLengthRatio() << " | | | | | |\n";
     }
     md << "\n";
     for (const std::string& kn : o.kinds) {

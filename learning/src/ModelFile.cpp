@@ -5,6 +5,8 @@
 
 #include "BinaryIO.h"
 #include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/FileInput.h"
 
 namespace ompl_dqn::learning {
 
@@ -13,11 +15,11 @@ constexpr char kMagic[9] = "OMPLDQNm";
 }
 
 std::string detail::readWholeFile(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ModelFileError(file + ": cannot open for reading");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw ModelFileError(file + ": read error");
-  return bytes;
+  try {
+    return maps::readFileBytes(file);
+  } catch (const maps::FileError& e) {
+    throw ModelFileError(e.what());
+  }
 }
 
 void saveModel(const Model& model, const std::string& file) {

@@ -8,18 +8,11 @@
 #include <memory>
 
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/FileInput.h"
 
 namespace ompl_dqn::maps {
 
 namespace {
-
-std::string readAll(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw FileError(file, "cannot open for reading");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw FileError(file, "read error");
-  return data;
-}
 
 // Netpbm header and ASCII-raster tokenizer: whitespace and '#' comments between tokens.
 class PnmCursor {
@@ -137,7 +130,7 @@ Image readPng(const std::string& file) {
 }  // namespace
 
 Image readImage(const std::string& file) {
-  const std::string data = readAll(file);
+  const std::string data = readFileBytes(file);
   if (data.size() >= 8 && data.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return readPng(file);
   if (data.size() >= 2 && data[0] == 'P' &&
       (data[1] == '2' || data[1] == '3' || data[1] == '5' || data[1] == '6'))

@@ -12,12 +12,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <sstream>
 
 #include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/FileInput.h"
 
 namespace ompl_dqn::maps {
 
@@ -102,20 +104,64 @@ OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapPr
   return grid;
 }
 
+// OctoMap's readers do not check for the end of the stream inside the tree data: a truncated or corrupt file
+// makes them read stale bytes and build trees of any size (a fuzzer found a 234-byte .bt that takes minutes).
+// These walk the tree layout first, so OctoMap only ever reads data that is whole.
+constexpr int kOctreeDepth = 16;
+
+// The offset just past the header line "data" (the tree data), or npos.
+std::size_t treeDataStart(const std::string& bytes) {
+  std::size_t pos = 0;
+  while (pos < bytes.size()) {
+    std::size_t eol = bytes.find('\n', pos);
+    if (eol == std::string::npos) return std::string::npos;
+    std::string line = bytes.substr(pos, eol - pos);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line == "data") return eol + 1;
+    pos = eol + 1;
+  }
+  return std::string::npos;
+}
+
+// .bt: each inner node is two bytes of 2-bit child codes (11: an inner child follows, depth first).
+bool walkBinaryTree(const std::string& b, std::size_t& pos, int depth) {
+  if (depth >= kOctreeDepth || b.size() - pos < 2) return false;
+  const auto lo = static_cast<unsigned char>(b[pos]), hi = static_cast<unsigned char>(b[pos + 1]);
+  pos += 2;
+  for (int i = 0; i < 8; ++i) {
+    const unsigned code = ((i < 4 ? lo : hi) >> (2 * (i % 4))) & 3u;
+    if (code == 3u && !walkBinaryTree(b, pos, depth + 1)) return false;
+  }
+  return true;
+}
+
+// .ot: each node is its payload, then one byte whose set bits are the children that follow, depth first.
+bool walkFullTree(const std::string& b, std::size_t& pos, std::size_t payload, int depth) {
+  if (depth > kOctreeDepth || b.size() - pos < payload + 1) return false;
+  pos += payload;
+  const auto children = static_cast<unsigned char>(b[pos++]);
+  for (int i = 0; i < 8; ++i)
+    if (((children >> i) & 1u) && !walkFullTree(b, pos, payload, depth + 1)) return false;
+  return true;
+}
+
 }  // namespace
 
 OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection) {
   projection.validate();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw FileError(file, "cannot open for reading");
+  const std::string bytes = readFileBytes(file);
   const std::string ext = std::filesystem::path(file).extension().string();
-  std::string firstLine;
-  std::getline(in, firstLine);
-  in.seekg(0);
+  const std::string firstLine = bytes.substr(0, bytes.find('\n'));
+  const std::size_t data = treeDataStart(bytes);
   if (ext == ".bt") {
     if (firstLine.rfind("# Octomap OcTree binary file", 0) != 0)
       throw FormatError(file, 0, false,
                         "not an OctoMap binary tree (expected '# Octomap OcTree binary file')");
+    if (data == std::string::npos) throw FormatError(file, "no 'data' line ends the header");
+    std::size_t end = data;
+    if (data < bytes.size() && !walkBinaryTree(bytes, end, 0))
+      throw FormatError(file, end, false, "truncated or corrupt binary tree data");
+    std::istringstream tin(bytes);
     octomap::OcTree tree(0.1);
     // OctoMap's reader reports faults on stderr and returns false; a short read may also leave the
     // stream failed while returning true. Both become one FormatError here.
@@ -123,10 +169,10 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
     std::string said;
     {
       QuietOctoMap quiet;
-      ok = tree.readBinary(in);
+      ok = tree.readBinary(tin);
       said = quiet.said();
     }
-    if (!ok || in.fail())
+    if (!ok || tin.fail())
       throw FormatError(file, "corrupt or truncated OctoMap binary tree" +
                                   (said.empty() ? std::string() : " (" + said + ")"));
     return project(tree, file, projection);
@@ -135,20 +181,26 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
     if (firstLine.rfind("# Octomap OcTree file", 0) != 0)
       throw FormatError(file, 0, false, "not an OctoMap tree file (expected '# Octomap OcTree file')");
     // The header names the tree type ("id ColorOcTree"); refuse non-occupancy trees before OctoMap reads.
+    std::istringstream header(bytes.substr(0, data == std::string::npos ? bytes.size() : data));
     std::string line, id;
-    while (std::getline(in, line) && line != "data")
+    while (std::getline(header, line) && line != "data")
       if (line.rfind("id ", 0) == 0) id = line.substr(3);
     if (id != "OcTree" && id != "ColorOcTree" && id != "OcTreeStamped")
       throw FormatError(file, id.empty() ? "no tree type ('id') in the header"
                                          : "holds a " + id + ", which is not an occupancy tree");
-    in.clear();
-    in.seekg(0);
+    if (data == std::string::npos) throw FormatError(file, "no 'data' line ends the header");
+    // Node payloads: a float log-odds value, plus RGB (ColorOcTree) or a 32-bit time stamp (OcTreeStamped).
+    const std::size_t payload = id == "OcTree" ? 4 : id == "ColorOcTree" ? 7 : 8;
+    std::size_t end = data;
+    if (data < bytes.size() && !walkFullTree(bytes, end, payload, 0))
+      throw FormatError(file, end, false, "truncated or corrupt tree data");
+    std::istringstream tin(bytes);
     std::unique_ptr<octomap::AbstractOcTree> tree;
     {
       QuietOctoMap quiet;
-      tree.reset(octomap::AbstractOcTree::read(in));
+      tree.reset(octomap::AbstractOcTree::read(tin));
     }
-    if (!tree || in.fail()) throw FormatError(file, "corrupt or truncated OctoMap tree file");
+    if (!tree || tin.fail()) throw FormatError(file, "corrupt or truncated OctoMap tree file");
     if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get())) return project(*t, file, projection);
     if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get())) return project(*t, file, projection);
     if (auto* t = dynamic_cast<octomap::OcTreeStamped*>(tree.get())) return project(*t, file, projection);

@@ -9,6 +9,7 @@
 
 #include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/FileInput.h"
 #include "ompl_dqn/maps/Image.h"
 
 namespace ompl_dqn::maps {
@@ -44,10 +45,9 @@ std::string shortest(double v) {
 
 OccupancyGrid readRosMap(const std::string& yamlFile) {
   YAML::Node root;
+  const std::string text = readFileBytes(yamlFile);
   try {
-    root = YAML::LoadFile(yamlFile);
-  } catch (const YAML::BadFile&) {
-    throw FileError(yamlFile, "cannot open for reading");
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw FormatError(yamlFile, static_cast<std::size_t>(e.mark.line + 1), true,
                       "YAML syntax error: " + e.msg);

@@ -1,26 +1,24 @@
 #pragma once
 // Line-oriented tokenizer shared by the text-format readers (not installed).
 
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/FileInput.h"
 
 namespace ompl_dqn::maps::detail {
 
-/// Reads a whole text file into lines; throws FileError when it cannot be opened.
+/// Reads a whole text file into lines; throws FileError when it cannot be read.
 inline std::vector<std::string> readLines(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw FileError(file, "cannot open for reading");
+  std::istringstream in(readFileBytes(file));
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     lines.push_back(line);
   }
-  if (in.bad()) throw FileError(file, "read error");
   return lines;
 }
 

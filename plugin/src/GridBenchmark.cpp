@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 #include "ompl_dqn/plugin/PlannerFactory.h"
@@ -151,8 +152,12 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
                              static_cast<unsigned>(config.queries.size() * config.runsPerQuery), 0.05,
                              config.progress, false, false);
   b.benchmark(req);
-  if (!config.logFile.empty() && !b.saveResultsToFile(config.logFile.c_str()))
-    throw std::runtime_error(config.logFile + ": cannot write the benchmark log");
+  // The log goes to a temporary file renamed into place, so an interrupted run never leaves a partial one.
+  if (!config.logFile.empty())
+    maps::writeFileAtomically(config.logFile, [&](std::ostream& out) {
+      if (!b.saveResultsToStream(out))
+        throw std::runtime_error(config.logFile + ": cannot write the benchmark log");
+    });
 
   GridBenchmarkResult result;
   const ot::Benchmark::CompleteExperiment& exp = b.getRecordedExperimentData();

@@ -26,7 +26,7 @@ expect_err_line() {  # the last command printed exactly one stderr line containi
 expect 2 "no command" -- "$bin"
 expect 0 "top-level help" -- "$bin" --help
 expect 2 "unknown command" -- "$bin" frobnicate
-for c in convert benchmark train; do
+for c in convert benchmark train plan reproduce inspect; do
   expect 0 "$c --help" -- "$bin" $c --help
   grep -q "usage: ompl_dqn $c" "$tmp/out" || { echo "FAIL: $c --help shows no usage"; fails=$((fails + 1)); }
 done
@@ -106,6 +106,28 @@ rc=$?
 done_rows=$(($(wc -l <"$tmp/int.model.csv") - 1))
 expect 0 "resuming the interrupted run" -- "$bin" train --episodes $((done_rows + 5)) "${tiny[@]}" \
   --output "$tmp/int.model" --resume
+
+# inspect and reproduce: usage errors exit 2, unreadable or malformed files exit 1 with one line naming them.
+expect 2 "inspect without a model" -- "$bin" inspect
+expect 2 "inspect with an unknown option" -- "$bin" inspect "$tmp/m.model" --bogus
+expect 1 "inspect a missing model" -- "$bin" inspect "$tmp/nothing.model"
+expect_err_line "nothing.model"
+expect 1 "inspect a corrupt model" -- "$bin" inspect "$tmp/bad.map"
+expect_err_line "bad.map"
+head -c 100 "$tmp/m.model" >"$tmp/cut.model"
+expect 1 "inspect a truncated model" -- "$bin" inspect "$tmp/cut.model"
+expect_err_line "cut.model"
+expect 0 "inspect a model" -- "$bin" inspect "$tmp/m.model"
+grep -q "weights_crc32: " "$tmp/out" || { echo "FAIL: inspect shows no weights CRC"; fails=$((fails + 1)); }
+expect 2 "plan with an unknown planner" -- "$bin" plan --planner Warp --random 40
+expect 2 "plan with a bad start" -- "$bin" plan --planner GridAStar --random 40 --start 1
+expect 1 "plan on a malformed map" -- "$bin" plan --planner GridAStar --map "$tmp/bad.map" --start 0,0 --goal 1,1
+expect_err_line "bad.map"
+expect 2 "reproduce with zero seeds" -- "$bin" reproduce --seeds 0 --output "$tmp/r"
+expect 2 "reproduce with an unknown kind" -- "$bin" reproduce --kinds cave --output "$tmp/r"
+expect 2 "reproduce with an unknown setting" -- "$bin" reproduce --settings magic --output "$tmp/r"
+expect 2 "reproduce with a bad shard" -- "$bin" reproduce --shard 2/2 --output "$tmp/r"
+[ ! -e "$tmp/r/RESULTS.md" ] || { echo "FAIL: a failed reproduce wrote RESULTS.md"; fails=$((fails + 1)); }
 
 geb=/usr/share/doc/liboctomap-dev/examples/data/geb079.bt
 expect 0 "convert the real scan to PGM+YAML" -- "$bin" convert "$geb" "$tmp/geb.yaml" --zmin 0.2 --zmax 1.5
