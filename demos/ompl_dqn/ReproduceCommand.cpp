@@ -703,8 +703,14 @@ int reproduceCommand(const std::vector<std::string>& args) {
     md << "\n";
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  md << "This invocation took " << std::fixed << std::setprecision(1) << total / 60.0 << " minutes with "
-     << o.jobs << " jobs (runs already on disk are reused, not retrained).\n";
+  double training = 0.0;
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (have[i]) training += results[i].get("wall_time_s"), ++shown;
+  md << "Training the " << shown << " runs took " << std::fixed << std::setprecision(1) << training / 60.0
+     << " minutes of training time in all (each run on one core, " << o.jobs
+     << " at a time). This invocation took " << total / 60.0
+     << " minutes; runs already on disk (`reproduce/runs/`) are reused, not retrained.\n";
   maps::writeFileAtomically((figures / "runs.csv").string(), [&](std::ostream& f) { f << csv.str(); });
   maps::writeFileAtomically((out / "RESULTS.md").string(), [&](std::ostream& f) { f << md.str(); });
   std::cout << "wrote " << (out / "RESULTS.md").string() << ", " << (figures / "runs.csv").string()

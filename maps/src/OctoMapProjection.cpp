@@ -67,18 +67,28 @@ class QuietOctoMap {
   int fd_{-1};
 };
 
+constexpr std::size_t kMaxProjectedCells = 100'000'000;
+
 // Projects the leaves of any occupancy tree. Cells align with the tree's voxels: the grid's origin is the
 // lower corner of the tree's metric bounding box.
 template <typename Tree>
 OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapProjection& p) {
   if (tree.size() == 0) throw FormatError(file, "the tree is empty");
   const double res = tree.getResolution();
+  if (!(res > 0.0) || !std::isfinite(res))
+    throw FormatError(file, "the tree's resolution must be a positive number, got " + std::to_string(res));
   double minx, miny, minz, maxx, maxy, maxz;
   tree.getMetricMin(minx, miny, minz);
   tree.getMetricMax(maxx, maxy, maxz);
-  const int width = static_cast<int>(std::lround((maxx - minx) / res));
-  const int height = static_cast<int>(std::lround((maxy - miny) / res));
-  if (width <= 0 || height <= 0) throw FormatError(file, "the tree has an empty x/y extent");
+  const double w = (maxx - minx) / res, h = (maxy - miny) / res;
+  // A grid is allocated before the leaves are read: refuse extents no map of this library's use needs
+  // (a corrupt header or key can claim 2^16 voxels a side).
+  if (!(w >= 0.5 && h >= 0.5)) throw FormatError(file, "the tree has an empty x/y extent");
+  if (w * h > static_cast<double>(kMaxProjectedCells))
+    throw FormatError(file, "the projection would be " + std::to_string(std::lround(w)) + " x " +
+                                std::to_string(std::lround(h)) + " cells, more than the " +
+                                std::to_string(kMaxProjectedCells / 1000000) + " million this reader allows");
+  const int width = static_cast<int>(std::lround(w)), height = static_cast<int>(std::lround(h));
   OccupancyGrid grid(width, height, res, {minx, miny}, CellState::Unknown);
   std::vector<std::uint8_t> occupied(grid.size(), 0), seen(grid.size(), 0);
   const double eps = 1e-6 * res;
