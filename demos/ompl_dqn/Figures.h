@@ -26,7 +26,7 @@ struct Series {
   std::vector<double> y;          ///< Ordinates (NaN: gap).
   maps::Colour colour;            ///< Colour.
   bool points{false};             ///< Draw markers instead of a line.
-  std::vector<double> low, high;  ///< A band around the line, shaded (empty: none).
+  std::vector<double> low{}, high{};  ///< A band around the line, shaded (empty: none).
 };
 
 /// One panel of a line chart.
