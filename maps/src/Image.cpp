@@ -2,6 +2,8 @@
 
 #include <cairo.h>
 
+#include <algorithm>
+
 #include <cctype>
 #include <fstream>
 #include <iterator>
@@ -67,9 +69,15 @@ Image readPnm(const std::string& file, const std::string& data) {
   img.height = static_cast<int>(cur.number("height", 1, 1 << 16));
   const long maxval = cur.number("maxval", 1, 65535);
   const std::size_t count = static_cast<std::size_t>(img.width) * img.height * img.channels;
-  img.pixels.resize(count);
   const auto scale = [maxval](long v) { return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval); };
   if (kind == '2' || kind == '3') {
+    // Every ASCII sample takes at least one byte: a header claiming more samples than bytes is refused before
+    // the raster is allocated (a fuzzer's 20-byte P3 asked for 1.3 GB).
+    if (count > data.size() - std::min(cur.pos(), data.size()))
+      throw FormatError(file, data.size(), false,
+                        "truncated: the header claims " + std::to_string(count) + " samples, the file has " +
+                            std::to_string(data.size() - cur.pos()) + " bytes left");
+    img.pixels.resize(count);
     for (std::size_t i = 0; i < count; ++i) img.pixels[i] = scale(cur.number("pixel value", 0, maxval));
     return img;
   }
@@ -83,6 +91,7 @@ Image readPnm(const std::string& file, const std::string& data) {
     throw FormatError(file, data.size(), false,
                       "truncated: pixel data needs " + std::to_string(need) + " bytes, file has " +
                           std::to_string(data.size() - cur.pos()));
+  img.pixels.resize(count);
   const auto* p = reinterpret_cast<const unsigned char*>(data.data() + cur.pos());
   for (std::size_t i = 0; i < count; ++i) {
     const long v = bytesPer == 2 ? (p[2 * i] << 8) | p[2 * i + 1] : p[i];
