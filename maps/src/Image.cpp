@@ -3,7 +3,6 @@
 #include <cairo.h>
 
 #include <algorithm>
-
 #include <cctype>
 #include <fstream>
 #include <iterator>
