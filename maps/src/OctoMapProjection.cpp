@@ -119,18 +119,51 @@ OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapPr
 // These walk the tree layout first, so OctoMap only ever reads data that is whole.
 constexpr int kOctreeDepth = 16;
 
-// The offset just past the header line "data" (the tree data), or npos.
-std::size_t treeDataStart(const std::string& bytes) {
-  std::size_t pos = 0;
-  while (pos < bytes.size()) {
-    std::size_t eol = bytes.find('\n', pos);
-    if (eol == std::string::npos) return std::string::npos;
-    std::string line = bytes.substr(pos, eol - pos);
+// The header after the first line, read strictly: '#' comments, "id NAME", "size N", "res R" and a last
+// line "data", one item a line. OctoMap reads it token by token, so a looser header ("res 12data") could make
+// it start the tree data elsewhere than the check below walks; such headers are refused instead.
+struct TreeHeader {
+  std::string id;
+  std::size_t dataStart{0};  // offset of the first byte after the "data" line
+};
+
+TreeHeader readTreeHeader(const std::string& file, const std::string& bytes) {
+  TreeHeader h;
+  std::size_t pos = bytes.find('\n');
+  for (std::size_t lineNo = 2; pos != std::string::npos && pos + 1 <= bytes.size(); ++lineNo) {
+    const std::size_t begin = pos + 1, eol = bytes.find('\n', begin);
+    if (eol == std::string::npos) break;
+    std::string line = bytes.substr(begin, eol - begin);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "data") return eol + 1;
-    pos = eol + 1;
+    pos = eol;
+    if (line == "data") {
+      h.dataStart = eol + 1;
+      return h;
+    }
+    if (!line.empty() && line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key, value, extra;
+    words >> key >> value;
+    const bool one = !value.empty() && !(words >> extra);
+    bool ok = one && (key == "id" || key == "size" || key == "res");
+    if (ok && key == "id") h.id = value;
+    if (ok && key == "size") ok = value.find_first_not_of("0123456789") == std::string::npos;
+    if (ok && key == "res") {
+      std::size_t used = 0;
+      double r = 0.0;
+      try {
+        r = std::stod(value, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      ok = used == value.size() && r > 0.0 && std::isfinite(r);
+    }
+    if (!ok)
+      throw FormatError(file, lineNo, true,
+                        "unexpected header line '" + line.substr(0, 40) +
+                            "' (expected '# comment', 'id NAME', 'size N', 'res R' or 'data')");
   }
-  return std::string::npos;
+  throw FormatError(file, "no 'data' line ends the header");
 }
 
 // .bt: each inner node is two bytes of 2-bit child codes (11: an inner child follows, depth first).
@@ -162,12 +195,11 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
   const std::string bytes = readFileBytes(file);
   const std::string ext = std::filesystem::path(file).extension().string();
   const std::string firstLine = bytes.substr(0, bytes.find('\n'));
-  const std::size_t data = treeDataStart(bytes);
   if (ext == ".bt") {
     if (firstLine.rfind("# Octomap OcTree binary file", 0) != 0)
       throw FormatError(file, 0, false,
                         "not an OctoMap binary tree (expected '# Octomap OcTree binary file')");
-    if (data == std::string::npos) throw FormatError(file, "no 'data' line ends the header");
+    const std::size_t data = readTreeHeader(file, bytes).dataStart;
     std::size_t end = data;
     if (data < bytes.size() && !walkBinaryTree(bytes, end, 0))
       throw FormatError(file, end, false, "truncated or corrupt binary tree data");
@@ -191,14 +223,12 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
     if (firstLine.rfind("# Octomap OcTree file", 0) != 0)
       throw FormatError(file, 0, false, "not an OctoMap tree file (expected '# Octomap OcTree file')");
     // The header names the tree type ("id ColorOcTree"); refuse non-occupancy trees before OctoMap reads.
-    std::istringstream header(bytes.substr(0, data == std::string::npos ? bytes.size() : data));
-    std::string line, id;
-    while (std::getline(header, line) && line != "data")
-      if (line.rfind("id ", 0) == 0) id = line.substr(3);
+    const TreeHeader header = readTreeHeader(file, bytes);
+    const std::string& id = header.id;
+    const std::size_t data = header.dataStart;
     if (id != "OcTree" && id != "ColorOcTree" && id != "OcTreeStamped")
       throw FormatError(file, id.empty() ? "no tree type ('id') in the header"
                                          : "holds a " + id + ", which is not an occupancy tree");
-    if (data == std::string::npos) throw FormatError(file, "no 'data' line ends the header");
     // Node payloads: a float log-odds value, plus RGB (ColorOcTree) or a 32-bit time stamp (OcTreeStamped).
     const std::size_t payload = id == "OcTree" ? 4 : id == "ColorOcTree" ? 7 : 8;
     std::size_t end = data;
