@@ -10,6 +10,7 @@ ompl_dqn_library(maps
   src/OccupancyGrid.cpp
   src/OctoMapProjection.cpp
   src/OmplGridText.cpp
+  src/Random.cpp
   src/RandomWorld.cpp
   src/Render.cpp
   src/RosMap.cpp)

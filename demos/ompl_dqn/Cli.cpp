@@ -1,11 +1,24 @@
 #include "Cli.h"
 
+#include <csignal>
 #include <iostream>
 #include <sstream>
 
 #include "ompl_dqn/maps/Errors.h"
 
 namespace ompl_dqn::cli {
+
+namespace {
+std::atomic<bool> gStop{false};
+extern "C" void onStopSignal(int) { gStop.store(true); }
+}  // namespace
+
+const std::atomic<bool>& stopRequested() { return gStop; }
+
+void installStopHandlers() {
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+}
 
 bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,
            const po::positional_options_description& positional, const std::vector<std::string>& args,

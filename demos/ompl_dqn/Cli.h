@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the ompl_dqn subcommands: errors with exit codes, option parsing helpers.
 
+#include <atomic>
 #include <boost/program_options.hpp>
 #include <stdexcept>
 #include <string>
@@ -35,6 +36,12 @@ std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 po::options_description projectionOptions();
 /// Reads them back; throws UsageError on an invalid band or radius.
 maps::OctoMapProjection projectionFrom(const po::variables_map& vm);
+
+/// The one stop request of the process: set by SIGINT/SIGTERM once installStopHandlers() ran; long work polls
+/// it.
+const std::atomic<bool>& stopRequested();
+/// Installs the SIGINT/SIGTERM handlers that set stopRequested().
+void installStopHandlers();
 
 /// Subcommands.
 int convertCommand(const std::vector<std::string>& args);

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -30,9 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using learning::Interval;
-
-std::atomic<bool> gStop{false};
-extern "C" void onReproduceSignal(int) { gStop.store(true); }
 
 // A map kind of the paper, with its reported success rates (20 maps, one run each).
 struct Kind {
@@ -181,13 +177,13 @@ RunResult runOne(const RunSpec& spec, const Options& o, const fs::path& runs, st
     }
   }
   const int every = std::max(1, c.episodes / 4);
-  trainer->run(&gStop, [&](const learning::EpisodeLog& row, const learning::TrainerConfig& cfg) {
+  trainer->run(&stopRequested(), [&](const learning::EpisodeLog& row, const learning::TrainerConfig& cfg) {
     if (row.episode % every != 0 || row.episode == cfg.episodes) return;
     std::lock_guard<std::mutex> lock(printMutex);
     std::cerr << "  " << spec.name() << ": episode " << row.episode << "/" << cfg.episodes << "\n";
   });
   RunResult res{spec, {}};
-  if (gStop.load()) return res;
+  if (stopRequested().load()) return res;
   const learning::Model model = learning::loadModel(c.output);
   const learning::ObservationEncoder encoder(model.encoder);
   const learning::DqnAgent agent(model.network, c.agent);
@@ -510,18 +506,17 @@ int reproduceCommand(const std::vector<std::string>& args) {
   std::cerr << "reproduce: " << specs.size() << " runs, " << (specs.size() - todo.size())
             << " already done or in other shards, " << todo.size() << " to train with " << o.jobs
             << " at a time\n";
-  std::signal(SIGINT, onReproduceSignal);
-  std::signal(SIGTERM, onReproduceSignal);
+  installStopHandlers();
   std::mutex printMutex;
   std::atomic<std::size_t> next{0}, done{0};
   std::vector<std::string> errors;
   const auto t0 = std::chrono::steady_clock::now();
   const auto worker = [&] {
-    for (std::size_t k; (k = next++) < todo.size() && !gStop.load();) {
+    for (std::size_t k; (k = next++) < todo.size() && !stopRequested().load();) {
       const std::size_t i = todo[k];
       try {
         results[i] = runOne(specs[i], o, runs, printMutex);
-        if (gStop.load()) break;
+        if (stopRequested().load()) break;
         have[i] = 1;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard<std::mutex> lock(printMutex);
@@ -541,7 +536,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
   std::vector<std::thread> pool;
   for (int j = 0; j < std::min<int>(o.jobs, static_cast<int>(todo.size())); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (gStop.load()) {
+  if (stopRequested().load()) {
     std::cerr
         << "reproduce: interrupted; finished runs are kept, unfinished ones resume from their checkpoints\n";
     return 130;

@@ -5,7 +5,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -17,9 +16,6 @@
 namespace ompl_dqn::cli {
 
 namespace {
-
-std::atomic<bool> gStop{false};
-extern "C" void onSignal(int) { gStop.store(true); }
 
 bool onOff(const po::variables_map& vm, const char* key) {
   const std::string v = vm[key].as<std::string>();
@@ -262,8 +258,7 @@ int trainCommand(const std::vector<std::string>& args) {
   }
 
   // Ctrl-C and SIGTERM ask the trainer to write a checkpoint and stop at the next episode boundary.
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  installStopHandlers();
   learning::Trainer trainer(c);
   if (vm["resume"].as<bool>()) trainer.resume();
 
@@ -292,9 +287,9 @@ int trainCommand(const std::vector<std::string>& args) {
     line << "  ETA " << duration(r.wallTime / done * (1 - done));
     std::cerr << (tty ? "\r" : "") << line.str() << (tty ? "   " : "\n") << std::flush;
   };
-  trainer.run(&gStop, progress);
+  trainer.run(&stopRequested(), progress);
   if (tty) std::cerr << "\n";
-  if (gStop.load()) {
+  if (stopRequested().load()) {
     std::cerr << "interrupted: checkpoint written to " << c.output << ".ckpt; continue with --resume\n";
     return 130;
   }

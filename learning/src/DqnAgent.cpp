@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ompl_dqn/maps/RandomWorld.h"
+#include "ompl_dqn/maps/Random.h"
 
 namespace ompl_dqn::learning {
 
@@ -120,17 +120,15 @@ int DqnAgent::greedyAction(const float* observation) const {
 }
 
 int DqnAgent::act(const float* observation, double epsilon, std::mt19937_64& rng) const {
-  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
-  if (u < epsilon) return static_cast<int>(maps::uniformBelow(rng, kActions));
+  if (maps::uniform01(rng) < epsilon) return static_cast<int>(maps::uniformBelow(rng, kActions));
   return greedyAction(observation);
 }
 
 int DqnAgent::act(const float* observation, double epsilon, double safeShare, const bool allowed[kActions],
                   std::mt19937_64& rng) const {
-  const auto u01 = [&] { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); };
-  if (u01() >= epsilon) return greedyAction(observation);
+  if (maps::uniform01(rng) >= epsilon) return greedyAction(observation);
   int choices[kActions], n = 0;
-  if (safeShare > 0.0 && u01() < safeShare)
+  if (safeShare > 0.0 && maps::uniform01(rng) < safeShare)
     for (int a = 0; a < kActions; ++a)
       if (allowed[a]) choices[n++] = a;
   if (n == 0) return static_cast<int>(maps::uniformBelow(rng, kActions));

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ompl_dqn/maps/Random.h"
+
 namespace ompl_dqn::learning {
 
 template <typename S>
@@ -17,7 +19,7 @@ MlpT<S>::MlpT(const std::vector<int>& sizes, std::mt19937_64& rng) {
     const double limit = std::sqrt(6.0 / sizes[k]);  // He uniform, suited to ReLU
     // Engine output mapped to [-limit, limit) by hand, identical on every standard library.
     for (Eigen::Index i = 0; i < l.w.size(); ++i) {
-      const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+      const double u = maps::uniform01(rng);
       l.w.data()[i] = static_cast<S>(static_cast<float>((2.0 * u - 1.0) * limit));
     }
     layers_.push_back(std::move(l));

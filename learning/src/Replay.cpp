@@ -5,7 +5,7 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "ompl_dqn/maps/RandomWorld.h"
+#include "ompl_dqn/maps/Random.h"
 
 namespace ompl_dqn::learning {
 

@@ -89,8 +89,6 @@ using Clock = std::chrono::steady_clock;
 constexpr char kCheckpointMagic[9] = "OMPLDQNc";
 constexpr std::uint32_t kCheckpointVersion = 2;
 
-double uniform01(maps::Rng& rng) { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); }
-
 std::string num(double v) {
   std::ostringstream s;
   s << std::setprecision(17) << v;
@@ -347,7 +345,7 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     // The map.
     const maps::OccupancyGrid* grid;
     maps::RandomWorld fresh;
-    if (!s.real.empty() && uniform01(s.rng) < c.maps.octomapShare) {
+    if (!s.real.empty() && maps::uniform01(s.rng) < c.maps.octomapShare) {
       grid = &s.real[maps::uniformBelow(s.rng, s.real.size())];
     } else if (!s.pool.empty()) {
       grid = &s.pool[maps::uniformBelow(s.rng, s.pool.size())];

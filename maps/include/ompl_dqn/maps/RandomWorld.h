@@ -3,18 +3,10 @@
 /// \brief The paper's random worlds: W x H cells, N random obstacle cells, start top-left, goal bottom-right.
 
 #include <cstdint>
-#include <random>
-
 #include "ompl_dqn/maps/OccupancyGrid.h"
+#include "ompl_dqn/maps/Random.h"
 
 namespace ompl_dqn::maps {
-
-/// \brief The random engine of the whole project: explicit, seeded, the same sequence on every platform.
-using Rng = std::mt19937_64;
-
-/// \brief A uniform integer in [0, n) from \p rng (n > 0), exactly uniform and identical on every standard
-/// library.
-std::uint64_t uniformBelow(Rng& rng, std::uint64_t n);
 
 /// \brief The paper's map kinds.
 struct RandomWorldOptions {
