@@ -199,7 +199,7 @@ int trainCommand(const std::vector<std::string>& args) {
   c.agent.adam.learningRate = vm["lr"].as<double>();
   if (given("lr-end") || !vm["paper"].as<bool>()) c.learningRateEnd = vm["lr-end"].as<double>();
   c.weightAverage = vm["weight-average"].as<double>();
-  c.agent.gamma = vm["gamma"].as<double>();
+  c.setGamma(vm["gamma"].as<double>());
   if (given("loss") || !vm["paper"].as<bool>()) {
     const std::string loss = vm["loss"].as<std::string>();
     if (loss != "huber" && loss != "squared") throw UsageError("--loss must be huber or squared");

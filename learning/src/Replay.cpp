@@ -1,10 +1,13 @@
 #include "ompl_dqn/learning/Replay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 
+#include "ompl_dqn/learning/GridMdp.h"
 #include "ompl_dqn/maps/Random.h"
 
 namespace ompl_dqn::learning {
@@ -86,6 +89,23 @@ void TransitionStore::read(std::istream& in) {
   getVec(in, discount_, size_);
   getVec(in, action_, size_);
   getVec(in, code_, size_);
+  // Every field is used as an index or a number by the updates: check them all.
+  if (size_ < capacity_ && next_ != size_)
+    throw std::runtime_error("replay buffer: next slot differs from its size");
+  for (std::size_t i = 0; i < size_; ++i) {
+    if (action_[i] >= kActions)
+      throw std::runtime_error("replay buffer: action " + std::to_string(action_[i]) + " of transition " +
+                               std::to_string(i) + " is not in [0, 7]");
+    if (!std::isfinite(reward_[i]) || !(discount_[i] >= 0.0f && discount_[i] <= 1.0f))
+      throw std::runtime_error("replay buffer: bad reward or discount of transition " + std::to_string(i));
+  }
+  const auto finite = [](const std::vector<float>& v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(v[i])) return false;
+    return true;
+  };
+  if (!finite(obs_, size_ * dim_) || !finite(nextObs_, size_ * dim_))
+    throw std::runtime_error("replay buffer: non-finite observation");
 }
 
 SampleStats UniformReplay::sample(const TransitionStore& store, std::size_t batch, std::mt19937_64& rng,

@@ -141,6 +141,7 @@ class DqnAgent {
   Mlp& targetMutable() { return target_; }
   /// \brief The optimiser (for checkpoints).
   Adam& optimiser() { return adam_; }
+  const Adam& optimiser() const { return adam_; }
   /// \brief Updates done.
   long updates() const { return updates_; }
   /// \brief Sets the update count (for checkpoints).

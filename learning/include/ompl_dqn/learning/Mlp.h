@@ -106,8 +106,10 @@ class Adam {
   long steps() const { return t_; }
   /// \brief First moments (for checkpoints).
   Gradients& firstMoments() { return m_; }
+  const Gradients& firstMoments() const { return m_; }
   /// \brief Second moments (for checkpoints).
   Gradients& secondMoments() { return v_; }
+  const Gradients& secondMoments() const { return v_; }
   /// \brief Sets the step count (for checkpoints).
   void setSteps(long t) { t_ = t; }
   /// \brief The configuration.

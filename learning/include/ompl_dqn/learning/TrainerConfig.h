@@ -1,0 +1,97 @@
+#pragma once
+/// \file TrainerConfig.h
+/// \brief Every option of a training run and its validation. The command-line names, defaults and ranges
+/// of these options are declared once, in TrainingOptions.h.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ompl_dqn/learning/DqnAgent.h"
+#include "ompl_dqn/learning/GridMdp.h"
+#include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/learning/Replay.h"
+#include "ompl_dqn/maps/OctoMapProjection.h"
+
+namespace ompl_dqn::learning {
+
+/// \brief Where training episodes come from.
+struct TrainingMaps {
+  int width{20};         ///< Random world width.
+  int height{20};        ///< Random world height.
+  int minObstacles{0};   ///< Obstacles of a random world are drawn uniformly in [min, max]
+  int maxObstacles{75};  ///< (the paper's two kinds: 40 simple, 75 complex).
+  int pool{0};  ///< Random worlds generated once, written as .bt and read back (0: a fresh world in memory
+                ///< every episode, so that no training map is seen twice).
+  std::vector<std::string> octomapFiles;  ///< Real .bt/.ot maps (e.g. geb079.bt), random start/goal pairs.
+  maps::OctoMapProjection projection;     ///< How the real maps are projected.
+  double octomapShare{0.0};               ///< Fraction of episodes on the real maps (when given).
+  /// \brief Throws std::invalid_argument naming the option.
+  void validate() const;
+};
+
+/// \brief Every option of a training run. Each component validates its own part.
+struct TrainerConfig {
+  int episodes{6000};                 ///< Episodes to run.
+  std::uint64_t seed{1};              ///< The one seed of the run.
+  std::string replay{"screened"};     ///< "uniform" (the paper's DQN) or "screened".
+  ScreeningConfig screening;          ///< Screening rule.
+  std::size_t bufferCapacity{50000};  ///< Replay buffer size (the paper's N).
+  std::size_t batchSize{64};          ///< Minibatch size.
+  int updateEvery{1};                 ///< Environment steps between updates (k).
+  std::size_t warmup{1000};           ///< Transitions stored before the first update.
+  int nStep{1};                       ///< n-step returns (1: one-step TD).
+  bool hindsight{false};              ///< Also store each episode relabelled with its final cell as goal.
+  /// \brief Train on corner-to-corner pairs, as the paper tests (start top-left, goal bottom-right), instead
+  /// of pairs drawn over free space. With reward (1) the start-goal distance c scales every penalty, and only
+  /// long pairs keep detours cheap; safe exploration (epsilon.safeShare) is what lets such episodes reach
+  /// the goal at all.
+  bool fixedCorners{true};
+  /// \brief With fixedCorners: 1 uses only the paper's orientation; 4 draws one of the map's four diagonals
+  /// and directions each episode (goals in every direction, the same distance structure).
+  int cornerOrientations{1};
+  bool curriculum{false};       ///< Start/goal distance grows over the first curriculumShare of episodes.
+  double curriculumShare{0.5};  ///< Fraction of the episodes over which the curriculum widens.
+  double curriculumStart{3.0};  ///< Largest start-goal distance (cells) at episode 0.
+  /// \brief Smallest start-goal distance (cells, as the crow flies) of a drawn pair, capped by the
+  /// curriculum's largest. Reward (1) scales deviations by that distance c, so very near pairs make every
+  /// detour cost the full -1 a step.
+  double minPairDistance{0.0};
+  EncoderConfig encoder;  ///< Observation.
+  AgentConfig agent;      ///< Learner.
+  /// \brief The learning rate falls linearly from agent.adam.learningRate at the first episode to this
+  /// fraction of it at the last (1: constant). Late small steps keep the greedy policy from flipping between
+  /// evaluations: its action gaps are a few hundredths far from the goal.
+  double learningRateEnd{0.05};
+  /// \brief Polyak averaging: after every update the averaged network moves a fraction tau towards the online
+  /// one; evaluations, the best network and the model use the average (0: off, the online network is used).
+  double weightAverage{0.0};
+  EpsilonSchedule epsilon;  ///< Exploration.
+  /// \brief Reward and step limit. Its gamma (the progress term's discount) must equal agent.gamma, the
+  /// one discount of the run: validate() refuses a mismatch, setGamma() sets both.
+  MdpConfig mdp;
+  TrainingMaps maps;   ///< Training set.
+  int evalEvery{100};  ///< Episodes between greedy evaluations (0: never).
+  int evalMaps{100};   ///< Unseen solvable paper maps of the evaluation (half complex, half simple).
+  std::uint64_t evalSeed{1000003};  ///< Seed of the evaluation maps (never used for training maps).
+  int evalObstacles{0};      ///< Obstacles of the evaluation maps (0: alternately complex 75 and simple 40).
+  int checkpointEvery{500};  ///< Episodes between checkpoints (0: only at the end and on interrupt).
+  std::string output;        ///< Model file; the log is OUTPUT.csv, the checkpoint OUTPUT.ckpt.
+  /// \brief Throws std::invalid_argument naming the option (batch larger than the buffer, ...).
+  void validate() const;
+  /// \brief Sets the discount of the learner and of the progress term (they are one value).
+  void setGamma(double gamma);
+  /// \brief The learning rate of episode \p episode (0-based): falls linearly from agent.adam.learningRate
+  /// to learningRateEnd times it at the last episode.
+  double learningRate(int episode) const;
+  /// \brief The paper's setting exactly as written: fixed corners, reward (1) alone, squared loss, no Double
+  /// DQN, no curriculum, no hindsight, one-step targets.
+  static TrainerConfig paper();
+};
+
+/// \brief Every option of \p config that shapes a run, as (name, value) text: the model's metadata and the
+/// checkpoint's fingerprint.
+std::vector<std::pair<std::string, std::string>> describeConfig(const TrainerConfig& config);
+
+}  // namespace ompl_dqn::learning

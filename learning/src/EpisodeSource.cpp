@@ -1,0 +1,103 @@
+#include "ompl_dqn/learning/EpisodeSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "ompl_dqn/maps/OctoMapProjection.h"
+
+namespace ompl_dqn::learning {
+
+namespace {
+
+// A random world of the training size with an obstacle count drawn from [min, max].
+maps::RandomWorld trainingWorld(const TrainingMaps& m, maps::Rng& rng) {
+  maps::RandomWorldOptions o;
+  o.width = m.width;
+  o.height = m.height;
+  o.obstacles =
+      m.minObstacles + static_cast<int>(maps::uniformBelow(rng, m.maxObstacles - m.minObstacles + 1));
+  return maps::generateRandomWorld(o, rng);
+}
+
+}  // namespace
+
+EpisodeSource::EpisodeSource(const TrainerConfig& config) : config_(config) {
+  const TrainingMaps& m = config.maps;
+  if (m.pool > 0) {
+    const std::filesystem::path dir = config.output + ".maps";
+    std::filesystem::create_directories(dir);
+    maps::Rng poolRng(config.seed * 0x9E3779B97F4A7C15ull + 17);
+    maps::OctoMapProjection band;
+    band.zmin = 0.0;
+    band.zmax = 1.0;
+    for (int i = 0; i < m.pool; ++i) {
+      const maps::RandomWorld w = trainingWorld(m, poolRng);
+      std::ostringstream name;
+      name << "world_" << std::setw(5) << std::setfill('0') << i << ".bt";
+      const std::string file = (dir / name.str()).string();
+      maps::writeOctoMap(w.grid, file);
+      pool_.push_back(maps::readOctoMap(file, band));
+    }
+  }
+  for (const std::string& f : m.octomapFiles) real_.push_back(maps::readOctoMap(f, m.projection));
+}
+
+std::optional<EpisodeSetting> EpisodeSource::next(int episode, maps::Rng& rng) {
+  EpisodeSetting s;
+  s.grid = &drawMap(rng);
+  if (!drawPair(*s.grid, episode, rng, s.start, s.goal)) return std::nullopt;
+  return s;
+}
+
+const maps::OccupancyGrid& EpisodeSource::drawMap(maps::Rng& rng) {
+  if (!real_.empty() && maps::uniform01(rng) < config_.maps.octomapShare)
+    return real_[maps::uniformBelow(rng, real_.size())];
+  if (!pool_.empty()) return pool_[maps::uniformBelow(rng, pool_.size())];
+  fresh_ = trainingWorld(config_.maps, rng);
+  return fresh_.grid;
+}
+
+// The paper's corners (top-left to bottom-right), one of the four diagonals, or a reachable pair over free
+// space within the curriculum's distance.
+bool EpisodeSource::drawPair(const maps::OccupancyGrid& grid, int episode, maps::Rng& rng, maps::Cell& start,
+                             maps::Cell& goal) {
+  const TrainerConfig& c = config_;
+  start = {0, grid.height() - 1};
+  goal = {grid.width() - 1, 0};
+  if (c.fixedCorners && c.cornerOrientations == 4) {
+    const int w = grid.width() - 1, h = grid.height() - 1;
+    const maps::Cell corners[4] = {{0, h}, {w, 0}, {w, h}, {0, 0}};  // TL->BR, BR->TL, TR->BL, BL->TR
+    int k = static_cast<int>(maps::uniformBelow(rng, 4));
+    // Random worlds keep only the paper's two corners free; another blocked pair falls back to them.
+    if (!grid.isFree(corners[k]) || !grid.isFree(corners[k ^ 1])) k &= 1;
+    start = corners[k];
+    goal = corners[k ^ 1];
+  }
+  if (c.fixedCorners && grid.isFree(start) && grid.isFree(goal)) return true;
+  const double diag = std::hypot(grid.width(), grid.height());
+  const double progress01 = std::min(1.0, episode / (c.curriculumShare * c.episodes));
+  const double maxD = c.curriculum ? c.curriculumStart + (diag - c.curriculumStart) * progress01 : diag;
+  const double minD = std::min(c.minPairDistance, maxD);
+  std::vector<std::size_t> free;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    if (grid.cells()[i] == maps::CellState::Free) free.push_back(i);
+  for (int attempt = 0; attempt < 50 && free.size() >= 2; ++attempt) {
+    start = grid.cellOf(free[maps::uniformBelow(rng, free.size())]);
+    const std::vector<double> d = search_.distancesFrom(grid, start);
+    std::vector<std::size_t> goals;
+    for (std::size_t i : free) {
+      const maps::Cell g = grid.cellOf(i);
+      const double e = std::hypot(double(g.x - start.x), double(g.y - start.y));
+      if (std::isfinite(d[i]) && g != start && e <= maxD && e >= minD) goals.push_back(i);
+    }
+    if (goals.empty()) continue;
+    goal = grid.cellOf(goals[maps::uniformBelow(rng, goals.size())]);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace ompl_dqn::learning
