@@ -8,5 +8,6 @@ ompl_dqn_library(plugin
   src/GridSetup.cpp
   src/GridStateValidityChecker.cpp
   src/PlannerFactory.cpp
-  src/RolloutPlanner.cpp)
+  src/RolloutPlanner.cpp
+  src/RunProgram.cpp)
 target_link_libraries(ompl_dqn_plugin PUBLIC ompl_dqn::learning ompl::ompl)

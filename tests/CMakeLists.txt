@@ -38,7 +38,8 @@ ompl_dqn_test(test_plugin
   plugin/GridSetupTest.cpp
   plugin/GridPlannersTest.cpp
   plugin/GridBenchmarkTest.cpp
-  plugin/RolloutPlannersTest.cpp)
+  plugin/RolloutPlannersTest.cpp
+  plugin/RunProgramTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
 
 # The fuzz targets' seed corpus and past findings, replayed without libFuzzer (tests/fuzz/ReplayMain.cpp).

@@ -6,7 +6,6 @@
 #include <boost/property_tree/ini_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -61,20 +60,6 @@ std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::Occ
     throw maps::InvalidArgument("found only " + std::to_string(out.size()) + " start/goal pairs at least " +
                                 std::to_string(minDistance) + " cells apart; lower --min-distance");
   return out;
-}
-
-void runStatistics(const std::string& log, const std::string& db) {
-  const std::string tmp = db + ".tmp." + std::to_string(::getpid());
-  std::remove(tmp.c_str());
-  const std::string cmd = "ompl_benchmark_statistics '" + log + "' -d '" + tmp + "' > /dev/null";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::remove(tmp.c_str());
-    throw maps::FileError(db, "ompl_benchmark_statistics failed (exit " + std::to_string(rc) +
-                                  "); it comes with Debian's ompl-demos (scripts/install_deps.sh)");
-  }
-  if (std::rename(tmp.c_str(), db.c_str()) != 0)
-    throw maps::FileError(db, "cannot rename the database into place");
 }
 
 // An experiment file in the INI form of OMPL.app's ompl_benchmark: [problem], [benchmark] and [planner]
@@ -354,8 +339,7 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
   const std::string prefix = vm["output"].as<std::string>();
   const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
-  const std::string logTmp = prefix + ".log.tmp." + std::to_string(::getpid());
-  config.logFile = logTmp;
+  config.logFile = prefix + ".log";  // written atomically by runGridBenchmark
   std::cerr << "benchmark: " << title << "; " << config.planners.size() << " planners x " << queries.size()
             << " queries x " << config.runsPerQuery << " runs, " << config.timeLimit << " s limit\n";
 
@@ -370,16 +354,8 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
     const std::size_t i = static_cast<std::size_t>(it - config.planners.begin());
     paths.push_back({pts, seriesColour(i), planner + (pts.empty() ? " (failed)" : "")});
   };
-  plugin::GridBenchmarkResult result;
-  try {
-    result = plugin::runGridBenchmark(config, onPath);
-  } catch (...) {
-    std::remove(logTmp.c_str());
-    throw;
-  }
-  if (std::rename(logTmp.c_str(), (prefix + ".log").c_str()) != 0)
-    throw maps::FileError(prefix + ".log", "cannot rename the log into place");
-  runStatistics(prefix + ".log", prefix + ".db");
+  const plugin::GridBenchmarkResult result = plugin::runGridBenchmark(config, onPath);
+  plugin::writeBenchmarkDatabase(prefix + ".log", prefix + ".db");
 
   std::ostringstream md;
   md << plugin::summaryMarkdown(title, result.summaries) << "\nMade by: `ompl_dqn benchmark";

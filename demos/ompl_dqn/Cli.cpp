@@ -1,10 +1,13 @@
 #include "Cli.h"
 
+#include <ompl/util/Console.h>
+
 #include <csignal>
 #include <iostream>
 #include <sstream>
 
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/plugin/RunProgram.h"
 
 namespace ompl_dqn::cli {
 
@@ -18,6 +21,23 @@ const std::atomic<bool>& stopRequested() { return gStop; }
 void installStopHandlers() {
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
+}
+
+namespace {
+class OneLineOmplOutput : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override {
+    const char* kind = level >= ompl::msg::LOG_ERROR  ? "error"
+                       : level == ompl::msg::LOG_WARN ? "warning"
+                                                      : "info";
+    std::cerr << "OMPL " << kind << ": " << plugin::escapedLine(text, 300) << "\n";
+  }
+};
+}  // namespace
+
+void installOmplOutputHandler() {
+  static OneLineOmplOutput handler;
+  ompl::msg::useOutputHandler(&handler);
 }
 
 bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,

@@ -43,6 +43,10 @@ const std::atomic<bool>& stopRequested();
 /// Installs the SIGINT/SIGTERM handlers that set stopRequested().
 void installStopHandlers();
 
+/// Routes OMPL's messages (warnings and errors at the tool's log level) to stderr as one line each,
+/// "OMPL warning: TEXT", without the build path and line that OMPL's default handler adds.
+void installOmplOutputHandler();
+
 /// Subcommands.
 int convertCommand(const std::vector<std::string>& args);
 int benchmarkCommand(const std::vector<std::string>& args);

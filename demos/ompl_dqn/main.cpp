@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl_dqn::cli::installOmplOutputHandler();
   try {
     if (command == "convert") return ompl_dqn::cli::convertCommand(args);
     if (command == "benchmark") return ompl_dqn::cli::benchmarkCommand(args);

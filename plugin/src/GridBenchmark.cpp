@@ -3,15 +3,20 @@
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 #include "ompl_dqn/plugin/PlannerFactory.h"
@@ -233,6 +238,40 @@ std::string summaryMarkdown(const std::string& title, const std::vector<PlannerS
         "Solutions of unsolvable queries: paths reported where the grid proves none exists (slips through "
         "pinches).\n";
   return md.str();
+}
+
+std::string statisticsFailure(const ProgramResult& result) {
+  if (result.succeeded()) return {};
+  const std::string said = lastLine(result.errorOutput);
+  const bool full = result.errorOutput.find("disk is full") != std::string::npos ||
+                    result.errorOutput.find(std::strerror(ENOSPC)) != std::string::npos;
+  if (full) return "disk full (ompl_benchmark_statistics: " + said + ")";
+  const std::string how = result.signal != 0 ? "killed by signal " + std::to_string(result.signal)
+                                             : "exit " + std::to_string(result.exitCode);
+  return "ompl_benchmark_statistics failed (" + how + ")" + (said.empty() ? "" : ": " + said);
+}
+
+void writeBenchmarkDatabase(const std::string& log, const std::string& db) {
+  const std::string tmp = db + ".tmp." + std::to_string(::getpid());
+  std::remove(tmp.c_str());
+  ProgramResult result;
+  try {
+    // "--database=" and "--" keep names that start with '-' from being read as options.
+    result = runProgram("ompl_benchmark_statistics", {"--database=" + tmp, "--", log});
+  } catch (const ProgramNotFound&) {
+    throw maps::FileError(db,
+                          "ompl_benchmark_statistics is not installed (it comes with Debian's ompl-demos; "
+                          "scripts/install_deps.sh)");
+  }
+  if (const std::string why = statisticsFailure(result); !why.empty()) {
+    std::remove(tmp.c_str());
+    throw maps::FileError(db, why);
+  }
+  if (std::rename(tmp.c_str(), db.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw maps::FileError(db, std::string("cannot rename the database into place: ") + std::strerror(err));
+  }
 }
 
 }  // namespace ompl_dqn::plugin

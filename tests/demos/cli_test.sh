@@ -145,5 +145,30 @@ runs=$(sqlite3 "$tmp/all.db" "SELECT COUNT(*) FROM runs")
 [ "$runs" = 16 ] || { echo "FAIL: merged shards hold $runs runs, expected 16"; fails=$((fails + 1)); }
 grep -q "| GridAStar | 4 | 100.0 % |" "$tmp/s0.md" || { echo "FAIL: summary row"; cat "$tmp/s0.md"; fails=$((fails + 1)); }
 
+# --- benchmark, plan and convert: hostile outputs and option values (issue 10) ---
+# A quote in --output or in an experiment file's output is a character of the name, never shell syntax; no
+# stray benchmark.db lands in the working directory.
+mkdir -p "$tmp/cwd" "$tmp/O'Brien"
+abs_bin=$(realpath "$bin")
+hostile="$tmp/O'Brien/r'; touch PWNED; echo '"
+(cd "$tmp/cwd" && "$abs_bin" benchmark --random 40 --maps 2 --planners GridAStar --time 0.2 --output "$hostile" \
+  >/dev/null 2>&1) || { echo "FAIL: benchmark_output_with_quotes_runs_no_shell: exit $?"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/PWNED" ] || { echo "FAIL: a quote in --output ran a shell command"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/benchmark.db" ] || { echo "FAIL: benchmark left benchmark.db in the cwd"; fails=$((fails + 1)); }
+[ -s "$hostile.db" ] || { echo "FAIL: no database for an output with quotes"; fails=$((fails + 1)); }
+printf '[problem]\nrandom = 40\nmaps = 2\n[benchmark]\ntime_limit = 0.2\noutput = r'"'"'; touch PWNED; echo '"'"'\n[planner]\ngridastar =\n' \
+  >"$tmp/cwd/inject.ini"
+(cd "$tmp/cwd" && "$abs_bin" benchmark --config inject.ini >/dev/null 2>&1) ||
+  { echo "FAIL: benchmark_config_output_with_quotes_runs_no_shell: exit $?"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/PWNED" ] || { echo "FAIL: a quote in an experiment's output ran a shell command"; fails=$((fails + 1)); }
+[ -s "$tmp/cwd/r'; touch PWNED; echo '.db" ] || { echo "FAIL: no database for the experiment"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/benchmark.db" ] || { echo "FAIL: benchmark left benchmark.db in the cwd"; fails=$((fails + 1)); }
+expect 1 "benchmark_without_ompl_benchmark_statistics" -- env PATH=/nonexistent "$bin" benchmark --random 40 \
+  --maps 2 --planners GridAStar --time 0.2 --output "$tmp/nostat"
+tail -n 1 "$tmp/err" | grep -q "nostat.db: ompl_benchmark_statistics is not installed" ||
+  { echo "FAIL: a missing ompl_benchmark_statistics is not named"; cat "$tmp/err"; fails=$((fails + 1)); }
+! grep -q " at line [0-9]* in " "$tmp/err" ||
+  { echo "FAIL: ompl_messages_carry_no_build_path"; cat "$tmp/err"; fails=$((fails + 1)); }
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"

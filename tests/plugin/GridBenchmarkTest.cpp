@@ -2,7 +2,6 @@
 #include <ompl/util/RandomNumbers.h>
 #include <sqlite3.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "../maps/TempDir.h"
@@ -41,7 +40,8 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   c.planners = {"RRTConnect", "GridAStar", "GridDijkstra"};
   c.runsPerQuery = 2;
   c.timeLimit = 1.0;
-  c.logFile = dir.file("b.log");
+  std::filesystem::create_directories(dir.file("runs/O'Brien"));
+  c.logFile = dir.file("runs/O'Brien/b.log");  // a quote in the path is an ordinary character
   std::size_t pathsSeen = 0;
   const plugin::GridBenchmarkResult r =
       plugin::runGridBenchmark(c, [&](const std::string&, std::size_t,
@@ -62,9 +62,10 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
     EXPECT_EQ(n, 2);
   }
 
-  const std::string db = dir.file("b.db");
-  const std::string cmd = "ompl_benchmark_statistics " + c.logFile + " -d " + db + " > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string db = dir.file("runs/O'Brien/b.db");
+  const bool strayBefore = std::filesystem::exists("benchmark.db");
+  plugin::writeBenchmarkDatabase(c.logFile, db);
+  EXPECT_EQ(std::filesystem::exists("benchmark.db"), strayBefore);  // no database in the working directory
   EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM runs"), 18);
   EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM plannerConfigs"), 3);
   EXPECT_EQ(countRows(db, "SELECT COUNT(DISTINCT query) FROM runs"), 3);

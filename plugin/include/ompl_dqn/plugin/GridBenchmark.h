@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ompl_dqn/maps/OccupancyGrid.h"
+#include "ompl_dqn/plugin/RunProgram.h"
 
 namespace ompl_dqn::plugin {
 
@@ -95,5 +96,15 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
 
 /// \brief A Markdown table of \p summaries with a heading line \p title.
 std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries);
+
+/// \brief Turns the benchmark log \p log into the SQLite database \p db with OMPL's ompl_benchmark_statistics
+/// (Debian's ompl-demos), run without a shell; the database goes to a temporary file renamed into place.
+/// Throws maps::FileError naming \p db and the reason: the program is not installed, the disk is full, or
+/// its exit status and the last line of its stderr.
+void writeBenchmarkDatabase(const std::string& log, const std::string& db);
+
+/// \brief Why a finished ompl_benchmark_statistics run failed, in one line (the reason
+/// writeBenchmarkDatabase reports); "" when it succeeded.
+std::string statisticsFailure(const ProgramResult& result);
 
 }  // namespace ompl_dqn::plugin
