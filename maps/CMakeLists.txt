@@ -2,6 +2,7 @@ ompl_dqn_library(maps
   src/AtomicFile.cpp
   src/FileInput.cpp
   src/Errors.cpp
+  src/GridLimits.cpp
   src/GridSearch.cpp
   src/GridSegment.cpp
   src/Image.cpp

@@ -10,6 +10,7 @@
 
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/FileInput.h"
+#include "ompl_dqn/maps/GridLimits.h"
 
 namespace ompl_dqn::maps {
 
@@ -59,6 +60,7 @@ class PnmCursor {
 };
 
 Image readPnm(const std::string& file, const std::string& data) {
+  if (data.size() < 2) throw FormatError(file, data.size(), false, "truncated Netpbm header");
   const char kind = data[1];
   Image img;
   img.channels = (kind == '3' || kind == '6') ? 3 : 1;
@@ -66,6 +68,7 @@ Image readPnm(const std::string& file, const std::string& data) {
   cur.advance(2);
   img.width = static_cast<int>(cur.number("width", 1, 1 << 16));
   img.height = static_cast<int>(cur.number("height", 1, 1 << 16));
+  checkGridSize(file, img.width, img.height, 2 * img.channels + 1);
   const long maxval = cur.number("maxval", 1, 65535);
   const std::size_t count = static_cast<std::size_t>(img.width) * img.height * img.channels;
   const auto scale = [maxval](long v) { return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval); };
@@ -100,12 +103,45 @@ Image readPnm(const std::string& file, const std::string& data) {
   return img;
 }
 
+// The PNG signature is followed by the IHDR chunk: length 13, "IHDR", width, height (big-endian), bit depth,
+// colour type. It is checked here, on the file's first bytes, so that a corrupt or huge image gets the true
+// reason before cairo decodes it (cairo reports every decoding fault as "out of memory").
+constexpr std::size_t kPngHeadBytes = 8 + 8 + 13;
+
+void checkPngHeader(const std::string& file, const std::string& head) {
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(head[at + i]);
+    return v;
+  };
+  if (head.size() < kPngHeadBytes) throw FormatError(file, head.size(), false, "truncated PNG header");
+  if (u32(8) != 13 || head.compare(12, 4, "IHDR") != 0)
+    throw FormatError(file, 8, false, "corrupt PNG: the first chunk is not a 13-byte IHDR");
+  const std::uint32_t width = u32(16), height = u32(20);
+  if (width == 0 || height == 0 || width > (1u << 31) - 1 || height > (1u << 31) - 1)
+    throw FormatError(file, 16, false,
+                      "corrupt PNG: size " + std::to_string(width) + " x " + std::to_string(height));
+  const int depth = static_cast<unsigned char>(head[24]), colour = static_cast<unsigned char>(head[25]);
+  const bool valid = (colour == 0 && (depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16)) ||
+                     (colour == 3 && (depth == 1 || depth == 2 || depth == 4 || depth == 8)) ||
+                     ((colour == 2 || colour == 4 || colour == 6) && (depth == 8 || depth == 16));
+  if (!valid)
+    throw FormatError(file, 24, false,
+                      "corrupt PNG: bit depth " + std::to_string(depth) + " with colour type " +
+                          std::to_string(colour) + " is not a PNG pixel format");
+  // cairo's 4-byte surface, the decoded RGB pixels and the grid: 8 bytes a cell.
+  checkGridSize(file, width, height, 8);
+}
+
 Image readPng(const std::string& file) {
+  checkPngHeader(file, readFileHead(file, kPngHeadBytes));
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> s(
       cairo_image_surface_create_from_png(file.c_str()), &cairo_surface_destroy);
-  if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS)
-    throw FormatError(
-        file, std::string("not a readable PNG: ") + cairo_status_to_string(cairo_surface_status(s.get())));
+  const cairo_status_t status = cairo_surface_status(s.get());
+  if (status == CAIRO_STATUS_NO_MEMORY || status == CAIRO_STATUS_READ_ERROR)
+    throw FormatError(file, "corrupt or truncated PNG image data (the decoder stopped)");
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw FormatError(file, std::string("not a readable PNG: ") + cairo_status_to_string(status));
   cairo_surface_flush(s.get());
   Image img;
   img.width = cairo_image_surface_get_width(s.get());
@@ -138,11 +174,11 @@ Image readPng(const std::string& file) {
 }  // namespace
 
 Image readImage(const std::string& file) {
-  const std::string data = readFileBytes(file);
-  if (data.size() >= 8 && data.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return readPng(file);
-  if (data.size() >= 2 && data[0] == 'P' &&
-      (data[1] == '2' || data[1] == '3' || data[1] == '5' || data[1] == '6'))
-    return readPnm(file, data);
+  const std::string head = readFileHead(file, 8);
+  if (head.size() >= 8 && head.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return readPng(file);
+  if (head.size() >= 2 && head[0] == 'P' &&
+      (head[1] == '2' || head[1] == '3' || head[1] == '5' || head[1] == '6'))
+    return readPnm(file, readFileBytes(file));
   throw FormatError(file, 0, false, "not a PGM (P2/P5), PPM (P3/P6) or PNG image (wrong magic)");
 }
 

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "TextReader.h"
+#include "ompl_dqn/maps/GridLimits.h"
 
 namespace ompl_dqn::maps {
 
@@ -10,11 +11,8 @@ using detail::parseDouble;
 using detail::parseInt;
 using detail::splitWords;
 
-namespace {
-constexpr int kMaxSide = 1 << 16;
-}
-
 OccupancyGrid readMovingAIMap(const std::string& file) {
+  detail::checkFirstWord(file, {"type", "height", "width", "map"}, "a MovingAI .map file");
   const std::vector<std::string> lines = detail::readLines(file);
   int width = -1, height = -1;
   std::size_t row0 = 0;
@@ -33,12 +31,12 @@ OccupancyGrid readMovingAIMap(const std::string& file) {
       break;
     } else {
       throw FormatError(file, i + 1, true,
-                        "expected 'type', 'height', 'width' or 'map', got '" + lines[i] + "'");
+                        "expected 'type', 'height', 'width' or 'map', got " + quoteExcerpt(lines[i]));
     }
   }
   if (row0 == 0) throw FormatError(file, "no 'map' line: not a MovingAI .map file");
-  if (width <= 0 || height <= 0 || width > kMaxSide || height > kMaxSide)
-    throw FormatError(file, "header must give width and height in [1, " + std::to_string(kMaxSide) + "]");
+  if (width <= 0 || height <= 0) throw FormatError(file, "header must give a positive width and height");
+  checkGridSize(file, width, height);
   if (lines.size() < row0 + height)
     throw FormatError(
         file, lines.size(), true,
@@ -58,8 +56,9 @@ OccupancyGrid readMovingAIMap(const std::string& file) {
       else if (c == '@' || c == 'O' || c == 'T' || c == 'W')
         s = CellState::Occupied;
       else
-        throw FormatError(file, row0 + r + 1, true,
-                          std::string("unknown terrain '") + c + "' in column " + std::to_string(x + 1));
+        throw FormatError(
+            file, row0 + r + 1, true,
+            "unknown terrain " + quoteExcerpt(std::string(1, c)) + " in column " + std::to_string(x + 1));
       grid.set(x, height - 1 - r, s);
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -65,22 +66,75 @@ bool operator==(const OccupancyGrid& a, const OccupancyGrid& b) {
          a.origin_.x == b.origin_.x && a.origin_.y == b.origin_.y && a.cells_ == b.cells_;
 }
 
+namespace {
+
+// Felzenszwalb and Huttenlocher's exact 1D squared distance transform, in place: f[i] becomes
+// min_j (f[j] + (i - j)^2). v and z are scratch of n and n + 1 entries.
+void squaredDistance1D(std::vector<double>& f, std::size_t n, std::vector<std::size_t>& v,
+                       std::vector<double>& z, std::vector<double>& out) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::size_t k = 0, first = 0;
+  while (first < n && f[first] == kInf) ++first;
+  if (first == n) return;  // no source on this line: every entry stays infinite
+  v[0] = first;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (std::size_t q = first + 1; q < n; ++q) {
+    if (f[q] == kInf) continue;
+    const auto dq = static_cast<double>(q);
+    const auto intersection = [&] {
+      const auto dv = static_cast<double>(v[k]);
+      return ((f[q] + dq * dq) - (f[v[k]] + dv * dv)) / (2.0 * (dq - dv));
+    };
+    double s = intersection();
+    while (s <= z[k]) {  // z[0] = -inf ends this
+      --k;
+      s = intersection();
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  k = 0;
+  for (std::size_t q = 0; q < n; ++q) {
+    while (z[k + 1] < static_cast<double>(q)) ++k;
+    const double d = static_cast<double>(q) - static_cast<double>(v[k]);
+    out[q] = d * d + f[v[k]];
+  }
+  std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n), f.begin());
+}
+
+}  // namespace
+
 void inflate(OccupancyGrid& grid, double radius) {
   if (!(radius > 0.0)) return;
   const double r = radius / grid.resolution();  // in cells
-  const int reach = static_cast<int>(std::floor(r));
-  std::vector<Cell> disk;
-  for (int dy = -reach; dy <= reach; ++dy)
-    for (int dx = -reach; dx <= reach; ++dx)
-      if ((dx != 0 || dy != 0) && dx * dx + dy * dy <= r * r + 1e-9) disk.push_back({dx, dy});
-  if (disk.empty()) return;
-  const OccupancyGrid source = grid;
-  for (int y = 0; y < grid.height(); ++y)
-    for (int x = 0; x < grid.width(); ++x) {
-      if (source.cells()[source.index(x, y)] != CellState::Occupied) continue;
-      for (const Cell& d : disk)
-        if (grid.inBounds(x + d.x, y + d.y)) grid.set(x + d.x, y + d.y, CellState::Occupied);
-    }
+  const double r2 = r * r + 1e-9;
+  if (r2 < 1.0) return;  // no neighbour's centre is within reach
+  // Squared distance, in cells, from every cell centre to the nearest Occupied centre: an exact Euclidean
+  // distance transform (rows, then columns), linear in the cells whatever the radius.
+  const auto w = static_cast<std::size_t>(grid.width()), h = static_cast<std::size_t>(grid.height());
+  std::vector<double> d(w * h);
+  for (std::size_t i = 0; i < d.size(); ++i)
+    d[i] = grid.cells()[i] == CellState::Occupied ? 0.0 : std::numeric_limits<double>::infinity();
+  const std::size_t n = std::max(w, h);
+  std::vector<double> line(n), z(n + 1), out(n);
+  std::vector<std::size_t> v(n);
+  for (std::size_t y = 0; y < h; ++y) {
+    std::copy(d.begin() + static_cast<std::ptrdiff_t>(y * w),
+              d.begin() + static_cast<std::ptrdiff_t>((y + 1) * w), line.begin());
+    squaredDistance1D(line, w, v, z, out);
+    std::copy(line.begin(), line.begin() + static_cast<std::ptrdiff_t>(w),
+              d.begin() + static_cast<std::ptrdiff_t>(y * w));
+  }
+  for (std::size_t x = 0; x < w; ++x) {
+    for (std::size_t y = 0; y < h; ++y) line[y] = d[y * w + x];
+    squaredDistance1D(line, h, v, z, out);
+    for (std::size_t y = 0; y < h; ++y) d[y * w + x] = line[y];
+  }
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (d[i] <= r2) grid.set(grid.cellOf(i), CellState::Occupied);
 }
 
 void replaceUnknown(OccupancyGrid& grid, CellState state) {

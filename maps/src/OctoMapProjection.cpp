@@ -1,11 +1,10 @@
 #include "ompl_dqn/maps/OctoMapProjection.h"
 
-#include <fcntl.h>
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 #include <octomap/OcTreeStamped.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +19,7 @@
 #include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/FileInput.h"
+#include "ompl_dqn/maps/GridLimits.h"
 
 namespace ompl_dqn::maps {
 
@@ -27,47 +27,42 @@ void OctoMapProjection::validate() const {
   if (std::isnan(zmin) || std::isnan(zmax) || !(zmin < zmax))
     throw InvalidArgument("OctoMap projection: z band must have zmin < zmax, got [" + std::to_string(zmin) +
                           ", " + std::to_string(zmax) + ")");
-  if (!(inflateRadius >= 0.0) || !std::isfinite(inflateRadius))
-    throw InvalidArgument("OctoMap projection: inflation radius must be >= 0");
+  if (!(inflateRadius >= 0.0 && inflateRadius <= kMaxInflateRadius))
+    throw InvalidArgument("inflation radius must be in [0, " +
+                          std::to_string(static_cast<int>(kMaxInflateRadius)) + "] m, got " +
+                          std::to_string(inflateRadius));
 }
 
 namespace {
 
-// OctoMap reports progress and faults with fprintf(stderr) and std::cerr ("Writing 17 nodes ... done.").
-// This silences both for the scope of one OctoMap call; what it said is kept for error messages.
-// It redirects the process's stderr, so one process-wide lock serialises every quiet scope (training runs in
-// threads of one process read their pools concurrently).
-class QuietOctoMap {
+// OctoMap's stream readers (readBinaryData, readData) report faults on std::cerr (OCTOMAP_ERROR_STR). This
+// captures std::cerr's output for the scope of one OctoMap call without touching the process's stderr; what
+// OctoMap said is kept, as one escaped line, for the error message. The header parsing that would print
+// through fprintf(stderr) (OctoMap's readHeader) is not called: readTreeHeader() below reads the header.
+// One lock serialises the scopes (training threads read their pools concurrently).
+class CaptureOctoMapMessages {
  public:
-  QuietOctoMap() : lock_(mutex()), saved_(std::cerr.rdbuf(said_.rdbuf())) {
-    std::fflush(stderr);
-    fd_ = ::dup(STDERR_FILENO);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (fd_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    if (null >= 0) ::close(null);
+  CaptureOctoMapMessages() : lock_(mutex()), saved_(std::cerr.rdbuf(said_.rdbuf())) {}
+  ~CaptureOctoMapMessages() { std::cerr.rdbuf(saved_); }
+  CaptureOctoMapMessages(const CaptureOctoMapMessages&) = delete;
+  CaptureOctoMapMessages& operator=(const CaptureOctoMapMessages&) = delete;
+  /// What OctoMap printed, one line, escaped and cut short ("" when it printed nothing).
+  std::string said() const {
+    std::string text = said_.str();
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text.empty() ? text : " (OctoMap: " + quoteExcerpt(text, 120) + ")";
   }
-  ~QuietOctoMap() {
-    std::fflush(stderr);
-    if (fd_ >= 0) {
-      ::dup2(fd_, STDERR_FILENO);
-      ::close(fd_);
-    }
-    std::cerr.rdbuf(saved_);
-  }
-  std::string said() const { return said_.str().substr(0, 200); }
 
  private:
   static std::mutex& mutex() {
     static std::mutex m;
     return m;
   }
-  std::lock_guard<std::mutex> lock_;  // first member: held before stderr is touched, released after
+  std::lock_guard<std::mutex> lock_;  // first member: held before std::cerr is redirected, released after
   std::ostringstream said_;
   std::streambuf* saved_;
-  int fd_{-1};
 };
-
-constexpr std::size_t kMaxProjectedCells = 100'000'000;
 
 // Projects the leaves of any occupancy tree. Cells align with the tree's voxels: the grid's origin is the
 // lower corner of the tree's metric bounding box.
@@ -75,19 +70,15 @@ template <typename Tree>
 OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapProjection& p) {
   if (tree.size() == 0) throw FormatError(file, "the tree is empty");
   const double res = tree.getResolution();
-  if (!(res > 0.0) || !std::isfinite(res))
-    throw FormatError(file, "the tree's resolution must be a positive number, got " + std::to_string(res));
   double minx, miny, minz, maxx, maxy, maxz;
   tree.getMetricMin(minx, miny, minz);
   tree.getMetricMax(maxx, maxy, maxz);
   const double w = (maxx - minx) / res, h = (maxy - miny) / res;
-  // A grid is allocated before the leaves are read: refuse extents no map of this library's use needs
-  // (a corrupt header or key can claim 2^16 voxels a side).
+  // A grid is allocated before the leaves are read: a corrupt header or key can claim 2^16 voxels a side.
+  // The grid and two marks a cell, then inflation's distance transform: 12 bytes a cell at the peak.
   if (!(w >= 0.5 && h >= 0.5)) throw FormatError(file, "the tree has an empty x/y extent");
-  if (w * h > static_cast<double>(kMaxProjectedCells))
-    throw FormatError(file, "the projection would be " + std::to_string(std::lround(w)) + " x " +
-                                std::to_string(std::lround(h)) + " cells, more than the " +
-                                std::to_string(kMaxProjectedCells / 1000000) + " million this reader allows");
+  checkGridSize(file, std::round(w), std::round(h), 12);
+  checkPhysicalRange(file, res, {minx, miny}, std::round(w), std::round(h));
   const int width = static_cast<int>(std::lround(w)), height = static_cast<int>(std::lround(h));
   OccupancyGrid grid(width, height, res, {minx, miny}, CellState::Unknown);
   std::vector<std::uint8_t> occupied(grid.size(), 0), seen(grid.size(), 0);
@@ -124,6 +115,9 @@ constexpr int kOctreeDepth = 16;
 // it start the tree data elsewhere than the check below walks; such headers are refused instead.
 struct TreeHeader {
   std::string id;
+  double resolution{0.0};    // 0 when the header has no "res" line
+  bool hasSize{false};       // whether the header has a "size" line
+  std::size_t nodes{0};      // what it says
   std::size_t dataStart{0};  // offset of the first byte after the "data" line
 };
 
@@ -137,6 +131,9 @@ TreeHeader readTreeHeader(const std::string& file, const std::string& bytes) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     pos = eol;
     if (line == "data") {
+      if (h.id.empty()) throw FormatError(file, lineNo, true, "no tree type ('id NAME') before 'data'");
+      if (h.resolution == 0.0) throw FormatError(file, lineNo, true, "no resolution ('res R') before 'data'");
+      checkPhysicalRange(file, h.resolution, {0.0, 0.0});
       h.dataStart = eol + 1;
       return h;
     }
@@ -147,7 +144,10 @@ TreeHeader readTreeHeader(const std::string& file, const std::string& bytes) {
     const bool one = !value.empty() && !(words >> extra);
     bool ok = one && (key == "id" || key == "size" || key == "res");
     if (ok && key == "id") h.id = value;
-    if (ok && key == "size") ok = value.find_first_not_of("0123456789") == std::string::npos;
+    if (ok && key == "size") {
+      ok = value.size() <= 18 && value.find_first_not_of("0123456789") == std::string::npos;
+      if (ok) h.nodes = std::stoull(value), h.hasSize = true;
+    }
     if (ok && key == "res") {
       std::size_t used = 0;
       double r = 0.0;
@@ -156,12 +156,14 @@ TreeHeader readTreeHeader(const std::string& file, const std::string& bytes) {
       } catch (const std::exception&) {
         used = 0;
       }
-      ok = used == value.size() && r > 0.0 && std::isfinite(r);
+      ok = used == value.size() && std::isfinite(r);
+      if (ok) checkPhysicalRange(file, r, {0.0, 0.0});
+      h.resolution = r;
     }
     if (!ok)
       throw FormatError(file, lineNo, true,
-                        "unexpected header line '" + line.substr(0, 40) +
-                            "' (expected '# comment', 'id NAME', 'size N', 'res R' or 'data')");
+                        "unexpected header line " + quoteExcerpt(line) +
+                            " (expected '# comment', 'id NAME', 'size N', 'res R' or 'data')");
   }
   throw FormatError(file, "no 'data' line ends the header");
 }
@@ -190,63 +192,80 @@ bool walkFullTree(const std::string& b, std::size_t& pos, std::size_t payload, i
 
 }  // namespace
 
+namespace {
+
+// Reads the tree data of \p tree (of the header's resolution) with OctoMap's stream API, from \p dataStart
+// on. \p readData is the tree's reader (readBinaryData for .bt, readData for .ot); the data was walked
+// already.
+template <typename Tree, typename ReadData>
+void readTreeData(const std::string& file, const std::string& bytes, const TreeHeader& header, Tree& tree,
+                  ReadData readData) {
+  if (header.dataStart >= bytes.size())
+    throw FormatError(file, bytes.size(), false, "no tree data after 'data'");
+  std::istringstream tin(bytes);
+  tin.seekg(static_cast<std::streamoff>(header.dataStart));
+  std::string said;
+  {
+    CaptureOctoMapMessages capture;
+    readData(tree, tin);
+    said = capture.said();
+  }
+  if (tin.fail()) throw FormatError(file, "corrupt or truncated OctoMap tree data" + said);
+  if (header.hasSize && header.nodes != tree.size())
+    throw FormatError(file, "the header says " + std::to_string(header.nodes) + " nodes, the tree data has " +
+                                std::to_string(tree.size()) + said);
+}
+
+template <typename Tree>
+OccupancyGrid readBinaryTree(const std::string& file, const std::string& bytes, const TreeHeader& header,
+                             const OctoMapProjection& projection) {
+  Tree tree(header.resolution);
+  readTreeData(file, bytes, header, tree, [](Tree& t, std::istream& in) { t.readBinaryData(in); });
+  return project(tree, file, projection);
+}
+
+template <typename Tree>
+OccupancyGrid readFullTree(const std::string& file, const std::string& bytes, const TreeHeader& header,
+                           const OctoMapProjection& projection) {
+  Tree tree(header.resolution);
+  readTreeData(file, bytes, header, tree, [](Tree& t, std::istream& in) { t.readData(in); });
+  return project(tree, file, projection);
+}
+
+}  // namespace
+
 OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection) {
   projection.validate();
-  const std::string bytes = readFileBytes(file);
   const std::string ext = std::filesystem::path(file).extension().string();
-  const std::string firstLine = bytes.substr(0, bytes.find('\n'));
+  if (ext != ".bt" && ext != ".ot") throw InvalidArgument(file + ": OctoMap files end in .bt or .ot");
+  // The first line is checked before the file is read whole.
+  const std::string magic = ext == ".bt" ? "# Octomap OcTree binary file" : "# Octomap OcTree file";
+  if (readFileHead(file, magic.size()) != magic)
+    throw FormatError(file, 0, false,
+                      std::string(ext == ".bt" ? "not an OctoMap binary tree" : "not an OctoMap tree file") +
+                          " (expected '" + magic + "')");
+  const std::string bytes = readFileBytes(file);
+  const TreeHeader header = readTreeHeader(file, bytes);
+  std::size_t end = header.dataStart;
   if (ext == ".bt") {
-    if (firstLine.rfind("# Octomap OcTree binary file", 0) != 0)
-      throw FormatError(file, 0, false,
-                        "not an OctoMap binary tree (expected '# Octomap OcTree binary file')");
-    const std::size_t data = readTreeHeader(file, bytes).dataStart;
-    std::size_t end = data;
-    if (data < bytes.size() && !walkBinaryTree(bytes, end, 0))
+    if (header.id != "OcTree")
+      throw FormatError(file,
+                        "holds a " + quoteExcerpt(header.id) + " binary tree; binary trees are OcTrees");
+    if (header.dataStart < bytes.size() && !walkBinaryTree(bytes, end, 0))
       throw FormatError(file, end, false, "truncated or corrupt binary tree data");
-    std::istringstream tin(bytes);
-    octomap::OcTree tree(0.1);
-    // OctoMap's reader reports faults on stderr and returns false; a short read may also leave the
-    // stream failed while returning true. Both become one FormatError here.
-    bool ok;
-    std::string said;
-    {
-      QuietOctoMap quiet;
-      ok = tree.readBinary(tin);
-      said = quiet.said();
-    }
-    if (!ok || tin.fail())
-      throw FormatError(file, "corrupt or truncated OctoMap binary tree" +
-                                  (said.empty() ? std::string() : " (" + said + ")"));
-    return project(tree, file, projection);
+    return readBinaryTree<octomap::OcTree>(file, bytes, header, projection);
   }
-  if (ext == ".ot") {
-    if (firstLine.rfind("# Octomap OcTree file", 0) != 0)
-      throw FormatError(file, 0, false, "not an OctoMap tree file (expected '# Octomap OcTree file')");
-    // The header names the tree type ("id ColorOcTree"); refuse non-occupancy trees before OctoMap reads.
-    const TreeHeader header = readTreeHeader(file, bytes);
-    const std::string& id = header.id;
-    const std::size_t data = header.dataStart;
-    if (id != "OcTree" && id != "ColorOcTree" && id != "OcTreeStamped")
-      throw FormatError(file, id.empty() ? "no tree type ('id') in the header"
-                                         : "holds a " + id + ", which is not an occupancy tree");
-    // Node payloads: a float log-odds value, plus RGB (ColorOcTree) or a 32-bit time stamp (OcTreeStamped).
-    const std::size_t payload = id == "OcTree" ? 4 : id == "ColorOcTree" ? 7 : 8;
-    std::size_t end = data;
-    if (data < bytes.size() && !walkFullTree(bytes, end, payload, 0))
-      throw FormatError(file, end, false, "truncated or corrupt tree data");
-    std::istringstream tin(bytes);
-    std::unique_ptr<octomap::AbstractOcTree> tree;
-    {
-      QuietOctoMap quiet;
-      tree.reset(octomap::AbstractOcTree::read(tin));
-    }
-    if (!tree || tin.fail()) throw FormatError(file, "corrupt or truncated OctoMap tree file");
-    if (auto* t = dynamic_cast<octomap::OcTree*>(tree.get())) return project(*t, file, projection);
-    if (auto* t = dynamic_cast<octomap::ColorOcTree*>(tree.get())) return project(*t, file, projection);
-    if (auto* t = dynamic_cast<octomap::OcTreeStamped*>(tree.get())) return project(*t, file, projection);
-    throw FormatError(file, "holds a " + tree->getTreeType() + ", which is not an occupancy tree");
-  }
-  throw InvalidArgument(file + ": OctoMap files end in .bt or .ot");
+  // The header names the tree type ("id ColorOcTree"); refuse non-occupancy trees before OctoMap reads.
+  const std::string& id = header.id;
+  if (id != "OcTree" && id != "ColorOcTree" && id != "OcTreeStamped")
+    throw FormatError(file, "holds a " + quoteExcerpt(id) + ", which is not an occupancy tree");
+  // Node payloads: a float log-odds value, plus RGB (ColorOcTree) or a 32-bit time stamp (OcTreeStamped).
+  const std::size_t payload = id == "OcTree" ? 4 : id == "ColorOcTree" ? 7 : 8;
+  if (header.dataStart < bytes.size() && !walkFullTree(bytes, end, payload, 0))
+    throw FormatError(file, end, false, "truncated or corrupt tree data");
+  if (id == "OcTree") return readFullTree<octomap::OcTree>(file, bytes, header, projection);
+  if (id == "ColorOcTree") return readFullTree<octomap::ColorOcTree>(file, bytes, header, projection);
+  return readFullTree<octomap::OcTreeStamped>(file, bytes, header, projection);
 }
 
 void writeOctoMap(const OccupancyGrid& grid, const std::string& file, const OctoMapExport& options) {
@@ -270,13 +289,22 @@ void writeOctoMap(const OccupancyGrid& grid, const std::string& file, const Octo
       }
     }
   tree.updateInnerOccupancy();
+  tree.toMaxLikelihood();
+  tree.prune();
+  // The header of OctoMap's writeBinary, then its data writer (which, unlike writeBinary, prints no progress
+  // on stderr in a release build).
   writeFileAtomically(file, [&](std::ostream& out) {
-    bool ok;
+    out << "# Octomap OcTree binary file\n# (feel free to add / change comments, but leave the first line as "
+           "it "
+           "is!)\n#\nid "
+        << tree.getTreeType() << "\nsize " << tree.size() << "\nres " << tree.getResolution() << "\ndata\n";
+    std::string said;
     {
-      QuietOctoMap quiet;
-      ok = tree.writeBinary(out);
+      CaptureOctoMapMessages capture;
+      tree.writeBinaryData(out);
+      said = capture.said();
     }
-    if (!ok) throw FileError(file, "OctoMap could not serialise the tree");
+    if (!out) throw FileError(file, "OctoMap could not serialise the tree" + said);
   });
 }
 

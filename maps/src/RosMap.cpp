@@ -10,6 +10,7 @@
 #include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/FileInput.h"
+#include "ompl_dqn/maps/GridLimits.h"
 #include "ompl_dqn/maps/Image.h"
 
 namespace ompl_dqn::maps {
@@ -45,7 +46,11 @@ std::string shortest(double v) {
 
 OccupancyGrid readRosMap(const std::string& yamlFile) {
   YAML::Node root;
-  const std::string text = readFileBytes(yamlFile);
+  // A map_server YAML file is a few lines of metadata: anything larger than 1 MiB is not one.
+  constexpr std::size_t kMaxYamlBytes = std::size_t{1} << 20;
+  const std::string text = readFileHead(yamlFile, kMaxYamlBytes + 1);
+  if (text.size() > kMaxYamlBytes)
+    throw FormatError(yamlFile, "is larger than 1 MiB: not a map_server YAML file");
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
@@ -58,8 +63,7 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
 
   const auto image = scalar<std::string>(yamlFile, root, "image", "a file name");
   const auto resolution = scalar<double>(yamlFile, root, "resolution", "a number");
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw FormatError(yamlFile, "'resolution' must be positive");
+  checkPhysicalRange(yamlFile, resolution, {0.0, 0.0});
   const YAML::Node origin = root["origin"];
   if (!origin.IsSequence() || origin.size() != 3)
     throw FormatError(yamlFile, static_cast<std::size_t>(origin.Mark().line + 1), true,
@@ -74,6 +78,7 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
     }
     if (!std::isfinite(o[i])) throw FormatError(yamlFile, "'origin' must be finite");
   }
+  checkPhysicalRange(yamlFile, resolution, {o[0], o[1]});
   if (std::abs(o[2]) > 1e-12)
     throw FormatError(yamlFile, "'origin' yaw must be 0 (rotated maps are not supported)");
   const int negate = optionalScalar<int>(yamlFile, root, "negate", "0 or 1", 0);
@@ -84,14 +89,14 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
   if (!(freeTh >= 0.0 && freeTh <= occTh && occTh <= 1.0))
     throw FormatError(yamlFile, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   if (mode != "trinary" && mode != "scale" && mode != "raw")
-    throw FormatError(yamlFile, "'mode' must be trinary, scale or raw, got '" + mode + "'");
+    throw FormatError(yamlFile, "'mode' must be trinary, scale or raw, got " + quoteExcerpt(mode));
 
   fs::path imagePath(image);
   if (imagePath.is_relative()) imagePath = fs::path(yamlFile).parent_path() / imagePath;
   if (!fs::exists(imagePath))
-    throw FileError(yamlFile,
-                    "names image '" + image + "', which does not exist (" + imagePath.string() + ")");
+    throw FileError(yamlFile, "names image " + quoteExcerpt(image, 200) + ", which does not exist");
   const Image img = readImage(imagePath.string());
+  checkPhysicalRange(yamlFile, resolution, {o[0], o[1]}, img.width, img.height);
 
   OccupancyGrid grid(img.width, img.height, resolution, {o[0], o[1]});
   for (int r = 0; r < img.height; ++r)

@@ -181,7 +181,8 @@ TEST(OmplGridText, BadInputIsNamedWithItsLine) {
   expectError([&] { readOmplGridText(dir.write("b.txt", head + "0 x\n0 0\n")); }, {"b.txt:5", "'x'"});
   expectError([&] { readOmplGridText(dir.write("c.txt", "discretization(cells): 2 q\n")); },
               {"c.txt:1", "height"});
-  expectError([&] { readOmplGridText(dir.write("d.txt", "hello\n")); }, {"d.txt:1", "unexpected"});
+  expectError([&] { readOmplGridText(dir.write("d.txt", "hello\n")); },
+              {"d.txt:1", "not an OMPL grid text file", "'hello'"});
   expectError([&] { readOmplGridText(dir.write("e.txt", head + "0 0\n0 0\n0\n")); },
               {"e.txt:7", "more values"});
 }

@@ -133,7 +133,8 @@ TEST(OctoMapProjection, BadInputIsNamed) {
   counting.updateNode(octomap::point3d(0.1f, 0.1f, 0.1f));
   ASSERT_TRUE(counting.write(dir.file("count.ot")));
   expectError(dir.file("count.ot"), "not an occupancy tree");
-  expectError(dir.write("text.ot", "# Octomap OcTree file\nid OcTree\nsize 1\nres 0.1\ndata\n"), "truncated");
+  expectError(dir.write("text.ot", "# Octomap OcTree file\nid OcTree\nsize 1\nres 0.1\ndata\n"),
+              "no tree data");
   OctoMapProjection bad;
   bad.zmin = 1.0;
   bad.zmax = 0.0;

@@ -38,4 +38,10 @@ class InvalidArgument : public MapError {
   using MapError::MapError;
 };
 
+/// \brief \p text as a short quoted excerpt for an error message: at most \p maxChars characters of it in
+/// single quotes, control and non-ASCII bytes escaped as \\xHH (and \\ and ' escaped), "..." appended when
+/// cut. Every reader quotes file content through this, so no message echoes a long line, a terminal escape
+/// sequence or a NUL byte.
+std::string quoteExcerpt(const std::string& text, std::size_t maxChars = 40);
+
 }  // namespace ompl_dqn::maps

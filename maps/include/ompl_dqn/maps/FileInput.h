@@ -2,6 +2,7 @@
 /// \file FileInput.h
 /// \brief Reading a whole input file, with one clear error for every way it can fail.
 
+#include <cstddef>
 #include <string>
 
 namespace ompl_dqn::maps {
@@ -12,5 +13,9 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
 /// \brief The bytes of \p file. Throws FileError naming it when it is missing, is not a regular file (a
 /// directory, say), is larger than kMaxInputBytes, or cannot be read.
 std::string readFileBytes(const std::string& file);
+
+/// \brief The first \p maxBytes bytes of \p file (all of it when shorter), with readFileBytes()'s checks:
+/// readers check a format's magic on these before they read the whole file.
+std::string readFileHead(const std::string& file, std::size_t maxBytes);
 
 }  // namespace ompl_dqn::maps

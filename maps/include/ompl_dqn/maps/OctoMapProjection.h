@@ -11,6 +11,9 @@
 
 namespace ompl_dqn::maps {
 
+/// \brief The largest robot radius OctoMapProjection::inflateRadius accepts, metres (kMaxResolution).
+inline constexpr double kMaxInflateRadius = 1e3;
+
 /// \brief How a 3D occupancy tree becomes a 2D grid.
 struct OctoMapProjection {
   /// \brief Lower end of the z band in metres (inclusive).
@@ -21,7 +24,8 @@ struct OctoMapProjection {
   bool unknownAsFree{false};
   /// \brief Robot radius in metres by which obstacles are inflated (0: none).
   double inflateRadius{0.0};
-  /// \brief Throws InvalidArgument when zmin >= zmax or inflateRadius < 0 or a value is NaN.
+  /// \brief Throws InvalidArgument when zmin >= zmax, inflateRadius is outside [0, kMaxInflateRadius] or a
+  /// value is NaN.
   void validate() const;
 };
 

@@ -3,6 +3,7 @@
 /// \brief The paper's random worlds: W x H cells, N random obstacle cells, start top-left, goal bottom-right.
 
 #include <cstdint>
+
 #include "ompl_dqn/maps/OccupancyGrid.h"
 #include "ompl_dqn/maps/Random.h"
 
