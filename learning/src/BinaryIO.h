@@ -125,6 +125,7 @@ class Reader {
       const auto rows = pod<std::uint32_t>("layer shape"), cols = pod<std::uint32_t>("layer shape");
       if (rows == 0 || cols == 0 || rows > 65536 || cols > 65536)
         fail("implausible shape of layer " + std::to_string(k));
+      need(sizeof(float) * (std::size_t{rows} * cols + rows), "weights");  // before the layer is allocated
       DenseLayer l{Matrix(rows, cols), Vector(rows)};
       raw(l.w.data(), sizeof(float) * rows * cols, "weights");
       raw(l.b.data(), sizeof(float) * rows, "biases");

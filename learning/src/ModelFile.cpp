@@ -1,5 +1,6 @@
 #include "ompl_dqn/learning/ModelFile.h"
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 
@@ -41,12 +42,22 @@ void saveModel(const Model& model, const std::string& file) {
 }
 
 Model loadModel(const std::string& file) {
+  // The magic is checked on the first bytes, before the whole file is read.
+  std::string head;
+  try {
+    head = maps::readFileHead(file, 8);
+  } catch (const maps::FileError& e) {
+    throw ModelFileError(e.what());
+  }
+  if (head != std::string(kMagic, 8))
+    throw ModelFileError(file + ": not an ompl_dqn model file (wrong magic)");
   const std::string bytes = detail::readWholeFile(file);
   detail::Reader r = detail::unframe(file, bytes, kMagic, kModelVersion, "model");
   Model m;
   m.encoder.radius = r.pod<std::int32_t>("encoder");
   m.encoder.visitedChannel = r.pod<std::uint8_t>("encoder") != 0;
   m.encoder.distanceScale = r.pod<double>("encoder");
+  if (!std::isfinite(m.encoder.distanceScale)) r.fail("the encoder's distance scale is not a finite number");
   m.encoder.coarseRadius = r.pod<std::int32_t>("encoder");
   m.encoder.coarseBlock = r.pod<std::int32_t>("encoder");
   try {
@@ -59,11 +70,19 @@ Model loadModel(const std::string& file) {
     r.fail("network input " + std::to_string(m.network.inputSize()) + " does not match the encoder's " +
            std::to_string(m.encoder.size()));
   if (m.network.outputSize() != kActions) r.fail("network must have 8 outputs");
+  for (std::size_t k = 0; k < m.network.layers().size(); ++k) {
+    const auto& l = m.network.layers()[k];
+    if (!l.w.allFinite() || !l.b.allFinite())
+      r.fail("layer " + std::to_string(k) + " holds a weight that is not a finite number (NaN or infinity)");
+  }
   const auto n = r.pod<std::uint32_t>("metadata count");
   for (std::uint32_t i = 0; i < n; ++i) {
     std::string k = r.str("metadata");
     m.metadata[k] = r.str("metadata");
   }
+  const std::size_t payloadEnd = bytes.size() - 4;  // the CRC-32 follows the payload
+  if (r.pos() != payloadEnd)
+    r.fail(std::to_string(payloadEnd - r.pos()) + " bytes of trailing data after the metadata");
   return m;
 }
 

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <boost/crc.hpp>
+#include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "../ExpectError.h"
 #include "../maps/TempDir.h"
@@ -60,4 +63,62 @@ TEST(ModelFile, EveryCorruptionIsRejected) {
   expectRejected(dir.write("magic.model", "PNG and other things"), "wrong magic");
   expectRejected(dir.file("missing.model"), "cannot open");
   expectRejected(dir.write("empty.model", ""), "wrong magic");
+}
+
+namespace {
+
+// \p payload (everything after the 20-byte header, before the CRC) framed as a model file with a valid length
+// and CRC-32, so that the loader's checks behind the checksum are reached.
+std::string framed(const std::string& good, const std::string& payload) {
+  std::string bytes = good.substr(0, 20) + payload;
+  const auto length = static_cast<std::uint64_t>(bytes.size() + 4);
+  std::memcpy(&bytes[12], &length, 8);
+  boost::crc_32_type crc;
+  crc.process_bytes(bytes.data(), bytes.size());
+  const std::uint32_t sum = crc.checksum();
+  bytes.append(reinterpret_cast<const char*>(&sum), 4);
+  return bytes;
+}
+
+}  // namespace
+
+TEST(ModelFile, NonFiniteWeightsAreRejected) {
+  TempDir dir;
+  Model m = sample();
+  m.network.layers()[1].w(3, 4) = std::numeric_limits<float>::quiet_NaN();
+  saveModel(m, dir.file("nan.model"));
+  expectRejected(dir.file("nan.model"), "layer 1 holds a weight that is not a finite number");
+  m = sample();
+  m.network.layers()[0].b(0) = std::numeric_limits<float>::infinity();
+  saveModel(m, dir.file("inf.model"));
+  expectRejected(dir.file("inf.model"), "layer 0 holds a weight that is not a finite number");
+}
+
+TEST(ModelFile, InfiniteDistanceScaleIsRejected) {
+  TempDir dir;
+  Model m = sample();
+  m.encoder.distanceScale = std::numeric_limits<double>::infinity();
+  saveModel(m, dir.file("scale.model"));
+  expectRejected(dir.file("scale.model"), "distance scale is not a finite number");
+}
+
+TEST(ModelFile, TrailingDataIsRejected) {
+  TempDir dir;
+  saveModel(sample(), dir.file("m.model"));
+  const std::string good = bytesOf(dir.file("m.model"));
+  const std::string payload = good.substr(20, good.size() - 24);
+  expectRejected(dir.write("trail.model", framed(good, payload + "xyz")), "3 bytes of trailing data");
+  EXPECT_NO_THROW(loadModel(dir.write("same.model", framed(good, payload))));
+}
+
+TEST(ModelFile, AHugeLayerClaimIsRefusedBeforeItIsAllocated) {
+  TempDir dir;
+  saveModel(sample(), dir.file("m.model"));
+  const std::string good = bytesOf(dir.file("m.model"));
+  // Encoder (21 bytes), then the layer count and the first layer's rows and columns.
+  std::string payload = good.substr(20, good.size() - 24);
+  const std::uint32_t side = 65536;
+  std::memcpy(&payload[25], &side, 4);
+  std::memcpy(&payload[29], &side, 4);
+  expectRejected(dir.write("huge.model", framed(good, payload)), "truncated while reading weights");
 }
