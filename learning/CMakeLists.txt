@@ -1,5 +1,6 @@
 ompl_dqn_library(learning
   src/DqnAgent.cpp
+  src/ExactCost.cpp
   src/Experiment.cpp
   src/GridMdp.cpp
   src/Mlp.cpp

@@ -141,15 +141,21 @@ SearchResult GridSearch::astar(const OccupancyGrid& grid, Cell start, Cell goal,
 
 std::vector<double> GridSearch::distancesFrom(const OccupancyGrid& grid, Cell source) {
   if (!grid.isFree(source)) return {};
-  run(grid, source, source, true, 0.0, {});
-  const int pw = grid.width() + 2;
-  std::vector<double> d(grid.size(), kInf);
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    const Cell c = grid.cellOf(i);
-    const int p = (c.x + 1) + (c.y + 1) * pw;
-    if (stamp_[p] == current_ && closed_[p]) d[i] = g_[p];
-  }
+  std::vector<double> d;
+  costToGo(grid, source, d);
   return d;
+}
+
+void GridSearch::costToGo(const OccupancyGrid& grid, Cell goal, std::vector<double>& out) {
+  out.assign(grid.size(), kInf);
+  if (!grid.isFree(goal)) return;
+  run(grid, goal, goal, true, 0.0, {});
+  const int pw = grid.width() + 2;
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      const int p = (x + 1) + (y + 1) * pw;
+      if (stamp_[p] == current_ && closed_[p]) out[grid.index(x, y)] = g_[p];
+    }
 }
 
 SearchResult dijkstra(const OccupancyGrid& grid, Cell start, Cell goal) {

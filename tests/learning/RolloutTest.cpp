@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include "../HandGrid.h"
 #include "ompl_dqn/learning/Rollout.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
 using namespace ompl_dqn;
 using namespace ompl_dqn::learning;
+using ompl_dqn::test::gridFrom;
 
 namespace {
 
@@ -14,16 +16,6 @@ RolloutOptions plainGreedy() {
   o.maskInvalid = false;
   o.avoidRevisits = false;
   return o;
-}
-
-// Rows top-down ('#' obstacle) into a grid, north up.
-maps::OccupancyGrid gridFrom(const std::vector<std::string>& rows) {
-  const int h = static_cast<int>(rows.size()), w = static_cast<int>(rows[0].size());
-  maps::OccupancyGrid g(w, h);
-  for (int r = 0; r < h; ++r)
-    for (int x = 0; x < w; ++x)
-      if (rows[r][x] == '#') g.set(x, h - 1 - r, maps::CellState::Occupied);
-  return g;
 }
 
 }  // namespace

@@ -68,6 +68,11 @@ class GridSearch {
   /// \brief Optimal distance in cells from \p source to every cell (infinity where unreachable or blocked),
   /// row-major. Empty when \p source is not free.
   std::vector<double> distancesFrom(const OccupancyGrid& grid, Cell source);
+  /// \brief The optimal cost-to-go of every cell: one reverse Dijkstra from \p goal (moves are symmetric on
+  /// this grid, corner rule included), written row-major into \p out (resized to the grid; infinity where
+  /// the goal is unreachable or the cell blocked; all infinity when \p goal is not free). Reuses \p out's
+  /// storage, so repeated calls on one grid size allocate nothing.
+  void costToGo(const OccupancyGrid& grid, Cell goal, std::vector<double>& out);
 
  private:
   // toAll: ignore goal and settle every reachable cell (distancesFrom).

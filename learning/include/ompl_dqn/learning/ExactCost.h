@@ -1,0 +1,26 @@
+#pragma once
+/// \file ExactCost.h
+/// \brief Exact-cost labels: the optimal cost of each of the 8 moves from a cell, read off one reverse
+/// Dijkstra from the goal (maps::GridSearch::costToGo). For training only: planning never sees them.
+
+#include <cstdint>
+#include <vector>
+
+#include "ompl_dqn/learning/GridMdp.h"
+#include "ompl_dqn/maps/OccupancyGrid.h"
+
+namespace ompl_dqn::learning {
+
+/// \brief The optimal cost to the goal of taking each move at \p cell, then going on optimally: the move's
+/// step cost (1 or sqrt 2) plus \p costToGo of the target cell; infinity for a move that collides (blocked or
+/// outside target, corner cut) or whose target cannot reach the goal. \p costToGo is row-major over \p grid,
+/// as maps::GridSearch::costToGo writes it. The move onto the goal costs its step.
+void moveCosts(const maps::OccupancyGrid& grid, const std::vector<double>& costToGo, maps::Cell cell,
+               double costs[kActions]);
+
+/// \brief Bit a set for each optimal move at \p cell: the moves whose moveCosts() equal the cell's optimal
+/// cost-to-go within \p tolerance (cells). 0 when the cell is the goal, blocked, or cannot reach the goal.
+std::uint8_t optimalMoves(const maps::OccupancyGrid& grid, const std::vector<double>& costToGo,
+                          maps::Cell cell, double tolerance = 1e-9);
+
+}  // namespace ompl_dqn::learning

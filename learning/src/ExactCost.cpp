@@ -1,0 +1,34 @@
+#include "ompl_dqn/learning/ExactCost.h"
+
+#include <cmath>
+#include <limits>
+
+#include "ompl_dqn/maps/GridSearch.h"
+
+namespace ompl_dqn::learning {
+
+void moveCosts(const maps::OccupancyGrid& grid, const std::vector<double>& costToGo, maps::Cell cell,
+               double costs[kActions]) {
+  for (int a = 0; a < kActions; ++a) {
+    const int dx = maps::kMoveDx[a], dy = maps::kMoveDy[a];
+    costs[a] = std::numeric_limits<double>::infinity();
+    if (!grid.isFree(cell) || !maps::moveAllowed(grid, cell, dx, dy)) continue;
+    const double step = (dx != 0 && dy != 0) ? maps::kSqrt2 : 1.0;
+    costs[a] = step + costToGo[grid.index(cell.x + dx, cell.y + dy)];
+  }
+}
+
+std::uint8_t optimalMoves(const maps::OccupancyGrid& grid, const std::vector<double>& costToGo,
+                          maps::Cell cell, double tolerance) {
+  if (!grid.isFree(cell)) return 0;
+  const double best = costToGo[grid.index(cell.x, cell.y)];
+  if (!std::isfinite(best) || best == 0.0) return 0;
+  double costs[kActions];
+  moveCosts(grid, costToGo, cell, costs);
+  std::uint8_t set = 0;
+  for (int a = 0; a < kActions; ++a)
+    if (costs[a] <= best + tolerance) set |= static_cast<std::uint8_t>(1u << a);
+  return set;
+}
+
+}  // namespace ompl_dqn::learning

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "../HandGrid.h"
+#include "ompl_dqn/learning/ExactCost.h"
+#include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+
+using namespace ompl_dqn;
+using namespace ompl_dqn::learning;
+using ompl_dqn::test::gridFrom;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kS2 = maps::kSqrt2;
+
+maps::OccupancyGrid wallMap() {
+  return gridFrom({
+      "....",  // y = 3
+      ".#..",  // y = 2
+      ".#..",  // y = 1
+      ".#.G",  // y = 0
+  });
+}
+}  // namespace
+
+TEST(ExactCost, CostToGoOnAHandMapHasItsExactValues) {
+  // Goal G at (3, 0); the wall at x = 1 forces the way round its top, where the corner rule forbids the
+  // diagonals (0, 3) -> (1, 2)... and (1, 3) -> (2, 2) (they would cut the wall's top cell (1, 2)).
+  const maps::OccupancyGrid g = wallMap();
+  maps::GridSearch search;
+  std::vector<double> ctg;
+  search.costToGo(g, {3, 0}, ctg);
+  EXPECT_DOUBLE_EQ(ctg[g.index(3, 0)], 0.0);
+  EXPECT_DOUBLE_EQ(ctg[g.index(2, 0)], 1.0);
+  EXPECT_DOUBLE_EQ(ctg[g.index(2, 1)], kS2);
+  EXPECT_DOUBLE_EQ(ctg[g.index(2, 2)], 1.0 + kS2);
+  EXPECT_DOUBLE_EQ(ctg[g.index(3, 3)], 3.0);
+  EXPECT_DOUBLE_EQ(ctg[g.index(2, 3)], 2.0 + kS2);
+  EXPECT_DOUBLE_EQ(ctg[g.index(1, 3)], 3.0 + kS2);  // E, not the corner-cutting SE
+  EXPECT_DOUBLE_EQ(ctg[g.index(0, 3)], 4.0 + kS2);
+  EXPECT_DOUBLE_EQ(ctg[g.index(0, 2)], 5.0 + kS2);
+  EXPECT_DOUBLE_EQ(ctg[g.index(0, 0)], 7.0 + kS2);
+  EXPECT_EQ(ctg[g.index(1, 1)], kInf);  // a wall cell
+  // A goal on a wall: nothing reaches it.
+  search.costToGo(g, {1, 0}, ctg);
+  EXPECT_EQ(*std::min_element(ctg.begin(), ctg.end()), kInf);
+}
+
+TEST(ExactCost, MoveCostsAndOptimalMovesAtACell) {
+  const maps::OccupancyGrid g = wallMap();
+  maps::GridSearch search;
+  std::vector<double> ctg;
+  search.costToGo(g, {3, 0}, ctg);
+  double c[kActions];
+  moveCosts(g, ctg, {0, 3}, c);  // top-left corner: only E and S lead anywhere
+  EXPECT_EQ(c[0], kInf);         // N: outside
+  EXPECT_EQ(c[1], kInf);         // NE: outside
+  EXPECT_DOUBLE_EQ(c[2], 4.0 + kS2);
+  EXPECT_EQ(c[3], kInf);  // SE: into the wall
+  EXPECT_DOUBLE_EQ(c[4], 6.0 + kS2);
+  EXPECT_EQ(c[5], kInf);                             // SW: outside
+  EXPECT_EQ(optimalMoves(g, ctg, {0, 3}), 1u << 2);  // E only
+  // (2, 3): S to (2, 2) and SE to (3, 2) tie at 2 + sqrt 2; E to (3, 3) costs 4.
+  moveCosts(g, ctg, {2, 3}, c);
+  EXPECT_DOUBLE_EQ(c[2], 4.0);
+  EXPECT_DOUBLE_EQ(c[3], 2.0 + kS2);  // SE
+  EXPECT_DOUBLE_EQ(c[4], 2.0 + kS2);  // S
+  EXPECT_EQ(c[5], kInf);              // SW: into the wall
+  EXPECT_EQ(optimalMoves(g, ctg, {2, 3}), (1u << 3) | (1u << 4));
+  // Next to the goal: the move onto it costs its step, and it is the only optimal one.
+  EXPECT_EQ(optimalMoves(g, ctg, {2, 0}), 1u << 2);
+  EXPECT_EQ(optimalMoves(g, ctg, {3, 0}), 0u);  // the goal itself
+  EXPECT_EQ(optimalMoves(g, ctg, {1, 1}), 0u);  // a wall
+}
+
+TEST(ExactCost, LabelsEqualDijkstrasOptimalLengthsOnRandomWorlds) {
+  maps::Rng rng(11);
+  maps::GridSearch search;
+  std::vector<double> ctg;
+  for (int k = 0; k < 20; ++k) {
+    const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), rng);
+    search.costToGo(w.grid, w.goal, ctg);
+    for (int y = 0; y < w.grid.height(); ++y)
+      for (int x = 0; x < w.grid.width(); ++x) {
+        const maps::SearchResult d = maps::dijkstra(w.grid, {x, y}, w.goal);
+        const double label = ctg[w.grid.index(x, y)];
+        if (!d.solved()) {
+          EXPECT_EQ(label, kInf) << x << "," << y;
+          continue;
+        }
+        EXPECT_NEAR(label, d.length, 1e-12) << x << "," << y;
+        if (maps::Cell{x, y} == w.goal) continue;
+        // The first move of Dijkstra's path is optimal, and the best move cost is the cost-to-go.
+        double c[kActions];
+        moveCosts(w.grid, ctg, {x, y}, c);
+        const maps::Cell n = d.path[1];
+        int first = -1;
+        for (int a = 0; a < kActions; ++a)
+          if (x + maps::kMoveDx[a] == n.x && y + maps::kMoveDy[a] == n.y) first = a;
+        ASSERT_GE(first, 0);
+        EXPECT_TRUE(optimalMoves(w.grid, ctg, {x, y}) & (1u << first)) << x << "," << y;
+        EXPECT_NEAR(*std::min_element(c, c + kActions), label, 1e-12);
+      }
+  }
+}
