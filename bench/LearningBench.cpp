@@ -63,6 +63,24 @@ void greedyAction(benchmark::State& state) {
   }
 }
 
+// One encode of the default observation: arg 0 the world frame; 1 the canonical frame off the octant borders
+// (one symmetry qualifies); 2 the canonical frame on a border (the paper's corner query lies on the
+// diagonal: two views are compared).
+void encode(benchmark::State& state) {
+  EncoderConfig c;
+  c.canonicalFrame = state.range(0) != 0;
+  const ObservationEncoder enc(c);
+  maps::Rng wr(4);
+  const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
+  const maps::Cell goal = state.range(0) == 2 ? w.goal : maps::Cell{w.goal.x, w.goal.y + 3};
+  const GridMdp m(w.grid, w.start, goal);
+  std::vector<float> o(enc.size());
+  for (auto _ : state) {
+    enc.encode(m, o.data());
+    benchmark::DoNotOptimize(o.data());
+  }
+}
+
 void forwardBatch(benchmark::State& state) {
   const ObservationEncoder enc;
   std::mt19937_64 rng(3);
@@ -91,6 +109,7 @@ void sample(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(update)->Name("DqnUpdate/batch64_165-128-128-8")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(encode)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(forwardBatch)->Name("Forward/batch64_165-128-128-8")->Unit(benchmark::kMicrosecond);
 BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax");
 BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");

@@ -24,6 +24,7 @@ target_include_directories(test_maps SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(test_maps PRIVATE ${OCTOMAP_LIBRARIES} PkgConfig::CAIRO)
 
 ompl_dqn_test(test_learning
+  learning/CanonicalFrameTest.cpp
   learning/ExactCostTest.cpp
   learning/ExperimentTest.cpp
   learning/GridMdpTest.cpp

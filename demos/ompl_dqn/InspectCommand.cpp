@@ -30,8 +30,9 @@ int inspectCommand(const std::vector<std::string>& args) {
   const learning::EncoderConfig& e = m.encoder;
   std::cout << file << "\n  observation: window radius " << e.radius << ", visited channel "
             << (e.visitedChannel ? "on" : "off") << ", coarse radius " << e.coarseRadius << " (block "
-            << e.coarseBlock << "), distance scale " << e.distanceScale << ": "
-            << learning::ObservationEncoder(e).size() << " inputs\n  network:";
+            << e.coarseBlock << "), canonical frame " << (e.canonicalFrame ? "on" : "off")
+            << ", distance scale " << e.distanceScale << ": " << learning::ObservationEncoder(e).size()
+            << " inputs\n  network:";
   for (int s : m.network.sizes()) std::cout << " " << s;
   std::cout << " (" << weights << " weights)\n  weights_crc32: " << std::hex << std::setw(8)
             << std::setfill('0') << crc.checksum() << std::dec << "\n";

@@ -163,16 +163,20 @@ class Reader {
   std::size_t pos_, end_;
 };
 
-// Checks magic, version, length and checksum; returns a Reader over the payload.
+// Checks magic, version (oldest..version; oldest 0: version only), length and checksum; returns a Reader
+// over the payload and sets *read to the file's version.
 inline Reader unframe(const std::string& file, const std::string& bytes, const char (&magic)[9],
-                      std::uint32_t version, const char* kind) {
+                      std::uint32_t version, const char* kind, std::uint32_t oldest = 0,
+                      std::uint32_t* read = nullptr) {
   if (bytes.size() < 8 || bytes.compare(0, 8, magic, 8) != 0)
     throw ModelFileError(file + ": not an ompl_dqn " + kind + " file (wrong magic)");
   Reader head(file, bytes, 8, bytes.size());
   const auto v = head.pod<std::uint32_t>("version");
-  if (v != version)
-    throw ModelFileError(file + ": " + kind + " format version " + std::to_string(v) +
-                         ", this build reads version " + std::to_string(version));
+  if (v > version || v < (oldest == 0 ? version : oldest))
+    throw ModelFileError(
+        file + ": " + kind + " format version " + std::to_string(v) + ", this build reads version " +
+        (oldest == 0 || oldest == version ? "" : std::to_string(oldest) + " to ") + std::to_string(version));
+  if (read != nullptr) *read = v;
   const auto length = head.pod<std::uint64_t>("length");
   if (length != bytes.size())
     throw ModelFileError(file + ": truncated or padded: header says " + std::to_string(length) +

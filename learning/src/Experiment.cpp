@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
 namespace ompl_dqn::learning {
@@ -77,8 +78,10 @@ ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& enco
   auto buffer = std::make_shared<std::vector<float>>(static_cast<std::size_t>(encoder.size()));
   return [&agent, &encoder, buffer](const maps::OccupancyGrid& grid, maps::Cell cell, maps::Cell goal,
                                     const std::vector<std::uint16_t>& visits, float scores[kActions]) {
-    encoder.encode(grid, cell, goal, visits, buffer->data());
-    agent.qValues(buffer->data(), scores);
+    float canonical[kActions];
+    const int frame = encoder.encode(grid, cell, goal, visits, buffer->data());
+    agent.qValues(buffer->data(), canonical);
+    scoresToWorld(frame, canonical, scores);
   };
 }
 

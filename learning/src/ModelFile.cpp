@@ -29,6 +29,7 @@ void saveModel(const Model& model, const std::string& file) {
   w.pod(model.encoder.distanceScale);
   w.pod(static_cast<std::int32_t>(model.encoder.coarseRadius));
   w.pod(static_cast<std::int32_t>(model.encoder.coarseBlock));
+  w.pod(static_cast<std::uint8_t>(model.encoder.canonicalFrame));
   w.network(model.network);
   w.pod(static_cast<std::uint32_t>(model.metadata.size()));
   for (const auto& [k, v] : model.metadata) {
@@ -42,13 +43,16 @@ void saveModel(const Model& model, const std::string& file) {
 
 Model loadModel(const std::string& file) {
   const std::string bytes = detail::readWholeFile(file);
-  detail::Reader r = detail::unframe(file, bytes, kMagic, kModelVersion, "model");
+  std::uint32_t version = 0;
+  detail::Reader r =
+      detail::unframe(file, bytes, kMagic, kModelVersion, "model", kOldestModelVersion, &version);
   Model m;
   m.encoder.radius = r.pod<std::int32_t>("encoder");
   m.encoder.visitedChannel = r.pod<std::uint8_t>("encoder") != 0;
   m.encoder.distanceScale = r.pod<double>("encoder");
   m.encoder.coarseRadius = r.pod<std::int32_t>("encoder");
   m.encoder.coarseBlock = r.pod<std::int32_t>("encoder");
+  if (version >= 3) m.encoder.canonicalFrame = r.pod<std::uint8_t>("encoder") != 0;
   try {
     m.encoder.validate();
   } catch (const std::invalid_argument& e) {

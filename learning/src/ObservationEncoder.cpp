@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ompl_dqn/learning/GridSymmetry.h"
+
 namespace ompl_dqn::learning {
 
 void EncoderConfig::validate() const {
@@ -11,6 +13,9 @@ void EncoderConfig::validate() const {
   if (!(distanceScale > 0.0)) throw std::invalid_argument("distance scale must be positive");
   if (coarseRadius < 0 || coarseRadius > 16) throw std::invalid_argument("coarse radius must be in [0, 16]");
   if (coarseBlock < 1 || coarseBlock > 64) throw std::invalid_argument("coarse block must be in [1, 64]");
+  if (canonicalFrame && coarseRadius > 0 && coarseBlock % 2 == 0)
+    throw std::invalid_argument(
+        "the canonical frame needs an odd coarse block (even blocks are not centred)");
 }
 
 int EncoderConfig::size() const {
@@ -24,43 +29,91 @@ ObservationEncoder::ObservationEncoder(const EncoderConfig& config) : config_(co
   size_ = config.size();
 }
 
-void ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
-                                const std::vector<std::uint16_t>& visits, float* out) const {
+namespace {
+
+// The views' values at world cell (x, y): out of bounds is an obstacle and not visited.
+float occupied(const maps::OccupancyGrid& grid, int x, int y) { return grid.isFree(x, y) ? 0.0f : 1.0f; }
+
+float visited(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>& visits, int x, int y) {
+  return grid.inBounds(x, y) && visits[grid.index(x, y)] > 0 ? 1.0f : 0.0f;
+}
+
+// The fraction of blocked cells of the coarse block at block offset o from the agent's block.
+float coarseBlocked(const maps::OccupancyGrid& grid, maps::Cell agent, Offset o, int b) {
+  int blocked = 0;
+  const int x0 = agent.x + o.x * b - b / 2, y0 = agent.y + o.y * b - b / 2;
+  for (int y = y0; y < y0 + b; ++y)
+    for (int x = x0; x < x0 + b; ++x) blocked += !grid.isFree(x, y);
+  return static_cast<float>(blocked) / static_cast<float>(b * b);
+}
+
+int compare(float a, float b) { return a < b ? -1 : (a > b ? 1 : 0); }
+
+}  // namespace
+
+int ObservationEncoder::compareViews(const maps::OccupancyGrid& grid, maps::Cell agent,
+                                     const std::vector<std::uint16_t>& visits, int s, int t) const {
+  const int r = config_.radius;
+  for (int v = -r; v <= r; ++v)
+    for (int u = -r; u <= r; ++u) {
+      const Offset a = invertSymmetry(s, u, v), b = invertSymmetry(t, u, v);
+      if (const int c = compare(occupied(grid, agent.x + a.x, agent.y + a.y),
+                                occupied(grid, agent.x + b.x, agent.y + b.y)))
+        return c;
+    }
+  if (config_.visitedChannel)
+    for (int v = -r; v <= r; ++v)
+      for (int u = -r; u <= r; ++u) {
+        const Offset a = invertSymmetry(s, u, v), b = invertSymmetry(t, u, v);
+        if (const int c = compare(visited(grid, visits, agent.x + a.x, agent.y + a.y),
+                                  visited(grid, visits, agent.x + b.x, agent.y + b.y)))
+          return c;
+      }
+  const int k = config_.coarseRadius;
+  for (int by = -k; by <= k && k > 0; ++by)
+    for (int bx = -k; bx <= k; ++bx)
+      if (const int c = compare(coarseBlocked(grid, agent, invertSymmetry(s, bx, by), config_.coarseBlock),
+                                coarseBlocked(grid, agent, invertSymmetry(t, bx, by), config_.coarseBlock)))
+        return c;
+  return 0;
+}
+
+int ObservationEncoder::frame(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+                              const std::vector<std::uint16_t>& visits) const {
+  if (!config_.canonicalFrame) return 0;
+  const std::uint8_t candidates = canonicalSymmetries(goal.x - agent.x, goal.y - agent.y);
+  int best = -1;
+  for (int s = 0; s < kSymmetries; ++s) {
+    if (!(candidates & (1u << s))) continue;
+    if (best < 0 || compareViews(grid, agent, visits, s, best) < 0) best = s;
+  }
+  return best;
+}
+
+int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+                               const std::vector<std::uint16_t>& visits, float* out) const {
+  const int s = frame(grid, agent, goal, visits);
   const int r = config_.radius, side = 2 * r + 1;
   float* occ = out;
   float* vis = out + side * side;
-  const maps::CellState* cells = grid.cells().data();
-  for (int dy = -r; dy <= r; ++dy) {
-    const int y = agent.y + dy;
-    for (int dx = -r; dx <= r; ++dx) {
-      const int x = agent.x + dx;
-      const int k = (dy + r) * side + (dx + r);
-      if (grid.inBounds(x, y)) {
-        const std::size_t i = grid.index(x, y);
-        occ[k] = cells[i] == maps::CellState::Free ? 0.0f : 1.0f;
-        if (config_.visitedChannel) vis[k] = visits[i] > 0 ? 1.0f : 0.0f;
-      } else {
-        occ[k] = 1.0f;
-        if (config_.visitedChannel) vis[k] = 0.0f;
-      }
+  for (int v = -r; v <= r; ++v)
+    for (int u = -r; u <= r; ++u) {
+      const Offset o = invertSymmetry(s, u, v);
+      const int x = agent.x + o.x, y = agent.y + o.y, k = (v + r) * side + (u + r);
+      occ[k] = occupied(grid, x, y);
+      if (config_.visitedChannel) vis[k] = visited(grid, visits, x, y);
     }
-  }
   float* tail = out + side * side * (config_.visitedChannel ? 2 : 1);
-  if (config_.coarseRadius > 0) {
-    const int k = config_.coarseRadius, b = config_.coarseBlock, half = b / 2;
-    for (int by = -k; by <= k; ++by)
-      for (int bx = -k; bx <= k; ++bx) {
-        int blocked = 0;
-        const int x0 = agent.x + bx * b - half, y0 = agent.y + by * b - half;
-        for (int y = y0; y < y0 + b; ++y)
-          for (int x = x0; x < x0 + b; ++x) blocked += !grid.isFree(x, y);
-        *tail++ = static_cast<float>(blocked) / static_cast<float>(b * b);
-      }
-  }
-  const double gx = goal.x - agent.x, gy = goal.y - agent.y, d = std::hypot(gx, gy);
+  const int k = config_.coarseRadius;
+  for (int by = -k; by <= k && k > 0; ++by)
+    for (int bx = -k; bx <= k; ++bx)
+      *tail++ = coarseBlocked(grid, agent, invertSymmetry(s, bx, by), config_.coarseBlock);
+  const Offset g = applySymmetry(s, goal.x - agent.x, goal.y - agent.y);
+  const double gx = g.x, gy = g.y, d = std::hypot(gx, gy);
   tail[0] = d > 0 ? static_cast<float>(gx / d) : 0.0f;
   tail[1] = d > 0 ? static_cast<float>(gy / d) : 0.0f;
   tail[2] = static_cast<float>(std::min(1.0, d / config_.distanceScale));
+  return s;
 }
 
 }  // namespace ompl_dqn::learning

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
 namespace ompl_dqn::learning {
@@ -13,10 +14,21 @@ namespace {
 
 double euclid(maps::Cell a, maps::Cell b) { return std::hypot(double(a.x - b.x), double(a.y - b.y)); }
 
-// Actions in descending score order (ties: lower action first).
-void ranked(const float scores[kActions], int order[kActions]) {
+// Actions in descending score order; ties: lower action first, of the frame tieFrame gives if one is set.
+void ranked(const float scores[kActions], int order[kActions], const RolloutOptions& options,
+            const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+            const std::vector<std::uint16_t>& visits) {
   std::iota(order, order + kActions, 0);
   std::stable_sort(order, order + kActions, [&](int a, int b) { return scores[a] > scores[b]; });
+  if (!options.tieFrame) return;
+  bool tie = false;
+  for (int k = 1; k < kActions && !tie; ++k) tie = scores[order[k]] == scores[order[k - 1]];
+  if (!tie) return;
+  const int s = options.tieFrame(grid, agent, goal, visits);
+  std::sort(order, order + kActions, [&](int a, int b) {
+    if (scores[a] != scores[b]) return scores[a] > scores[b];
+    return applySymmetryToAction(s, a) < applySymmetryToAction(s, b);
+  });
 }
 
 maps::Cell moved(maps::Cell c, int a) { return {c.x + maps::kMoveDx[a], c.y + maps::kMoveDy[a]}; }
@@ -33,7 +45,7 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
     float s[kActions];
     score(grid, c, goal, seen, s);
     std::array<int, kActions> o;
-    ranked(s, o.data());
+    ranked(s, o.data(), {}, grid, c, goal, seen);
     orders.push_back(o);
     next.push_back(0);
     ++r.expansions;
@@ -100,7 +112,7 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
       break;
     }
     score(grid, agent, goal, visits, scores);
-    ranked(scores, order);
+    ranked(scores, order, options, grid, agent, goal, visits);
     int chosen = -1, firstValid = -1;
     for (int k = 0; k < kActions; ++k) {
       const int a = order[k];

@@ -2,6 +2,7 @@
 
 #include <ompl/util/Exception.h>
 
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/ModelFile.h"
 
 namespace ompl_dqn::plugin {
@@ -39,8 +40,19 @@ int DQNPlanner::revealRadius() const {
 learning::ActionScorer DQNPlanner::scorer() {
   return [this](const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
                 const std::vector<std::uint16_t>& visits, float scores[learning::kActions]) {
-    encoder_->encode(grid, agent, goal, visits, observation_.data());
-    agent_->qValues(observation_.data(), scores);
+    const int frame = encoder_->encode(grid, agent, goal, visits, observation_.data());
+    float canonical[learning::kActions];
+    agent_->qValues(observation_.data(), canonical);
+    learning::scoresToWorld(frame, canonical, scores);
+  };
+}
+
+learning::FrameFn DQNPlanner::tieFrame() const {
+  if (!encoder_ || !encoder_->config().canonicalFrame) return {};
+  const learning::ObservationEncoder* encoder = encoder_.get();
+  return [encoder](const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+                   const std::vector<std::uint16_t>& visits) {
+    return encoder->frame(grid, agent, goal, visits);
   };
 }
 

@@ -132,9 +132,11 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
     if (toGoal && count == 1) path->append(goal.get());
     return path;
   };
+  learning::RolloutOptions options = options_;
+  options.tieFrame = tieFrame();
   // With a foreign checker a move between valid cell centres can still be invalid: block its cell and retry.
   for (int attempt = 0; attempt < 32; ++attempt) {
-    last_ = learning::rollout(grid, sc, gc, scored, options_, [&] { return ptc(); });
+    last_ = learning::rollout(grid, sc, gc, scored, options, [&] { return ptc(); });
     if (!last_.reached) break;
     lastPath_ = toPath(last_.path.size(), true);
     std::size_t bad = 0;

@@ -26,7 +26,9 @@ struct Model {
 };
 
 /// \brief Current format version.
-inline constexpr std::uint32_t kModelVersion = 2;  // 2: coarse view in the encoder configuration
+inline constexpr std::uint32_t kModelVersion = 3;  // 2: coarse view; 3: canonical frame
+/// \brief Oldest version read (version 2 files load with canonicalFrame = false).
+inline constexpr std::uint32_t kOldestModelVersion = 2;
 
 /// \brief Writes \p model to \p file atomically.
 void saveModel(const Model& model, const std::string& file);

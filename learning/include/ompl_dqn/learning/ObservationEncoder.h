@@ -22,6 +22,13 @@ struct EncoderConfig {
   int coarseRadius{0};
   /// \brief Cells a side of one coarse block.
   int coarseBlock{5};
+  /// \brief Encode in the canonical frame: the window, the visited channel, the coarse view and the goal
+  /// vector are rotated/reflected so that the goal lies in the octant dx >= dy >= 0 (GridSymmetry.h); the
+  /// network's outputs are then the canonical frame's actions, mapped back with scoresToWorld(). On an octant
+  /// border, where two symmetries qualify, the one whose view (occupancy, then visited, then coarse, in
+  /// encoding order) is lexicographically smaller is taken, so that the policy is exactly equivariant
+  /// (ObservationEncoder::frame). Needs an odd coarseBlock when the coarse view is on.
+  bool canonicalFrame{false};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
   /// \brief Length of the observation vector: windows, the coarse view, then goal dx/d, dy/d and
@@ -31,7 +38,7 @@ struct EncoderConfig {
   friend bool operator==(const EncoderConfig& a, const EncoderConfig& b) {
     return a.radius == b.radius && a.visitedChannel == b.visitedChannel &&
            a.distanceScale == b.distanceScale && a.coarseRadius == b.coarseRadius &&
-           a.coarseBlock == b.coarseBlock;
+           a.coarseBlock == b.coarseBlock && a.canonicalFrame == b.canonicalFrame;
   }
 };
 
@@ -44,15 +51,26 @@ class ObservationEncoder {
   const EncoderConfig& config() const { return config_; }
   /// \brief Observation length.
   int size() const { return size_; }
-  /// \brief Writes the observation of (agent, goal, visits) on \p grid into \p out (size() floats).
-  void encode(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
-              const std::vector<std::uint16_t>& visits, float* out) const;
+  /// \brief Writes the observation of (agent, goal, visits) on \p grid into \p out (size() floats), in the
+  /// frame() of the state; returns that frame's symmetry (0, the identity, without canonicalFrame).
+  int encode(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+             const std::vector<std::uint16_t>& visits, float* out) const;
   /// \brief encode() of the MDP's current state.
-  void encode(const GridMdp& mdp, float* out) const {
-    encode(mdp.grid(), mdp.agent(), mdp.goal(), mdp.visits(), out);
+  int encode(const GridMdp& mdp, float* out) const {
+    return encode(mdp.grid(), mdp.agent(), mdp.goal(), mdp.visits(), out);
   }
+  /// \brief The symmetry of the frame the state is encoded in: 0 without canonicalFrame; else the one of
+  /// canonicalSymmetries(goal - agent) whose view is lexicographically smallest (the lowest on equal views).
+  /// Equivariant: on the map transformed by a symmetry T the views compared are the same, so the same
+  /// canonical observation is encoded (only a view that some reflection leaves unchanged, with the goal on
+  /// that reflection's axis, can be encoded with either of two symmetries).
+  int frame(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+            const std::vector<std::uint16_t>& visits) const;
 
  private:
+  // -1, 0, 1 as the view in symmetry s's frame is lexicographically below, equal to, above t's.
+  int compareViews(const maps::OccupancyGrid& grid, maps::Cell agent,
+                   const std::vector<std::uint16_t>& visits, int s, int t) const;
   EncoderConfig config_;
   int size_;
 };

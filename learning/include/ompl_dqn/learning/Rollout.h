@@ -15,6 +15,11 @@ namespace ompl_dqn::learning {
 using ActionScorer = std::function<void(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
                                         const std::vector<std::uint16_t>& visits, float scores[kActions])>;
 
+/// \brief The symmetry (GridSymmetry.h) of the frame a scorer chose its scores in, for the state (agent,
+/// goal, visits); ObservationEncoder::frame is one.
+using FrameFn = std::function<int(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+                                  const std::vector<std::uint16_t>& visits)>;
+
 /// \brief Safeguards. With all of them off the rollout is the plain greedy policy.
 struct RolloutOptions {
   int maxSteps{0};           ///< Step limit (0: 4 * (width + height)).
@@ -22,6 +27,10 @@ struct RolloutOptions {
   bool avoidRevisits{true};  ///< Prefer the best move to a cell not yet visited.
   bool fallback{
       false};  ///< When the rollout fails, search depth-first in score order (complete on the grid).
+  /// \brief Where scores tie, the order of the moves: without a frame, lower world action first; with one,
+  /// lower action of the scorer's frame first (asked only when a tie occurs), so that the safeguards' choices
+  /// are as equivariant as the scores.
+  FrameFn tieFrame;
 };
 
 /// \brief What a rollout did.

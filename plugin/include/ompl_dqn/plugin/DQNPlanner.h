@@ -30,6 +30,7 @@ class DQNPlanner : public RolloutPlanner {
  protected:
   learning::ActionScorer scorer() override;
   int revealRadius() const override;
+  learning::FrameFn tieFrame() const override;
 
  private:
   std::string modelFile_;

@@ -69,6 +69,8 @@ class RolloutPlanner : public ompl::base::Planner {
   virtual learning::ActionScorer scorer() = 0;
   /// \brief Cells around the agent that the scores read (for problems without a grid checker).
   virtual int revealRadius() const { return 1; }
+  /// \brief The frame the scores are chosen in, for breaking ties (RolloutOptions::tieFrame); none: world.
+  virtual learning::FrameFn tieFrame() const { return {}; }
 
  private:
   const maps::OccupancyGrid& cells();
