@@ -3,6 +3,7 @@ ompl_dqn_library(learning
   src/DqnAgent.cpp
   src/EpisodeSource.cpp
   src/Evaluation.cpp
+  src/ExactCost.cpp
   src/Experiment.cpp
   src/GridMdp.cpp
   src/Hindsight.cpp
