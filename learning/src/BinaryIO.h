@@ -119,11 +119,11 @@ class Reader {
   }
   Mlp network() {
     const auto count = pod<std::uint32_t>("layer count");
-    if (count == 0 || count > 64) fail("implausible layer count " + std::to_string(count));
+    if (count == 0 || count > kMaxLayers) fail("implausible layer count " + std::to_string(count));
     std::vector<DenseLayer> layers;
     for (std::uint32_t k = 0; k < count; ++k) {
       const auto rows = pod<std::uint32_t>("layer shape"), cols = pod<std::uint32_t>("layer shape");
-      if (rows == 0 || cols == 0 || rows > 65536 || cols > 65536)
+      if (rows == 0 || cols == 0 || rows > kMaxLayerWidth || cols > kMaxLayerWidth)
         fail("implausible shape of layer " + std::to_string(k));
       DenseLayer l{Matrix(rows, cols), Vector(rows)};
       raw(l.w.data(), sizeof(float) * rows * cols, "weights");

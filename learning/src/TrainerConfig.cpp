@@ -1,9 +1,12 @@
 #include "ompl_dqn/learning/TrainerConfig.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "ompl_dqn/learning/TrainingOptions.h"
 
 namespace ompl_dqn::learning {
 
@@ -12,6 +15,12 @@ namespace {
 std::string num(double v) {
   std::ostringstream s;
   s << std::setprecision(17) << v;
+  return s.str();
+}
+
+std::string gib(double bytes) {
+  std::ostringstream s;
+  s << std::setprecision(3) << bytes / (1ull << 30);
   return s.str();
 }
 
@@ -30,6 +39,7 @@ void TrainingMaps::validate() const {
 }
 
 void TrainerConfig::validate() const {
+  checkOptionRanges(*this);
   if (episodes < 1) throw std::invalid_argument("episodes must be at least 1");
   if (replay != "uniform" && replay != "screened")
     throw std::invalid_argument("replay must be uniform or screened");
@@ -60,6 +70,15 @@ void TrainerConfig::validate() const {
                                 ") differs from the learner's (" + num(agent.gamma) +
                                 "); set both with setGamma");
   maps.validate();
+  if (maps.octomapFiles.empty() && minPairDistance > std::hypot(maps.width - 1, maps.height - 1))
+    throw std::invalid_argument(
+        "--min-pair-distance " + num(minPairDistance) + " exceeds the training worlds' diagonal " +
+        num(std::hypot(maps.width - 1, maps.height - 1)) + ": no pair would be drawn");
+  const double replayBytes = static_cast<double>(bufferCapacity) * (8.0 * encoder.size() + 10.0);
+  if (replayBytes > kMaxReplayBytes)
+    throw std::invalid_argument("--buffer " + std::to_string(bufferCapacity) + ": transitions of " +
+                                std::to_string(encoder.size()) + " floats need " + gib(replayBytes) +
+                                " GiB, more than the " + gib(kMaxReplayBytes) + " GiB limit");
   if (evalEvery < 0 || evalMaps < 0) throw std::invalid_argument("evaluation options must be >= 0");
   if (evalEvery > 0 && evalMaps < 1) throw std::invalid_argument("evaluation needs at least one map");
   if (evalObstacles < 0 || evalObstacles > 398)
@@ -76,81 +95,6 @@ void TrainerConfig::setGamma(double gamma) {
 double TrainerConfig::learningRate(int episode) const {
   const double progress01 = static_cast<double>(episode) / std::max(1, episodes - 1);
   return agent.adam.learningRate * (1.0 - (1.0 - learningRateEnd) * std::min(1.0, progress01));
-}
-
-TrainerConfig TrainerConfig::paper() {
-  TrainerConfig c;
-  c.fixedCorners = true;
-  c.cornerOrientations = 1;
-  c.epsilon.safeShare = 0.0;
-  c.learningRateEnd = 1.0;
-  c.agent.advantageLearning = 0.0;
-  c.weightAverage = 0.0;
-  c.curriculum = false;
-  c.mdp.progressTerm = false;
-  c.agent.loss = TdLoss::Squared;
-  c.agent.doubleDqn = false;
-  c.hindsight = false;
-  c.nStep = 1;
-  return c;
-}
-
-std::vector<std::pair<std::string, std::string>> describeConfig(const TrainerConfig& c) {
-  std::string hidden, files;
-  for (int h : c.agent.hidden) hidden += (hidden.empty() ? "" : ",") + std::to_string(h);
-  for (const auto& f : c.maps.octomapFiles) files += (files.empty() ? "" : ",") + f;
-  return {
-      {"seed", std::to_string(c.seed)},
-      {"replay", c.replay},
-      {"screening_key", c.screening.key == ScreeningKey::Code ? "code" : "code+action"},
-      {"screening_max_per_key", std::to_string(c.screening.maxPerKey)},
-      {"screening_draw_budget", num(c.screening.drawBudget)},
-      {"buffer", std::to_string(c.bufferCapacity)},
-      {"batch", std::to_string(c.batchSize)},
-      {"update_every", std::to_string(c.updateEvery)},
-      {"warmup", std::to_string(c.warmup)},
-      {"n_step", std::to_string(c.nStep)},
-      {"hindsight", std::to_string(c.hindsight)},
-      {"fixed_corners", std::to_string(c.fixedCorners)},
-      {"corner_orientations", std::to_string(c.cornerOrientations)},
-      {"curriculum", std::to_string(c.curriculum)},
-      {"curriculum_share", num(c.curriculumShare)},
-      {"curriculum_start", num(c.curriculumStart)},
-      {"min_pair_distance", num(c.minPairDistance)},
-      {"window_radius", std::to_string(c.encoder.radius)},
-      {"visited_channel", std::to_string(c.encoder.visitedChannel)},
-      {"distance_scale", num(c.encoder.distanceScale)},
-      {"coarse_radius", std::to_string(c.encoder.coarseRadius)},
-      {"coarse_block", std::to_string(c.encoder.coarseBlock)},
-      {"hidden", hidden},
-      {"learning_rate", num(c.agent.adam.learningRate)},
-      {"learning_rate_end", num(c.learningRateEnd)},
-      {"weight_average", num(c.weightAverage)},
-      {"gamma", num(c.agent.gamma)},
-      {"loss", c.agent.loss == TdLoss::Huber ? "huber" : "squared"},
-      {"gradient_clip", num(c.agent.gradientClip)},
-      {"target_sync", std::to_string(c.agent.targetSync)},
-      {"double_dqn", std::to_string(c.agent.doubleDqn)},
-      {"advantage_learning", num(c.agent.advantageLearning)},
-      {"epsilon_start", num(c.epsilon.start)},
-      {"epsilon_end", num(c.epsilon.end)},
-      {"epsilon_decay_steps", std::to_string(c.epsilon.decaySteps)},
-      {"epsilon_exponential", std::to_string(c.epsilon.exponential)},
-      {"epsilon_safe_share", num(c.epsilon.safeShare)},
-      {"max_steps", std::to_string(c.mdp.maxSteps)},
-      {"progress_term", std::to_string(c.mdp.progressTerm)},
-      {"progress_scale", num(c.mdp.progressScale)},
-      {"geodesic_potential", std::to_string(c.mdp.geodesicPotential)},
-      {"world", std::to_string(c.maps.width) + "x" + std::to_string(c.maps.height)},
-      {"obstacles", std::to_string(c.maps.minObstacles) + "-" + std::to_string(c.maps.maxObstacles)},
-      {"pool", std::to_string(c.maps.pool)},
-      {"octomap_files", files},
-      {"octomap_share", num(c.maps.octomapShare)},
-      {"eval_every", std::to_string(c.evalEvery)},
-      {"eval_maps", std::to_string(c.evalMaps)},
-      {"eval_seed", std::to_string(c.evalSeed)},
-      {"eval_obstacles", std::to_string(c.evalObstacles)},
-  };
 }
 
 }  // namespace ompl_dqn::learning

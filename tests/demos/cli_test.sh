@@ -49,6 +49,28 @@ expect 2 "train without --output" -- "$bin" train
 expect 2 "train with a negative learning rate" -- "$bin" train --output "$tmp/x.model" --lr -1
 expect 2 "train with a batch larger than the buffer" -- "$bin" train --output "$tmp/x.model" --batch 600 --buffer 500
 expect 2 "train with a bad replay" -- "$bin" train --output "$tmp/x.model" --replay prioritised
+# Every numeric train option has a range, checked before work starts: one line naming the option and range.
+train_refuses() {  # train_refuses "MESSAGE PART" OPTIONS...
+  local part=$1
+  shift
+  expect 2 "train $*" -- "$bin" train --output "$tmp/x.model" "$@"
+  expect_err_line "$part"
+}
+train_refuses "--buffer must be an integer in \[1, 10000000\], got '-1'" --buffer -1
+train_refuses "--buffer must be an integer" --buffer 1e8
+train_refuses "--batch must be an integer in \[1, 4096\], got '-1'" --batch -1
+train_refuses "--seed must be an integer in \[0, 2^64-1\], got '-1'" --seed -1
+train_refuses "--pairs must be paper, corners or free, got '-1'" --pairs -1
+train_refuses "--size must be an integer in \[3, 1024\], got '100000'" --size 100000
+train_refuses "--draw-budget must be a number in \[1, 1000\], got 'inf'" --draw-budget inf
+train_refuses "--draw-budget must be a number in \[1, 1000\], got '1e15'" --draw-budget 1e15
+train_refuses "--hidden must be 1 to 16 layer sizes" --hidden "$(printf '8,%.0s' $(seq 63))8"
+train_refuses "--min-pair-distance must be a number in \[0, 10000\], got 'inf'" --min-pair-distance inf
+train_refuses "--min-pair-distance 100 exceeds the training worlds' diagonal" --min-pair-distance 100
+train_refuses "--curriculum-start must be a number in \[1, 10000\], got 'inf'" --curriculum-start inf
+train_refuses "--buffer 10000000: transitions of 8453 floats need" --buffer 10000000 --radius 32
+train_refuses "--episodes must be an integer in \[1, 100000000\], got 'nan'" --episodes nan
+[ -e "$tmp/x.model" ] && { echo "FAIL: a refused train wrote a model"; fails=$((fails + 1)); }
 tiny=(--pool 10 --eval-every 10 --eval-maps 4 --warmup 50 --buffer 500 --batch 16 --hidden 16,16 --checkpoint-every 10)
 expect 0 "a tiny training run" -- "$bin" train --episodes 30 "${tiny[@]}" --output "$tmp/m.model"
 for f in m.model m.model.csv m.model.ckpt m.model.png; do

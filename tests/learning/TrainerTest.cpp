@@ -1,13 +1,17 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <map>
 
 #include "../maps/TempDir.h"
 #include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/Trainer.h"
+#include "ompl_dqn/learning/TrainingOptions.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
 using namespace ompl_dqn;
@@ -106,7 +110,8 @@ TEST(Trainer, ResumeRejectsOtherOptionsAndCorruptCheckpoints) {
 TEST(Trainer, DivergenceStopsWithAClearMessage) {
   TempDir dir;
   TrainerConfig c = small(dir, "nan.model");
-  c.agent.adam.learningRate = 1e30;
+  c.agent.adam.learningRate = 1e6;  // the largest --lr accepts
+  c.agent.loss = TdLoss::Squared;
   c.agent.gradientClip = 0.0;
   try {
     Trainer(c).run();
@@ -128,7 +133,7 @@ TEST(TrainerConfig, EveryBadValueIsNamed) {
       EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
     }
   };
-  rejects([](TrainerConfig& c) { c.agent.adam.learningRate = -1; }, "learning rate");
+  rejects([](TrainerConfig& c) { c.agent.adam.learningRate = -1; }, "--lr must be a number in (0, 1e+06]");
   rejects([](TrainerConfig& c) { c.encoder.radius = 0; }, "radius");
   rejects([](TrainerConfig& c) { c.batchSize = c.bufferCapacity + 1; }, "batch");
   rejects([](TrainerConfig& c) { c.maps.octomapShare = 0.5; }, "OctoMap training file");
@@ -137,6 +142,79 @@ TEST(TrainerConfig, EveryBadValueIsNamed) {
   rejects([](TrainerConfig& c) { c.episodes = 0; }, "episodes");
   rejects([](TrainerConfig& c) { c.output.clear(); }, "output");
   rejects([](TrainerConfig& c) { c.epsilon.end = 2; }, "epsilon");
+  rejects([](TrainerConfig& c) { c.screening.drawBudget = 1e15; },
+          "--draw-budget must be a number in [1, 1000]");
+  rejects([](TrainerConfig& c) { c.agent.hidden.assign(64, 8); }, "--hidden must be 1 to 16 layer sizes");
+  rejects([](TrainerConfig& c) { c.curriculumStart = std::numeric_limits<double>::infinity(); },
+          "--curriculum-start");
+  rejects([](TrainerConfig& c) { c.minPairDistance = 1e9; }, "--min-pair-distance");
+  rejects([](TrainerConfig& c) { c.bufferCapacity = 100000000; }, "--buffer");
+  rejects([](TrainerConfig& c) { c.maps.width = 100000; }, "--size");
+}
+
+TEST(TrainerConfig, GammaHasOneSourceMismatchIsRefused) {
+  TrainerConfig c;
+  c.output = "x.model";
+  c.agent.gamma = 0.9;  // without the progress term's
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c.setGamma(0.9);
+  EXPECT_NO_THROW(c.validate());
+  EXPECT_EQ(c.mdp.gamma, 0.9);
+}
+
+TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
+  // Defaults flipped away from the paper's must not leak into --paper.
+  const TrainerConfig p = TrainerConfig::paper();
+  EXPECT_TRUE(p.fixedCorners);
+  EXPECT_EQ(p.cornerOrientations, 1);
+  EXPECT_EQ(p.epsilon.safeShare, 0.0);
+  EXPECT_EQ(p.learningRateEnd, 1.0);
+  EXPECT_EQ(p.agent.advantageLearning, 0.0);
+  EXPECT_EQ(p.weightAverage, 0.0);
+  EXPECT_FALSE(p.curriculum);
+  EXPECT_FALSE(p.mdp.progressTerm);
+  EXPECT_EQ(p.agent.loss, TdLoss::Squared);
+  EXPECT_FALSE(p.agent.doubleDqn);
+  EXPECT_FALSE(p.hindsight);
+  EXPECT_EQ(p.nStep, 1);
+  int paperOptions = 0;
+  for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
+  EXPECT_EQ(paperOptions, 11);
+}
+
+TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
+  TrainerConfig c;
+  c.setGamma(0.9);
+  c.maps.width = c.maps.height = 12;
+  const auto d = describeConfig(c);
+  std::map<std::string, std::string> m(d.begin(), d.end());
+  EXPECT_EQ(d.size(), m.size());  // no key twice
+  EXPECT_EQ(m.at("gamma"), "0.90000000000000002");
+  EXPECT_EQ(m.at("world"), "12x12");
+  EXPECT_EQ(m.at("obstacles"), "0-75");
+  EXPECT_EQ(m.at("fixed_corners"), "1");
+  EXPECT_EQ(m.at("distance_scale"), "32");
+  EXPECT_EQ(d.front().first, "seed");
+  EXPECT_EQ(d.back().first, "eval_obstacles");
+  EXPECT_EQ(d.size(), 50u);
+}
+
+TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {
+  for (const char* name : {"buffer", "batch", "warmup", "seed", "eval-seed", "episodes"}) {
+    const auto& table = trainingOptions();
+    const auto o =
+        std::find_if(table.begin(), table.end(), [&](const TrainingOption& t) { return t.name == name; });
+    ASSERT_NE(o, table.end()) << name;
+    TrainerConfig c;
+    try {
+      o->set(c, "-1");
+      ADD_FAILURE() << name << " accepted -1";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("--") + name + " must be an integer in ["),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(Trainer, AShortRunBeatsTheUntrainedNetworkOnUnseenMaps) {

@@ -28,6 +28,10 @@ struct Model {
 /// \brief Current format version.
 inline constexpr std::uint32_t kModelVersion = 2;  // 2: coarse view in the encoder configuration
 
+/// \brief The loader's limits: layers of a network, and rows or columns of one layer.
+inline constexpr std::uint32_t kMaxLayers = 64;
+inline constexpr std::uint32_t kMaxLayerWidth = 65536;
+
 /// \brief Writes \p model to \p file atomically.
 void saveModel(const Model& model, const std::string& file);
 /// \brief Reads a model; throws ModelFileError naming the file and the fault (not a model file, wrong
