@@ -42,9 +42,9 @@ ompl_dqn_test(test_plugin
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
 
 # The fuzz targets' seed corpus and past findings, replayed without libFuzzer (tests/fuzz/ReplayMain.cpp).
-foreach(target octomap ros_map movingai ompl_grid_text pnm model)
+foreach(target octomap ros_map movingai ompl_grid_text pnm model checkpoint)
   add_executable(fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/ReplayMain.cpp)
-  target_link_libraries(fuzz_replay_${target} PRIVATE ompl_dqn::learning ompl_dqn_warnings)
+  target_link_libraries(fuzz_replay_${target} PRIVATE ompl_dqn::learning ompl_dqn_warnings Boost::boost)
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
@@ -57,6 +57,10 @@ if(OMPL_DQN_BUILD_DEMOS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/cli_test.sh $<TARGET_FILE:ompl_dqn>)
   set_tests_properties(cli PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
   add_test(NAME interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/interrupt_test.sh $<TARGET_FILE:ompl_dqn>)
+  add_test(NAME crafted_checkpoints_refused_on_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/checkpoint_test.sh $<TARGET_FILE:ompl_dqn>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  set_tests_properties(crafted_checkpoints_refused_on_resume PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
   set_tests_properties(interrupt PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
   add_test(NAME reproduce_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/reproduce_test.sh $<TARGET_FILE:ompl_dqn>)
   set_tests_properties(reproduce_quick PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")

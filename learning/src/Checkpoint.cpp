@@ -60,6 +60,12 @@ EpisodeLog readRow(detail::Reader& r, int previousEpisode, int episodes) {
 
 }  // namespace
 
+std::string checkpointFingerprint(const TrainerConfig& config) {
+  std::string f;
+  for (const auto& [k, v] : describeConfig(config)) f += k + "=" + v + "\n";
+  return f;
+}
+
 void saveCheckpoint(const std::string& file, const std::string& fingerprint, const DqnAgent& agent,
                     const maps::Rng& rng, const TransitionStore& store, const RunProgress& p) {
   detail::Writer w;

@@ -19,12 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string fingerprint(const TrainerConfig& c) {
-  std::string f;
-  for (const auto& [k, v] : describeConfig(c)) f += k + "=" + v + "\n";
-  return f;
-}
-
 std::string text(double v) {
   std::ostringstream s;
   s.precision(17);
@@ -187,14 +181,14 @@ void Trainer::writeCheckpoint() {
   RunProgress& p = s.progress;
   const double wallOffset = p.wallTime;
   p.wallTime = s.wallTime();
-  saveCheckpoint(s.checkpointPath(), fingerprint(s.config), s.agent, s.rng, s.store, p);
+  saveCheckpoint(s.checkpointPath(), checkpointFingerprint(s.config), s.agent, s.rng, s.store, p);
   p.wallTime = wallOffset;
   writeCsv(s.csvPath(), p.log);
 }
 
 void Trainer::resume() {
   State& s = *s_;
-  loadCheckpoint(s.checkpointPath(), fingerprint(s.config), s.agent, s.rng, s.store, s.progress);
+  loadCheckpoint(s.checkpointPath(), checkpointFingerprint(s.config), s.agent, s.rng, s.store, s.progress);
   s.started = Clock::now();
   writeCsv(s.csvPath(), s.progress.log);
 }

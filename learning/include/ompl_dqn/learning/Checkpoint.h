@@ -11,6 +11,7 @@
 #include "ompl_dqn/learning/DqnAgent.h"
 #include "ompl_dqn/learning/Mlp.h"
 #include "ompl_dqn/learning/Replay.h"
+#include "ompl_dqn/learning/TrainerConfig.h"
 #include "ompl_dqn/learning/TrainingLog.h"
 #include "ompl_dqn/maps/Random.h"
 
@@ -30,6 +31,10 @@ struct RunProgress {
 
 /// \brief Current checkpoint format version.
 inline constexpr std::uint32_t kCheckpointVersion = 2;
+
+/// \brief The options of \p config that shape a run, as the text a checkpoint records (only a run with the
+/// same text may resume from it).
+std::string checkpointFingerprint(const TrainerConfig& config);
 
 /// \brief Writes the checkpoint \p file atomically; \p fingerprint names the options of the run.
 void saveCheckpoint(const std::string& file, const std::string& fingerprint, const DqnAgent& agent,
