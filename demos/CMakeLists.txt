@@ -7,6 +7,7 @@ add_executable(ompl_dqn
   ompl_dqn/PlanCommand.cpp
   ompl_dqn/ReproduceCommand.cpp
   ompl_dqn/InspectCommand.cpp
+  ompl_dqn/OutputFiles.cpp
   ompl_dqn/Figures.cpp)
 target_link_libraries(ompl_dqn PRIVATE ompl_dqn::plugin ompl_dqn::learning Boost::program_options PkgConfig::CAIRO ompl_dqn_warnings)
 install(TARGETS ompl_dqn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

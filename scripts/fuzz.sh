@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fuzz every reader and the model loader with libFuzzer (clang, ASan + UBSan): scripts/fuzz.sh [SECONDS] [TARGET...]
-# SECONDS per target (default 300). Targets: octomap ros_map movingai ompl_grid_text pnm model (default: all).
+# SECONDS per target (default 300). Targets: octomap ros_map movingai ompl_grid_text pnm model checkpoint (default: all).
 # Starts from the seed corpus in tests/fuzz/corpus/TARGET (copied, so the committed corpus stays small) and
 # writes what it finds to out/fuzz/TARGET/ (crash-*, leak-*, timeout-*, oom-*). Prints executions per target;
 # exits 1 when any target found something.
@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-300}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(octomap ros_map movingai ompl_grid_text pnm model)
+[ ${#targets[@]} -gt 0 ] || targets=(octomap ros_map movingai ompl_grid_text pnm model checkpoint)
 bash "$root/scripts/install_deps.sh"
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_DQN_BUILD_FUZZERS=ON \

@@ -6,12 +6,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "Cli.h"
 #include "Figures.h"
+#include "OutputFiles.h"
 #include "ompl_dqn/learning/Trainer.h"
 #include "ompl_dqn/learning/TrainingOptions.h"
 
@@ -114,10 +116,21 @@ int trainCommand(const std::vector<std::string>& args) {
     return 0;
   const learning::TrainerConfig c = trainConfig(vm);
 
+  // The outputs: one writer at a time, every file writable before the work starts, no temporaries of a
+  // killed run; a fresh run removes the model and figure of an earlier one, so that a model never sits
+  // beside another run's log and checkpoint.
+  const bool resume = vm["resume"].as<bool>();
+  const std::string outputs[] = {c.output, c.output + ".csv", c.output + ".ckpt", c.output + ".png"};
+  for (const std::string& f : outputs) checkWritable(f);
+  const OutputLock lock(c.output);
+  for (const std::string& f : outputs) removeStaleTemporaries(f);
+  if (!resume)
+    for (const std::string& f : {c.output, c.output + ".png"}) std::filesystem::remove(f);
+
   // Ctrl-C and SIGTERM ask the trainer to write a checkpoint and stop at the next episode boundary.
   installStopHandlers();
   learning::Trainer trainer(c);
-  if (vm["resume"].as<bool>()) trainer.resume();
+  if (resume) trainer.resume();
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const int every = tty ? 1 : std::max(1, c.episodes / 20);

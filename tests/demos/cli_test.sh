@@ -71,6 +71,28 @@ train_refuses "--curriculum-start must be a number in \[1, 10000\], got 'inf'" -
 train_refuses "--buffer 10000000: transitions of 8453 floats need" --buffer 10000000 --radius 32
 train_refuses "--episodes must be an integer in \[1, 100000000\], got 'nan'" --episodes nan
 [ -e "$tmp/x.model" ] && { echo "FAIL: a refused train wrote a model"; fails=$((fails + 1)); }
+# Outputs are checked before the work starts, one writer holds OUTPUT.lock, stale temporaries are removed.
+micro=(--episodes 3 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0 --size 5 --max-obstacles 3)
+expect 2 "train --output into a directory name" -- "$bin" train "${micro[@]}" --output "$tmp/outdir/"
+expect_err_line "--output must be a file name"
+expect 1 "train --output in a missing directory" -- "$bin" train "${micro[@]}" --output "$tmp/missing/x.model"
+expect_err_line "cannot write $tmp/missing/x.model: directory $tmp/missing"
+mkdir "$tmp/isdir.model"
+expect 1 "train --output naming a directory" -- "$bin" train "${micro[@]}" --output "$tmp/isdir.model"
+expect_err_line "cannot write $tmp/isdir.model: it is a directory"
+exec 9>"$tmp/locked.model.lock"
+flock 9
+expect 1 "a second writer of one output" -- "$bin" train "${micro[@]}" --output "$tmp/locked.model"
+expect_err_line "locked.model is being written by another run"
+exec 9>&-
+[ -e "$tmp/locked.model" ] || [ -e "$tmp/locked.model.csv" ] && { echo "FAIL: the refused writer wrote"; fails=$((fails + 1)); }
+expect 0 "the output once the lock is free" -- "$bin" train "${micro[@]}" --output "$tmp/locked.model"
+: >"$tmp/stale.model.csv.tmp.999999"
+: >"$tmp/stale.model.tmp.$$"
+expect 0 "a run after a killed one" -- "$bin" train "${micro[@]}" --output "$tmp/stale.model"
+[ -e "$tmp/stale.model.csv.tmp.999999" ] && { echo "FAIL: a dead run's temporary was left"; fails=$((fails + 1)); }
+[ -e "$tmp/stale.model.tmp.$$" ] || { echo "FAIL: a live process's temporary was removed"; fails=$((fails + 1)); }
+rm -f "$tmp/stale.model.tmp.$$"
 tiny=(--pool 10 --eval-every 10 --eval-maps 4 --warmup 50 --buffer 500 --batch 16 --hidden 16,16 --checkpoint-every 10)
 expect 0 "a tiny training run" -- "$bin" train --episodes 30 "${tiny[@]}" --output "$tmp/m.model"
 for f in m.model m.model.csv m.model.ckpt m.model.png; do
