@@ -30,6 +30,10 @@ inline constexpr std::uint32_t kModelVersion = 3;  // 2: coarse view; 3: canonic
 /// \brief Oldest version read (version 2 files load with canonicalFrame = false).
 inline constexpr std::uint32_t kOldestModelVersion = 2;
 
+/// \brief The loader's limits: layers of a network, and rows or columns of one layer.
+inline constexpr std::uint32_t kMaxLayers = 64;
+inline constexpr std::uint32_t kMaxLayerWidth = 65536;
+
 /// \brief Writes \p model to \p file atomically.
 void saveModel(const Model& model, const std::string& file);
 /// \brief Reads a model; throws ModelFileError naming the file and the fault (not a model file, wrong
