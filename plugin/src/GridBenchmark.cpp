@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -53,6 +54,21 @@ void GridBenchmarkConfig::validate() const {
       throw std::invalid_argument("benchmark: start or goal outside the map in query '" + q.label + "'");
   }
   const auto names = plannerNames();
+  const auto lower = [](std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+  };
+  for (const auto& [model, file] : models)
+    for (const std::string& n : names)
+      if (lower(n) == lower(model) || lower(n) == lower(model + "_plain"))
+        throw std::invalid_argument("benchmark: the model name '" + model + "' collides with the planner '" +
+                                    n +
+                                    "' (names are compared case-insensitively): give the model another name");
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (lower(planners[i]) == lower(planners[j]))
+        throw std::invalid_argument("benchmark: the planner name '" + planners[i] +
+                                    "' is given twice (names are compared case-insensitively)");
   for (const std::string& p : planners) {
     const auto t = types.find(p);
     const std::string& type = t == types.end() ? p : t->second;
@@ -251,18 +267,28 @@ std::string statisticsFailure(const ProgramResult& result) {
   return "ompl_benchmark_statistics failed (" + how + ")" + (said.empty() ? "" : ": " + said);
 }
 
-void writeBenchmarkDatabase(const std::string& log, const std::string& db) {
-  const std::string tmp = db + ".tmp." + std::to_string(::getpid());
-  std::remove(tmp.c_str());
-  ProgramResult result;
+namespace {
+ProgramResult runStatistics(const std::vector<std::string>& args, const std::string& db) {
   try {
-    // "--database=" and "--" keep names that start with '-' from being read as options.
-    result = runProgram("ompl_benchmark_statistics", {"--database=" + tmp, "--", log});
+    return runProgram("ompl_benchmark_statistics", args);
   } catch (const ProgramNotFound&) {
     throw maps::FileError(db,
                           "ompl_benchmark_statistics is not installed (it comes with Debian's ompl-demos; "
                           "scripts/install_deps.sh)");
   }
+}
+}  // namespace
+
+void requireBenchmarkStatistics(const std::string& db) {
+  const ProgramResult result = runStatistics({"--help"}, db);
+  if (!result.succeeded()) throw maps::FileError(db, statisticsFailure(result));
+}
+
+void writeBenchmarkDatabase(const std::string& log, const std::string& db) {
+  const std::string tmp = db + ".tmp." + std::to_string(::getpid());
+  std::remove(tmp.c_str());
+  // "--database=" and "--" keep names that start with '-' from being read as options.
+  const ProgramResult result = runStatistics({"--database=" + tmp, "--", log}, db);
   if (const std::string why = statisticsFailure(result); !why.empty()) {
     std::remove(tmp.c_str());
     throw maps::FileError(db, why);

@@ -63,16 +63,24 @@ void RolloutPlanner::clear() {
   lazy_.reset();
 }
 
-const maps::OccupancyGrid& RolloutPlanner::cells() {
-  if (const GridStateValidityChecker* c = gridChecker(*si_)) return c->grid();
+const maps::OccupancyGrid* RolloutPlanner::cells() {
+  if (const GridStateValidityChecker* c = gridChecker(*si_)) return &c->grid();
   if (!lazy_) {
     const ob::RealVectorBounds& b = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
-    const int w = std::max(1, static_cast<int>(std::ceil((b.high[0] - b.low[0]) / cellSize_ - 1e-9)));
-    const int h = std::max(1, static_cast<int>(std::ceil((b.high[1] - b.low[1]) / cellSize_ - 1e-9)));
-    lazy_ = std::make_shared<maps::OccupancyGrid>(w, h, cellSize_, maps::WorldPoint{b.low[0], b.low[1]},
-                                                  maps::CellState::Unknown);
+    const double w = std::max(1.0, std::ceil((b.high[0] - b.low[0]) / cellSize_ - 1e-9));
+    const double h = std::max(1.0, std::ceil((b.high[1] - b.low[1]) / cellSize_ - 1e-9));
+    if (!(w * h <= static_cast<double>(kMaxLazyCells))) {  // also NaN bounds
+      OMPL_ERROR(
+          "%s: the state space's bounds span %.6g x %.6g cells of cell_size %g m, more than the %lld "
+          "cells allowed: raise cell_size",
+          getName().c_str(), w, h, cellSize_, static_cast<long long>(kMaxLazyCells));
+      return nullptr;
+    }
+    lazy_ =
+        std::make_shared<maps::OccupancyGrid>(static_cast<int>(w), static_cast<int>(h), cellSize_,
+                                              maps::WorldPoint{b.low[0], b.low[1]}, maps::CellState::Unknown);
   }
-  return *lazy_;
+  return lazy_.get();
 }
 
 ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -82,7 +90,9 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   const ob::State* start = nullptr;
   ob::ScopedState<> goal(si_);
   if (const auto fault = detail::readEndpoints(*this, start, goal)) return *fault;
-  const maps::OccupancyGrid& grid = cells();
+  const maps::OccupancyGrid* cellsOrNone = cells();
+  if (cellsOrNone == nullptr) return ob::PlannerStatus::ABORT;
+  const maps::OccupancyGrid& grid = *cellsOrNone;
   const maps::WorldPoint ws = toWorld(start), wg = toWorld(goal.get());
   const maps::Cell sc = grid.worldToCell(ws), gc = grid.worldToCell(wg);
 

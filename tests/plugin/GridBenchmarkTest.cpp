@@ -80,3 +80,23 @@ TEST(GridBenchmark, RejectsMixedExtentsAndUnknownPlanners) {
   c.queries.push_back({std::make_shared<maps::OccupancyGrid>(6, 5), {0, 0}, {4, 4}, "b"});
   EXPECT_THROW(c.validate(), std::invalid_argument);
 }
+
+TEST(GridBenchmark, RefusesAModelNamedLikeAPlannerAndDuplicateNames) {
+  plugin::GridBenchmarkConfig c;
+  c.queries.push_back({std::make_shared<maps::OccupancyGrid>(5, 5), {0, 0}, {4, 4}, "a"});
+  c.planners = {"GridAStar", "gridastar", "gridastar_plain"};
+  c.models = {{"gridastar", "m.model"}};
+  try {
+    c.validate();
+    FAIL() << "a model named like a planner was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("model name 'gridastar' collides with the planner 'GridAStar'"),
+              std::string::npos)
+        << e.what();
+  }
+  c.models.clear();
+  c.planners = {"GridAStar", "RRTConnect", "gridASTAR"};
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c.planners = {"GridAStar", "RRTConnect"};
+  EXPECT_NO_THROW(c.validate());
+}

@@ -111,6 +111,24 @@ TEST(GridGreedy, WorksWithAForeignValidityCheckerOverCircles) {
   EXPECT_TRUE(ss.getSolutionPath().check());
 }
 
+TEST(GridGreedy, AForeignSpaceTooLargeForCellSizeIsRefusedBeforeAllocating) {
+  for (const double side : {20000.0, 1e9}) {  // 20 km at 0.1 m: 4e10 cells; 1e9 m overflowed int
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, side);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State*) { return true; });
+    ob::ScopedState<> a(space), b(space);
+    a[0] = a[1] = 1.0;
+    b[0] = b[1] = 2.0;
+    ss.setStartAndGoalStates(a, b);
+    auto planner = std::make_shared<plugin::GridGreedy>(ss.getSpaceInformation());
+    ss.setPlanner(planner);
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::ABORT) << side;
+    planner->setCellSize(side / 1000.0);  // a million cells: allowed
+    EXPECT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << side;
+  }
+}
+
 TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
   TempDir dir;
   learning::TrainerConfig c;

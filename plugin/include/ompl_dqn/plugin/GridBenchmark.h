@@ -103,6 +103,10 @@ std::string summaryMarkdown(const std::string& title, const std::vector<PlannerS
 /// its exit status and the last line of its stderr.
 void writeBenchmarkDatabase(const std::string& log, const std::string& db);
 
+/// \brief Throws the maps::FileError of writeBenchmarkDatabase (naming \p db) when ompl_benchmark_statistics
+/// cannot be run: checked before a benchmark starts.
+void requireBenchmarkStatistics(const std::string& db);
+
 /// \brief Why a finished ompl_benchmark_statistics run failed, in one line (the reason
 /// writeBenchmarkDatabase reports); "" when it succeeded.
 std::string statisticsFailure(const ProgramResult& result);

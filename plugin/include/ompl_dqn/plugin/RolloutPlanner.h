@@ -23,14 +23,17 @@ namespace ompl_dqn::plugin {
 /// cell and the rollout is repeated).
 /// Parameters: `max_steps` (0: 4 (W + H)), `mask_invalid`, `avoid_revisits`, `fallback` ("none" or "search",
 /// a depth-first search in score order that is complete on the grid), `cell_size` (metres, for problems
-/// without a grid checker). With every safeguard off it is the plain greedy policy. Statuses: INVALID_START /
-/// INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that cannot be sampled,
-/// TIMEOUT when the termination condition stops it before it reaches anything, APPROXIMATE_SOLUTION (the path
-/// to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION. PlannerData holds the last
-/// path; its properties "steps INTEGER", "masked moves INTEGER", "revisits INTEGER", "fallback used BOOLEAN"
-/// and "expansions INTEGER" go into OMPL benchmark logs.
+/// without a grid checker; the bounds may span at most kMaxLazyCells of them, else solve() returns ABORT with
+/// an error naming cell_size). With every safeguard off it is the plain greedy policy. Statuses:
+/// INVALID_START / INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that
+/// cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
+/// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
+/// PlannerData holds the last path; its properties "steps INTEGER", "masked moves INTEGER", "revisits
+/// INTEGER", "fallback used BOOLEAN" and "expansions INTEGER" go into OMPL benchmark logs.
 class RolloutPlanner : public ompl::base::Planner {
  public:
+  /// \brief The most cells of side `cell_size` a problem without a grid checker may span (256 MB of cells).
+  static constexpr long long kMaxLazyCells = 1LL << 28;
   /// \brief A planner named \p name.
   RolloutPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name);
 
@@ -71,7 +74,7 @@ class RolloutPlanner : public ompl::base::Planner {
   virtual int revealRadius() const { return 1; }
 
  private:
-  const maps::OccupancyGrid& cells();
+  const maps::OccupancyGrid* cells();
   learning::RolloutOptions options_;
   double cellSize_{0.1};
   std::shared_ptr<maps::OccupancyGrid> lazy_;  // cells asked of a foreign validity checker (Unknown: not yet)
