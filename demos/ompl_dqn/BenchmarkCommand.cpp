@@ -1,14 +1,16 @@
 // ompl_dqn benchmark: one OMPL Benchmark experiment over a map set, its log, database, summary and figures.
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <boost/property_tree/ini_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -27,6 +29,14 @@
 namespace ompl_dqn::cli {
 
 namespace {
+
+// The option ranges (stated in --help): a benchmark's work and memory are bounded before it starts.
+constexpr long long kMaxPairs = 100000;
+constexpr long long kMaxWorlds = 100000;
+constexpr long long kMaxWorldSide = 2000;
+constexpr long long kMaxWorldCells = 100000000;  // all random worlds together
+constexpr long long kMaxRunsPerQuery = 100000;
+constexpr double kMaxRuns = 1e8;  // planners x queries x runs
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -62,173 +72,210 @@ std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::Occ
   return out;
 }
 
-// An experiment file in the INI form of OMPL.app's ompl_benchmark: [problem], [benchmark] and [planner]
-// sections. The first two become the equivalent options; each [planner] line NAME=key:value,key:value adds a
-// planner named NAME, of the type its name gives (rrtconnect, gridastar, ..., case-insensitive) or a
-// DQNPlanner when NAME starts with "dqn" (its model: model:FILE).
+// The keys of an experiment file's [problem] and [benchmark] sections and the options they set.
+const std::map<std::string, std::string>& experimentKeys() {
+  static const std::map<std::string, std::string> keys{{"problem.map", "map"},
+                                                       {"problem.scen", "scen"},
+                                                       {"problem.start", "start"},
+                                                       {"problem.goal", "goal"},
+                                                       {"problem.zmin", "zmin"},
+                                                       {"problem.zmax", "zmax"},
+                                                       {"problem.inflate", "inflate"},
+                                                       {"problem.unknown_free", "unknown-free"},
+                                                       {"problem.random", "random"},
+                                                       {"problem.maps", "maps"},
+                                                       {"problem.size", "size"},
+                                                       {"problem.seed", "seed"},
+                                                       {"problem.pairs", "pairs"},
+                                                       {"problem.min_distance", "min-distance"},
+                                                       {"problem.name", "title"},
+                                                       {"problem.scenarios", "scenarios"},
+                                                       {"problem.allow_unsolvable", "allow-unsolvable"},
+                                                       {"benchmark.time_limit", "time"},
+                                                       {"benchmark.mem_limit", "memory"},
+                                                       {"benchmark.run_count", "runs"},
+                                                       {"benchmark.output", "output"},
+                                                       {"benchmark.motion_check", "motion-check"}};
+  return keys;
+}
+
+// An experiment file in the INI form of OMPL.app's ompl_benchmark, read with Boost.Program_options' config
+// file parser as OMPL.app reads it: [problem], [benchmark] and [planner] sections, '#' comments. The first
+// two set the equivalent options (settings, stored after the command line so that it overrides them); each
+// [planner] line NAME=key:value,key:value adds a planner named NAME, of the type its name gives (rrtconnect,
+// gridastar, ..., case-insensitive) or a DQNPlanner when NAME starts with "dqn" (its model: model:FILE).
 struct Experiment {
-  std::vector<std::string> args;
+  std::vector<po::option> settings;
   std::vector<std::string> planners;
   std::map<std::string, std::string> types, models;
   std::map<std::string, std::map<std::string, std::string>> parameters;
 };
 
-Experiment readExperiment(const std::string& file) {
-  namespace pt = boost::property_tree;
-  pt::ptree tree;
-  try {
-    pt::ini_parser::read_ini(file, tree);
-  } catch (const pt::ini_parser_error& e) {
-    throw maps::FormatError(file, e.line(), true, e.message());
+std::string lowerCase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+void addExperimentPlanner(const std::string& file, const std::string& name, const std::string& value,
+                          Experiment& x) {
+  std::map<std::string, std::string> params;
+  for (const std::string& kv : splitList(value)) {
+    const auto colon = kv.find(':');
+    if (colon == std::string::npos || colon == 0)
+      throw maps::FormatError(file, "planner '" + name + "': parameters are key:value, got '" + kv + "'");
+    params[kv.substr(0, colon)] = kv.substr(colon + 1);
   }
-  Experiment x;
-  const pt::ptree none;  // get_child's fallback must outlive the loops below
-  const std::map<std::string, std::string> problem{{"map", "--map"},
-                                                   {"scen", "--scen"},
-                                                   {"start", "--start"},
-                                                   {"goal", "--goal"},
-                                                   {"zmin", "--zmin"},
-                                                   {"zmax", "--zmax"},
-                                                   {"inflate", "--inflate"},
-                                                   {"random", "--random"},
-                                                   {"maps", "--maps"},
-                                                   {"size", "--size"},
-                                                   {"seed", "--seed"},
-                                                   {"pairs", "--pairs"},
-                                                   {"min_distance", "--min-distance"},
-                                                   {"name", "--title"},
-                                                   {"scenarios", "--scenarios"}};
-  const std::map<std::string, std::string> bench{{"time_limit", "--time"},
-                                                 {"mem_limit", "--memory"},
-                                                 {"run_count", "--runs"},
-                                                 {"output", "--output"},
-                                                 {"motion_check", "--motion-check"}};
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
-  const auto relative = [&](const std::string& v) {
-    const std::filesystem::path p(v);
-    return p.is_relative() && !base.empty() ? (base / p).string() : v;
-  };
-  for (const auto& [section, table] :
-       std::vector<std::pair<std::string, const std::map<std::string, std::string>*>>{{"problem", &problem},
-                                                                                      {"benchmark", &bench}})
-    for (const auto& [key, node] : tree.get_child(section, none)) {
-      const std::string value = node.get_value<std::string>();
-      if (key == "unknown_free" || key == "allow_unsolvable") {
-        if (value == "1" || value == "true")
-          x.args.push_back(key == "unknown_free" ? "--unknown-free" : "--allow-unsolvable");
-        continue;
-      }
-      const auto it = table->find(key);
-      if (it == table->end()) throw maps::FormatError(file, "[" + section + "] has no key '" + key + "'");
-      x.args.push_back(it->second);
-      x.args.push_back(key == "map" || key == "scen" || key == "output" ? relative(value) : value);
+  const std::string lower = lowerCase(name);
+  if (lower.rfind("dqn", 0) == 0) {
+    if (!params.count("model")) throw maps::FormatError(file, "planner '" + name + "' needs model:FILE");
+    const std::filesystem::path model(params["model"]);
+    x.models[name] = model.is_relative() ? (base / model).string() : model.string();
+    params.erase("model");
+  } else {
+    for (const auto& n : plugin::plannerNames())
+      if (lowerCase(n) == lower) x.types[name] = n;
+    if (!x.types.count(name)) throw maps::FormatError(file, "unknown planner '" + name + "' in [planner]");
+  }
+  if (std::find(x.planners.begin(), x.planners.end(), name) != x.planners.end())
+    throw maps::FormatError(file, "planner '" + name + "' is listed twice in [planner]");
+  x.planners.push_back(name);
+  if (!params.empty()) x.parameters[name] = params;
+}
+
+Experiment readExperiment(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw maps::FileError(file, std::strerror(errno));
+  std::vector<po::option> options;
+  try {
+    options = po::parse_config_file(in, po::options_description(), true).options;
+  } catch (const po::error& e) {
+    throw maps::FormatError(file, e.what());
+  }
+  const std::filesystem::path base = std::filesystem::path(file).parent_path();
+  Experiment x;
+  for (po::option& o : options) {
+    const std::string key = o.string_key;
+    const std::string value = o.value.empty() ? std::string() : o.value.front();
+    if (key.rfind("planner.", 0) == 0) {
+      addExperimentPlanner(file, key.substr(8), value, x);
+      continue;
     }
-  const auto names = plugin::plannerNames();
-  for (const auto& [name, node] : tree.get_child("planner", none)) {
-    std::map<std::string, std::string> params;
-    for (const std::string& kv : splitList(node.get_value<std::string>())) {
-      const auto colon = kv.find(':');
-      if (colon == std::string::npos || colon == 0)
-        throw maps::FormatError(file, "planner '" + name + "': parameters are key:value, got '" + kv + "'");
-      params[kv.substr(0, colon)] = kv.substr(colon + 1);
+    const auto it = experimentKeys().find(key);
+    if (it == experimentKeys().end()) {
+      const auto dot = key.find('.');
+      throw maps::FormatError(file, dot == std::string::npos ? "'" + key + "' is outside a section"
+                                                             : "[" + key.substr(0, dot) + "] has no key '" +
+                                                                   key.substr(dot + 1) + "'");
     }
-    std::string lower = name;
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    if (lower.rfind("dqn", 0) == 0) {
-      if (!params.count("model")) throw maps::FormatError(file, "planner '" + name + "' needs model:FILE");
-      x.models[name] = relative(params["model"]);
-      params.erase("model");
-    } else {
-      std::string type;
-      for (const auto& n : names) {
-        std::string l = n;
-        std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
-        if (l == lower) type = n;
-      }
-      if (type.empty()) throw maps::FormatError(file, "unknown planner '" + name + "' in [planner]");
-      x.types[name] = type;
+    o.string_key = it->second;
+    o.unregistered = false;
+    if (it->second == "unknown-free" ||
+        it->second == "allow-unsolvable") {  // switches: "1" or "true" sets them
+      if (value != "1" && value != "true") continue;
+      o.value.clear();
+    } else if (it->second == "map" || it->second == "scen" || it->second == "output") {
+      const std::filesystem::path p(value);
+      if (p.is_relative() && !base.empty()) o.value = {(base / p).string()};
     }
-    x.planners.push_back(name);
-    if (!params.empty()) x.parameters[name] = params;
+    x.settings.push_back(o);
   }
   if (x.planners.empty()) throw maps::FormatError(file, "no planners: list them in a [planner] section");
   return x;
 }
 
+// The outputs PREFIX.log, .db, .md, _summary.png and _paths.png can be created: checked before the work
+// starts.
+void checkOutputPrefix(const std::string& prefix) {
+  const std::filesystem::path p(prefix);
+  const std::string name = p.filename().string();
+  if (name.empty() || name == "." || name == "..")
+    throw UsageError("--output must be a path prefix that ends in a file name (e.g. runs/bench), got '" +
+                     prefix + "'");
+  const std::filesystem::path dir = p.parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw maps::FileError(dir.string(), "cannot create the output directory: " + ec.message());
+  }
+  for (const char* suffix : {".log", ".db", ".md", "_summary.png", "_paths.png"}) {
+    const std::string out = prefix + suffix;
+    const auto status = std::filesystem::status(out, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+      throw maps::FileError(out, "exists and is not a regular file");
+  }
+  // A probe beside the outputs: the directory takes new files (the outputs are renamed into place).
+  const std::string probe = prefix + ".probe." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0)
+    throw maps::FileError(prefix + ".log",
+                          std::string("cannot create outputs here: ") + std::strerror(errno));
+  ::close(fd);
+  std::remove(probe.c_str());
+}
+
 }  // namespace
 
-int benchmarkCommand(const std::vector<std::string>& givenArgs) {
-  // --config FILE: the experiment file's settings, except those the command line gives too.
-  std::vector<std::string> args;
-  std::optional<Experiment> experiment;
-  for (std::size_t i = 0; i < givenArgs.size(); ++i) {
-    if (givenArgs[i] == "--config") {
-      if (i + 1 == givenArgs.size()) throw UsageError("--config needs a file");
-      experiment = readExperiment(givenArgs[++i]);
-    } else {
-      args.push_back(givenArgs[i]);
-    }
-  }
-  if (experiment) {
-    std::vector<std::string> fromFile;
-    for (std::size_t i = 0; i < experiment->args.size(); ++i) {
-      const std::string& flag = experiment->args[i];
-      const bool takesValue = flag != "--unknown-free" && flag != "--allow-unsolvable";
-      const bool overridden = std::find(args.begin(), args.end(), flag) != args.end();
-      if (!overridden) {
-        fromFile.push_back(flag);
-        if (takesValue) fromFile.push_back(experiment->args[i + 1]);
-      }
-      if (takesValue) ++i;
-    }
-    args.insert(args.begin(), fromFile.begin(), fromFile.end());
-  }
+int benchmarkCommand(const std::vector<std::string>& args) {
   std::string plannerList;
   for (const auto& p : plugin::plannerNames()) plannerList += (plannerList.empty() ? "" : ",") + p;
   po::options_description maps("Map set (either --map or --random)");
   maps.add_options()("map", po::value<std::string>(), "a map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
-      "scen", po::value<std::string>(), "MovingAI .scen: take start and goal from its lines")(
-      "scenarios", po::value<std::size_t>()->default_value(0), "use at most this many .scen lines (0: all)")(
-      "start", po::value<std::string>(), "start cell X,Y (with --goal; overrides the file's)")(
-      "goal", po::value<std::string>(), "goal cell X,Y")(
-      "pairs", po::value<std::size_t>()->default_value(20),
-      "otherwise: this many random connected start/goal pairs on free cells")(
-      "min-distance", po::value<double>(),
-      "random pairs are at least this many cells apart (default: side / 4)")(
-      "random", po::value<int>(),
-      "random worlds with this many obstacle cells (paper: 75 complex, 40 simple)")(
-      "maps", po::value<std::size_t>()->default_value(20), "number of random worlds")(
-      "size", po::value<int>()->default_value(20), "random worlds are SIZE x SIZE cells")(
-      "allow-unsolvable", po::bool_switch(), "keep random worlds whose start cannot reach the goal")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "seed of the random worlds and pairs");
+      "scen", po::value<std::string>(), "MovingAI .scen: take start and goal from its lines");
+  addRanged<long long>(maps, "scenarios", 0, 1000000, 0, "use at most this many .scen lines (0: all)");
+  maps.add_options()("start", po::value<std::string>(), "start cell X,Y (with --goal; overrides the file's)")(
+      "goal", po::value<std::string>(), "goal cell X,Y");
+  addRanged<long long>(maps, "pairs", 1, kMaxPairs, 20,
+                       "otherwise: this many random connected start/goal pairs on free cells");
+  addRanged<double>(maps, "min-distance", 0.0, 1e6, std::nullopt,
+                    "random pairs are at least this many cells apart (default: side / 4)");
+  addRanged<long long>(maps, "random", 0, kMaxWorldSide * kMaxWorldSide, std::nullopt,
+                       "random worlds with this many obstacle cells (paper: 75 complex, 40 simple)");
+  addRanged<long long>(maps, "maps", 1, kMaxWorlds, 20, "number of random worlds");
+  addRanged<long long>(maps, "size", 2, kMaxWorldSide, 20, "random worlds are SIZE x SIZE cells");
+  maps.add_options()("allow-unsolvable", po::bool_switch(),
+                     "keep random worlds whose start cannot reach the goal");
+  addRanged<long long>(maps, "seed", 0, std::numeric_limits<long long>::max(), 1,
+                       "seed of the random worlds and pairs");
   maps.add(projectionOptions());
   po::options_description run("Benchmark");
   run.add_options()(
       "config", po::value<std::string>(),
-      "experiment file in OMPL.app's INI form ([problem], [benchmark], [planner]); options given "
-      "after it override it")("planners", po::value<std::string>()->default_value(plannerList),
-                              "comma-separated planners")(
+      "experiment file in OMPL.app's INI form ([problem], [benchmark], [planner]; '#' comments); the "
+      "command line overrides its settings")("planners", po::value<std::string>()->default_value(plannerList),
+                                             "comma-separated planners")(
       "model", po::value<std::vector<std::string>>(),
       "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable; "
-      "with --config, replaces the model of the experiment's planner NAME")(
-      "runs", po::value<unsigned>()->default_value(1), "runs of each planner on each query")(
-      "time", po::value<double>()->default_value(1.0), "time limit of a run, seconds")(
-      "memory", po::value<double>()->default_value(4096.0), "memory limit of a run, MB")(
-      "output", po::value<std::string>()->required(),
-      "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")("title", po::value<std::string>(),
-                                                                  "title of the summary and figures")(
+      "with --config, replaces the model of the experiment's planner NAME");
+  addRanged<long long>(run, "runs", 1, kMaxRunsPerQuery, 1, "runs of each planner on each query");
+  addRanged<double>(run, "time", 0.001, 86400.0, 1.0, "time limit of a run, seconds");
+  addRanged<double>(run, "memory", 1.0, 1048576.0, 4096.0, "memory limit of a run, MB");
+  run.add_options()("output", po::value<std::string>()->required(),
+                    "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")(
+      "title", po::value<std::string>(), "title of the summary and figures")(
       "shard", po::value<std::string>(), "run only queries k with k % n == i, given as i/n")(
       "motion-check", po::value<std::string>()->default_value("exact"),
       "exact: segments checked cell by cell on the grid; sampled: OMPL's default DiscreteMotionValidator "
       "(for comparison: it slips through pinches)");
   maps.add(run);
   po::variables_map vm;
+  std::optional<Experiment> experiment;
+  const auto readConfig = [&](po::variables_map& given) {
+    if (!given.count("config")) return;
+    experiment = readExperiment(given["config"].as<std::string>());
+    po::parsed_options fromFile(&maps);
+    fromFile.options = experiment->settings;
+    po::store(fromFile, given);
+  };
   if (!parse("benchmark",
              "(--map FILE [--scen FILE] | --random N --maps K [--size W --seed S]) --planners A,B,... "
              "[--model NAME=FILE]... --runs R --time T --output PREFIX [--shard i/n]",
-             maps, {}, args, vm))
+             maps, {}, args, vm, readConfig))
     return 0;
+
+  const std::string prefix = vm["output"].as<std::string>();
+  checkOutputPrefix(prefix);
+  plugin::requireBenchmarkStatistics(prefix + ".db");
 
   const bool haveMap = vm.count("map") > 0, haveRandom = vm.count("random") > 0;
   if (haveMap == haveRandom) throw UsageError("give exactly one of --map FILE or --random N");
@@ -238,22 +285,28 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
   if (vm.count("start"))
     endpoints.emplace(parseCell("start", vm["start"].as<std::string>()),
                       parseCell("goal", vm["goal"].as<std::string>()));
-  const std::uint64_t seed = vm["seed"].as<std::uint64_t>();
+  const std::uint64_t seed = static_cast<std::uint64_t>(vm["seed"].as<long long>());
   maps::Rng rng(seed);
   std::vector<plugin::GridQuery> queries;
   std::string title;
   if (haveRandom) {
     maps::RandomWorldOptions o;
-    o.width = o.height = vm["size"].as<int>();
-    o.obstacles = vm["random"].as<int>();
+    o.width = o.height = static_cast<int>(vm["size"].as<long long>());
+    if (vm["random"].as<long long>() > static_cast<long long>(o.width) * o.height - 2)
+      throw UsageError("--random must be in [0, SIZE x SIZE - 2] = [0, " +
+                       std::to_string(static_cast<long long>(o.width) * o.height - 2) + "]");
+    o.obstacles = static_cast<int>(vm["random"].as<long long>());
     o.solvableOnly = !vm["allow-unsolvable"].as<bool>();
     try {
       o.validate();
     } catch (const maps::InvalidArgument& e) {
       throw UsageError(std::string("--random/--size: ") + e.what());
     }
-    const std::size_t k = vm["maps"].as<std::size_t>();
-    if (k == 0) throw UsageError("--maps must be at least 1");
+    const std::size_t k = static_cast<std::size_t>(vm["maps"].as<long long>());
+    if (static_cast<double>(k) * o.width * o.height > kMaxWorldCells)
+      throw UsageError("--maps x --size x --size must be at most " + std::to_string(kMaxWorldCells) +
+                       " cells, got " + std::to_string(k) + " x " + std::to_string(o.width) + " x " +
+                       std::to_string(o.width));
     for (std::size_t i = 0; i < k; ++i) {
       maps::RandomWorld w = maps::generateRandomWorld(o, rng);
       queries.push_back({std::make_shared<maps::OccupancyGrid>(std::move(w.grid)), w.start, w.goal,
@@ -270,7 +323,7 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
       queries.push_back({grid, endpoints->first, endpoints->second, name});
     } else if (vm.count("scen")) {
       const auto scen = maps::readMovingAIScenarios(vm["scen"].as<std::string>());
-      const std::size_t limit = vm["scenarios"].as<std::size_t>();
+      const std::size_t limit = static_cast<std::size_t>(vm["scenarios"].as<long long>());
       for (std::size_t i = 0; i < scen.size() && (limit == 0 || i < limit); ++i) {
         if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
           throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true,
@@ -282,7 +335,7 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
     } else {
       const double minDistance = vm.count("min-distance") ? vm["min-distance"].as<double>()
                                                           : std::max(grid->width(), grid->height()) / 4.0;
-      queries = randomPairs(grid, vm["pairs"].as<std::size_t>(), minDistance, rng);
+      queries = randomPairs(grid, static_cast<std::size_t>(vm["pairs"].as<long long>()), minDistance, rng);
     }
     title = name + ": " + std::to_string(queries.size()) + " queries";
   }
@@ -323,7 +376,7 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
       config.planners.push_back(name);
       config.planners.push_back(name + "_plain");
     }
-  config.runsPerQuery = vm["runs"].as<unsigned>();
+  config.runsPerQuery = static_cast<unsigned>(vm["runs"].as<long long>());
   config.timeLimit = vm["time"].as<double>();
   config.memoryLimit = vm["memory"].as<double>();
   config.progress = ::isatty(STDOUT_FILENO) != 0;
@@ -336,9 +389,8 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
     throw UsageError(e.what());
   }
 
-  const std::string prefix = vm["output"].as<std::string>();
-  const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
+  if (static_cast<double>(config.planners.size()) * queries.size() * config.runsPerQuery > kMaxRuns)
+    throw UsageError("planners x queries x --runs must be at most " + std::to_string(kMaxRuns) + " runs");
   config.logFile = prefix + ".log";  // written atomically by runGridBenchmark
   std::cerr << "benchmark: " << title << "; " << config.planners.size() << " planners x " << queries.size()
             << " queries x " << config.runsPerQuery << " runs, " << config.timeLimit << " s limit\n";
@@ -359,7 +411,7 @@ int benchmarkCommand(const std::vector<std::string>& givenArgs) {
 
   std::ostringstream md;
   md << plugin::summaryMarkdown(title, result.summaries) << "\nMade by: `ompl_dqn benchmark";
-  for (const auto& a : givenArgs) md << ' ' << a;
+  for (const auto& a : args) md << ' ' << a;
   md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string() << "_summary.png)\n![paths]("
      << std::filesystem::path(prefix).filename().string() << "_paths.png)\n";
   maps::writeFileAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });

@@ -3,6 +3,7 @@
 #include <ompl/util/Console.h>
 
 #include <csignal>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -42,7 +43,7 @@ void installOmplOutputHandler() {
 
 bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,
            const po::positional_options_description& positional, const std::vector<std::string>& args,
-           po::variables_map& vm) {
+           po::variables_map& vm, const std::function<void(po::variables_map&)>& afterCommandLine) {
   po::options_description all(options);
   all.add_options()("help,h", "show this help");
   try {
@@ -51,6 +52,7 @@ bool parse(const std::string& command, const std::string& synopsis, const po::op
       std::cout << "usage: ompl_dqn " << command << " " << synopsis << "\n\n" << all << "\n";
       return false;
     }
+    if (afterCommandLine) afterCommandLine(vm);
     po::notify(vm);
   } catch (const po::error& e) {
     std::ostringstream usage;
@@ -60,6 +62,35 @@ bool parse(const std::string& command, const std::string& synopsis, const po::op
   }
   return true;
 }
+
+namespace {
+template <class T>
+std::string rangeText(T lo, T hi) {
+  std::ostringstream s;
+  s << std::setprecision(12) << "[" << lo << ", " << hi << "]";
+  return s.str();
+}
+}  // namespace
+
+template <class T>
+void addRanged(po::options_description& options, const std::string& name, T lo, T hi,
+               std::optional<T> byDefault, const std::string& help) {
+  auto* value = po::value<T>();
+  if (byDefault) value->default_value(*byDefault);
+  value->notifier([name, lo, hi](const T& v) {
+    if (!(lo <= v && v <= hi)) {
+      std::ostringstream got;
+      got << std::setprecision(12) << v;
+      throw UsageError("--" + name + " must be in " + rangeText(lo, hi) + ", got " + got.str());
+    }
+  });
+  options.add_options()(name.c_str(), value, (help + " " + rangeText(lo, hi)).c_str());
+}
+
+template void addRanged<long long>(po::options_description&, const std::string&, long long, long long,
+                                   std::optional<long long>, const std::string&);
+template void addRanged<double>(po::options_description&, const std::string&, double, double,
+                                std::optional<double>, const std::string&);
 
 maps::Cell parseCell(const std::string& option, const std::string& text) {
   std::istringstream s(text);

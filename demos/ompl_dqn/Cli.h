@@ -3,6 +3,8 @@
 
 #include <atomic>
 #include <boost/program_options.hpp>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,10 +23,19 @@ class UsageError : public std::runtime_error {
 };
 
 /// Parses \p args against \p options (and positional \p positional); throws UsageError on any fault.
-/// Returns false when --help was given (the help has then been printed).
+/// Returns false when --help was given (the help has then been printed). \p afterCommandLine, when given,
+/// runs after the command line is stored and before the values are checked: it may store more values, which
+/// then count only where the command line gave none (an experiment file's settings).
 bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,
            const po::positional_options_description& positional, const std::vector<std::string>& args,
-           po::variables_map& vm);
+           po::variables_map& vm, const std::function<void(po::variables_map&)>& afterCommandLine = {});
+
+/// Adds the numeric option --\p name whose values must lie in [\p lo, \p hi]: its help ends in the range, and
+/// parse() refuses a value outside it (or NaN) with a UsageError naming the option and the range. T is
+/// long long or double: counts are read as signed, so "-1" is refused rather than wrapped.
+template <class T>
+void addRanged(po::options_description& options, const std::string& name, T lo, T hi,
+               std::optional<T> byDefault, const std::string& help);
 
 /// "X,Y" -> cell; throws UsageError naming \p option.
 maps::Cell parseCell(const std::string& option, const std::string& text);

@@ -170,5 +170,41 @@ tail -n 1 "$tmp/err" | grep -q "nostat.db: ompl_benchmark_statistics is not inst
 ! grep -q " at line [0-9]* in " "$tmp/err" ||
   { echo "FAIL: ompl_messages_carry_no_build_path"; cat "$tmp/err"; fails=$((fails + 1)); }
 
+# Every numeric option of benchmark has a range, checked before work starts (exit 2 naming option and range).
+for bad in "--runs -1" "--maps -1" "--size 100000" "--time 0" "--time -1" "--time nan" "--memory inf" \
+  "--seed -1" "--pairs 0" "--maps 100000 --size 2000"; do
+  expect 2 "benchmark_option_ranges: $bad" -- "$bin" benchmark --random 40 $bad --planners GridAStar --output "$tmp/rng"
+  expect_err_line "${bad%% *}"
+done
+grep -q "must be in \[1, 100000\], got -1" <("$bin" benchmark --random 40 --runs -1 --output "$tmp/rng" 2>&1) ||
+  { echo "FAIL: --runs -1 does not state the range"; fails=$((fails + 1)); }
+"$bin" benchmark --help | tr -s " \n" " " | grep -q "runs of each planner on each query \[1, 100000\]" ||
+  { echo "FAIL: benchmark --help states no range"; fails=$((fails + 1)); }
+# Outputs are checked before the work starts.
+expect 2 "benchmark_output_without_a_file_name: ''" -- "$bin" benchmark --random 40 --output ""
+expect_err_line "--output"
+expect 2 "benchmark_output_without_a_file_name: dir/" -- "$bin" benchmark --random 40 --output "$tmp/outdir/"
+expect_err_line "--output"
+ls -A "$tmp/outdir" 2>/dev/null | grep -q . && { echo "FAIL: benchmark --output dir/ wrote files"; fails=$((fails + 1)); }
+mkdir -p "$tmp/taken.log"
+expect 1 "benchmark_output_that_is_a_directory" -- "$bin" benchmark --random 40 --maps 2 --output "$tmp/taken"
+expect_err_line "taken.log: exists and is not a regular file"
+# A model may not take a planner's name (two identical rows before).
+expect 2 "benchmark_model_named_like_a_planner" -- "$bin" benchmark --random 40 --maps 2 --planners GridAStar \
+  --model gridastar="$tmp/m.model" --output "$tmp/coll"
+expect_err_line "collides with the planner 'GridAStar'"
+# Experiment files are read with Boost.Program_options' config parser; the command line overrides them.
+printf '[problem]\nrandom = 40\nmaps = 2\nsize = 7\n[benchmark]\nrun_count = -3\noutput = neg\n[planner]\ngridastar =\n' \
+  >"$tmp/neg.ini"
+expect 2 "benchmark_config_values_are_range_checked" -- "$bin" benchmark --config "$tmp/neg.ini"
+expect_err_line "--runs must be in"
+expect 0 "benchmark_command_line_overrides_config" -- "$bin" benchmark --config "$tmp/neg.ini" --runs 2 --size 9 \
+  --time 0.2
+grep -q "| gridastar | 4 |" "$tmp/neg.md" && grep -q "9x9" "$tmp/neg.md" ||
+  { echo "FAIL: command-line --runs/--size did not override the file"; cat "$tmp/neg.md"; fails=$((fails + 1)); }
+printf '[problem]\nrandom = 40\ncolour = red\n[planner]\ngridastar =\n' >"$tmp/key.ini"
+expect 1 "benchmark_config_with_an_unknown_key" -- "$bin" benchmark --config "$tmp/key.ini" --output "$tmp/key"
+expect_err_line "key.ini: \[problem\] has no key 'colour'"
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"
