@@ -392,6 +392,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   if (static_cast<double>(config.planners.size()) * queries.size() * config.runsPerQuery > kMaxRuns)
     throw UsageError("planners x queries x --runs must be at most " + std::to_string(kMaxRuns) + " runs");
   config.logFile = prefix + ".log";  // written atomically by runGridBenchmark
+  installStopHandlers();             // SIGINT/SIGTERM end the benchmark between two runs
+  config.stop = [] { return stopRequested().load(); };
   std::cerr << "benchmark: " << title << "; " << config.planners.size() << " planners x " << queries.size()
             << " queries x " << config.runsPerQuery << " runs, " << config.timeLimit << " s limit\n";
 
@@ -406,7 +408,13 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     const std::size_t i = static_cast<std::size_t>(it - config.planners.begin());
     paths.push_back({pts, seriesColour(i), planner + (pts.empty() ? " (failed)" : "")});
   };
-  const plugin::GridBenchmarkResult result = plugin::runGridBenchmark(config, onPath);
+  plugin::GridBenchmarkResult result;
+  try {
+    result = plugin::runGridBenchmark(config, onPath);
+  } catch (const plugin::BenchmarkStopped&) {
+    std::cerr << "benchmark: stopped; no outputs written\n";
+    return 130;
+  }
   plugin::writeBenchmarkDatabase(prefix + ".log", prefix + ".db");
 
   std::ostringstream md;

@@ -3,6 +3,7 @@
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -142,6 +143,7 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   std::map<const ob::Planner*, std::size_t> runIndex;
   std::map<const ob::Planner*, std::size_t> currentQuery;
   b.setPreRunEvent([&](const ob::PlannerPtr& planner) {
+    if (config.stop && config.stop()) throw BenchmarkStopped();
     const std::size_t q = runIndex[planner.get()]++ / config.runsPerQuery;
     currentQuery[planner.get()] = q;
     const GridQuery& query = config.queries[q];
@@ -172,7 +174,12 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   ot::Benchmark::Request req(config.timeLimit, config.memoryLimit,
                              static_cast<unsigned>(config.queries.size() * config.runsPerQuery), 0.05,
                              config.progress, false, false);
-  b.benchmark(req);
+  try {
+    b.benchmark(req);
+  } catch (const BenchmarkStopped&) {
+    ompl::msg::restorePreviousOutputHandler();  // the benchmark silenced OMPL's output while it ran
+    throw;
+  }
   // The log goes to a temporary file renamed into place, so an interrupted run never leaves a partial one.
   if (!config.logFile.empty())
     maps::writeFileAtomically(config.logFile, [&](std::ostream& out) {

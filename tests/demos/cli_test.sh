@@ -206,5 +206,16 @@ printf '[problem]\nrandom = 40\ncolour = red\n[planner]\ngridastar =\n' >"$tmp/k
 expect 1 "benchmark_config_with_an_unknown_key" -- "$bin" benchmark --config "$tmp/key.ini" --output "$tmp/key"
 expect_err_line "key.ini: \[problem\] has no key 'colour'"
 
+# SIGTERM stops a long benchmark between two runs: exit 130, no outputs.
+"$bin" benchmark --random 40 --maps 500 --planners RRTConnect,GridAStar --runs 20 --time 0.5 --output "$tmp/long" \
+  >/dev/null 2>"$tmp/long.err" &
+pid=$!
+for _ in $(seq 300); do grep -q "^benchmark: " "$tmp/long.err" && break; sleep 0.1; done
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" = 130 ] || { echo "FAIL: benchmark_stops_on_sigterm: exit $rc"; cat "$tmp/long.err"; fails=$((fails + 1)); }
+ls "$tmp"/long.* 2>/dev/null | grep -v long.err && { echo "FAIL: a stopped benchmark left outputs"; fails=$((fails + 1)); }
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <sqlite3.h>
 
@@ -99,4 +100,17 @@ TEST(GridBenchmark, RefusesAModelNamedLikeAPlannerAndDuplicateNames) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c.planners = {"GridAStar", "RRTConnect"};
   EXPECT_NO_THROW(c.validate());
+}
+
+TEST(GridBenchmark, AStopRequestEndsTheBenchmarkBetweenRuns) {
+  plugin::GridBenchmarkConfig c;
+  c.queries.push_back({std::make_shared<maps::OccupancyGrid>(5, 5), {0, 0}, {4, 4}, "a"});
+  c.planners = {"GridAStar"};
+  c.runsPerQuery = 100;
+  int polls = 0;
+  c.stop = [&] { return ++polls == 3; };
+  ompl::msg::OutputHandler* before = ompl::msg::getOutputHandler();
+  EXPECT_THROW(plugin::runGridBenchmark(c), plugin::BenchmarkStopped);
+  EXPECT_EQ(polls, 3);                               // polled before each run, stopped before the third
+  EXPECT_EQ(ompl::msg::getOutputHandler(), before);  // OMPL's output is restored
 }

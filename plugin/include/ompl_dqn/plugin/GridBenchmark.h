@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,10 +46,20 @@ struct GridBenchmarkConfig {
   /// \brief Check motions exactly on the grid (GridMotionValidator). false: OMPL's default
   /// DiscreteMotionValidator, which samples segments and can slip through pinches; for comparison only.
   bool exactMotions{true};
+  /// \brief Polled before every run; when it returns true the benchmark ends with BenchmarkStopped (no log).
+  std::function<bool()> stop;
   /// \brief Validates; throws std::invalid_argument naming the fault.
   void validate() const;
   /// \brief The model file of a learned planner name (NAME or NAME_plain), or "" for a classical planner.
   std::string modelOf(const std::string& planner) const;
+};
+
+/// \brief Thrown by runGridBenchmark when GridBenchmarkConfig::stop asked it to end. Not a
+/// std::runtime_error, which ompl::tools::Benchmark catches around its events.
+class BenchmarkStopped : public std::exception {
+ public:
+  /// \brief What happened.
+  const char* what() const noexcept override { return "benchmark: stopped on request"; }
 };
 
 /// \brief One run as this project reads it back from the benchmark.
