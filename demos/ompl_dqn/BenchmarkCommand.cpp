@@ -1,6 +1,5 @@
 // ompl_dqn benchmark: one OMPL Benchmark experiment over a map set, its log, database, summary and figures.
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -198,20 +197,8 @@ void checkOutputPrefix(const std::string& prefix) {
     std::filesystem::create_directories(dir, ec);
     if (ec) throw maps::FileError(dir.string(), "cannot create the output directory: " + ec.message());
   }
-  for (const char* suffix : {".log", ".db", ".md", "_summary.png", "_paths.png"}) {
-    const std::string out = prefix + suffix;
-    const auto status = std::filesystem::status(out, ec);
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-      throw maps::FileError(out, "exists and is not a regular file");
-  }
-  // A probe beside the outputs: the directory takes new files (the outputs are renamed into place).
-  const std::string probe = prefix + ".probe." + std::to_string(::getpid());
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
-  if (fd < 0)
-    throw maps::FileError(prefix + ".log",
-                          std::string("cannot create outputs here: ") + std::strerror(errno));
-  ::close(fd);
-  std::remove(probe.c_str());
+  for (const char* suffix : {".log", ".db", ".md", "_summary.png", "_paths.png"})
+    checkOutputFile("--output", prefix + suffix);
 }
 
 }  // namespace

@@ -1,8 +1,14 @@
 #include "Cli.h"
 
+#include <fcntl.h>
 #include <ompl/util/Console.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -91,6 +97,19 @@ template void addRanged<long long>(po::options_description&, const std::string&,
                                    std::optional<long long>, const std::string&);
 template void addRanged<double>(po::options_description&, const std::string&, double, double,
                                 std::optional<double>, const std::string&);
+
+void checkOutputFile(const std::string& label, const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw maps::FileError(file, label + ": exists and is not a regular file");
+  // A probe beside the output: the directory takes new files (outputs are renamed into place).
+  const std::string probe = file + ".probe." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) throw maps::FileError(file, label + ": cannot create it: " + std::strerror(errno));
+  ::close(fd);
+  std::remove(probe.c_str());
+}
 
 maps::Cell parseCell(const std::string& option, const std::string& text) {
   std::istringstream s(text);

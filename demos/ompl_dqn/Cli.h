@@ -37,6 +37,11 @@ template <class T>
 void addRanged(po::options_description& options, const std::string& name, T lo, T hi,
                std::optional<T> byDefault, const std::string& help);
 
+/// Checks, before the work starts, that the output \p file (given as \p label, e.g. "--png") can be created:
+/// its directory exists and takes new files, and \p file is not a directory or other non-regular file. Throws
+/// maps::FileError naming the file.
+void checkOutputFile(const std::string& label, const std::string& file);
+
 /// "X,Y" -> cell; throws UsageError naming \p option.
 maps::Cell parseCell(const std::string& option, const std::string& text);
 

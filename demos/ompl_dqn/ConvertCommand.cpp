@@ -15,8 +15,8 @@ int convertCommand(const std::vector<std::string>& args) {
   o.add_options()("input", po::value<std::string>()->required(),
                   (std::string("map file (") + maps::supportedMapExtensions() + ")").c_str())(
       "output", po::value<std::string>()->required(),
-      "OUTPUT.yaml writes ROS PGM+YAML; OUTPUT.png a picture")(
-      "cell-pixels", po::value<int>()->default_value(0), "pixels per cell in a PNG (0: automatic)");
+      "OUTPUT.yaml writes ROS PGM+YAML; OUTPUT.png a picture");
+  addRanged<long long>(o, "cell-pixels", 0, 64, 0, "pixels per cell in a PNG (0: automatic)");
   o.add(projectionOptions());
   po::positional_options_description pos;
   pos.add("input", 1).add("output", 1);
@@ -27,10 +27,11 @@ int convertCommand(const std::vector<std::string>& args) {
   const std::string ext = std::filesystem::path(output).extension().string();
   if (ext != ".yaml" && ext != ".yml" && ext != ".png")
     throw UsageError("OUTPUT must end in .yaml (PGM+YAML) or .png, got '" + output + "'");
+  checkOutputFile("OUTPUT", output);
   const maps::LoadedMap m = maps::loadMap(input, projectionFrom(vm));
   if (ext == ".png") {
     maps::RenderOptions r;
-    r.cellPixels = vm["cell-pixels"].as<int>();
+    r.cellPixels = static_cast<int>(vm["cell-pixels"].as<long long>());
     r.start = m.start;
     r.goal = m.goal;
     r.title = std::filesystem::path(input).filename().string();

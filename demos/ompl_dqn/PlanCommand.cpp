@@ -3,10 +3,13 @@
 #include <ompl/base/PlannerData.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <sstream>
 
 #include "Cli.h"
 #include "Figures.h"
@@ -21,22 +24,38 @@
 
 namespace ompl_dqn::cli {
 
+namespace {
+
+constexpr long long kMaxWorldSide = 2000;  // --size
+
+// "ratio R" of a solution against the grid optimum: n/a for approximate solutions (they end elsewhere); a
+// query whose start and goal share a cell has optimum 0, and a path of length 0 there is optimal (ratio 1).
+std::string lengthRatio(double length, double optimal, bool exact) {
+  if (!exact) return "n/a, approximate";
+  if (optimal == 0.0) return length == 0.0 ? "1.000" : "n/a, the optimum is 0";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << length / optimal;
+  return s.str();
+}
+
+}  // namespace
+
 int planCommand(const std::vector<std::string>& args) {
   po::options_description o("Options");
   o.add_options()("model", po::value<std::string>(), "model file from ompl_dqn train (for the DQN planner)")(
-      "map", po::value<std::string>(), "map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
-      "random", po::value<int>(),
-      "instead of --map: a random SIZE x SIZE world with this many obstacle cells")(
-      "size", po::value<int>()->default_value(20), "side of the random world")(
-      "seed", po::value<std::uint64_t>()->default_value(1),
-      "seed of the random world (solvable worlds only)")("start", po::value<std::string>(),
-                                                         "start cell X,Y (random worlds: top-left)")(
+      "map", po::value<std::string>(), "map file (.bt .ot .yaml .map .txt .pgm .ppm .png)");
+  addRanged<long long>(o, "random", 0, kMaxWorldSide * kMaxWorldSide, std::nullopt,
+                       "instead of --map: a random SIZE x SIZE world with this many obstacle cells");
+  addRanged<long long>(o, "size", 2, kMaxWorldSide, 20, "side of the random world");
+  addRanged<long long>(o, "seed", 0, std::numeric_limits<long long>::max(), 1,
+                       "seed of the random world (solvable worlds only)");
+  o.add_options()("start", po::value<std::string>(), "start cell X,Y (random worlds: top-left)")(
       "goal", po::value<std::string>(), "goal cell X,Y (random worlds: bottom-right)")(
       "planner", po::value<std::string>()->default_value("DQN"), "DQN, or any benchmark planner")(
       "plain", po::bool_switch(), "DQN without safeguards: the paper's plain greedy policy")(
-      "fallback", po::value<std::string>()->default_value("none"), "DQN/GridGreedy fallback: none or search")(
-      "time", po::value<double>()->default_value(1.0), "time limit, seconds")(
-      "png", po::value<std::string>(), "write a picture of the map and the path")(
+      "fallback", po::value<std::string>()->default_value("none"), "DQN/GridGreedy fallback: none or search");
+  addRanged<double>(o, "time", 0.001, 86400.0, 1.0, "time limit, seconds");
+  o.add_options()("png", po::value<std::string>(), "write a picture of the map and the path (FILE.png)")(
       "compare", po::bool_switch(), "draw the optimal (GridAStar) path too");
   o.add(projectionOptions());
   po::variables_map vm;
@@ -57,27 +76,38 @@ int planCommand(const std::vector<std::string>& args) {
   }
   const std::string fallback = vm["fallback"].as<std::string>();
   if (fallback != "none" && fallback != "search") throw UsageError("--fallback must be none or search");
+  if (vm.count("png")) {
+    const std::string png = vm["png"].as<std::string>();
+    std::string ext = std::filesystem::path(png).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".png")
+      throw UsageError("--png writes a PNG picture: its name must end in .png, got '" + png + "'");
+    checkOutputFile("--png", png);
+  }
 
   std::shared_ptr<maps::OccupancyGrid> grid;
   std::optional<maps::Cell> start, goal;
   std::string title;
   if (vm.count("random")) {
     maps::RandomWorldOptions opt;
-    opt.width = opt.height = vm["size"].as<int>();
-    opt.obstacles = vm["random"].as<int>();
+    opt.width = opt.height = static_cast<int>(vm["size"].as<long long>());
+    if (vm["random"].as<long long>() > static_cast<long long>(opt.width) * opt.height - 2)
+      throw UsageError("--random must be in [0, SIZE x SIZE - 2] = [0, " +
+                       std::to_string(static_cast<long long>(opt.width) * opt.height - 2) + "]");
+    opt.obstacles = static_cast<int>(vm["random"].as<long long>());
     opt.solvableOnly = true;
     try {
       opt.validate();
     } catch (const maps::InvalidArgument& e) {
       throw UsageError(e.what());
     }
-    maps::Rng rng(vm["seed"].as<std::uint64_t>());
+    maps::Rng rng(static_cast<std::uint64_t>(vm["seed"].as<long long>()));
     maps::RandomWorld w = maps::generateRandomWorld(opt, rng);
     grid = std::make_shared<maps::OccupancyGrid>(std::move(w.grid));
     start = w.start;
     goal = w.goal;
     title = "random world, " + std::to_string(opt.obstacles) + " obstacles, seed " +
-            std::to_string(vm["seed"].as<std::uint64_t>());
+            std::to_string(static_cast<std::uint64_t>(vm["seed"].as<long long>()));
   } else {
     maps::LoadedMap m = maps::loadMap(vm["map"].as<std::string>(), projectionFrom(vm));
     grid = std::make_shared<maps::OccupancyGrid>(std::move(m.grid));
@@ -112,8 +142,10 @@ int planCommand(const std::vector<std::string>& args) {
     const auto& path = ss->getSolutionPath();
     std::cout << "length " << std::setprecision(2) << path.length() << " m";
     if (optimal.solved())
-      std::cout << ", optimal " << optimal.length * grid->resolution() << " m (ratio " << std::setprecision(3)
-                << path.length() / (optimal.length * grid->resolution()) << ")";
+      std::cout << ", optimal " << optimal.length * grid->resolution() << " m (ratio "
+                << lengthRatio(path.length(), optimal.length * grid->resolution(),
+                               status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+                << ")";
     std::cout << ", valid " << (path.check() ? "yes" : "no") << "\n";
     maps::PathOverlay p{{}, {0.85, 0.1, 0.1}, planner->getName()};
     for (std::size_t i = 0; i < path.getStateCount(); ++i)

@@ -188,7 +188,7 @@ expect_err_line "--output"
 ls -A "$tmp/outdir" 2>/dev/null | grep -q . && { echo "FAIL: benchmark --output dir/ wrote files"; fails=$((fails + 1)); }
 mkdir -p "$tmp/taken.log"
 expect 1 "benchmark_output_that_is_a_directory" -- "$bin" benchmark --random 40 --maps 2 --output "$tmp/taken"
-expect_err_line "taken.log: exists and is not a regular file"
+expect_err_line "taken.log: --output: exists and is not a regular file"
 # A model may not take a planner's name (two identical rows before).
 expect 2 "benchmark_model_named_like_a_planner" -- "$bin" benchmark --random 40 --maps 2 --planners GridAStar \
   --model gridastar="$tmp/m.model" --output "$tmp/coll"
@@ -216,6 +216,29 @@ wait "$pid"
 rc=$?
 [ "$rc" = 130 ] || { echo "FAIL: benchmark_stops_on_sigterm: exit $rc"; cat "$tmp/long.err"; fails=$((fails + 1)); }
 ls "$tmp"/long.* 2>/dev/null | grep -v long.err && { echo "FAIL: a stopped benchmark left outputs"; fails=$((fails + 1)); }
+
+# plan and convert: ranged options, a --png that is not .png, the length ratio of approximate and zero-length
+# solutions.
+for bad in "--time 0" "--time -1" "--time nan" "--size 100000" "--seed -1"; do
+  expect 2 "plan_option_ranges: $bad" -- "$bin" plan --planner GridAStar --random 40 $bad
+  expect_err_line "${bad%% *} must be in"
+done
+expect 2 "plan_option_ranges: --random -1" -- "$bin" plan --planner GridAStar --random -1
+expect_err_line "--random must be in"
+expect 2 "plan_option_ranges: --random 399 on 20 x 20" -- "$bin" plan --planner GridAStar --random 399
+expect_err_line "--random must be in \[0, SIZE x SIZE - 2\] = \[0, 398\]"
+expect 2 "plan_png_must_end_in_png" -- "$bin" plan --planner GridAStar --random 40 --png "$tmp/p.txt"
+expect_err_line "must end in .png"
+[ ! -e "$tmp/p.txt" ] || { echo "FAIL: plan wrote a PNG into p.txt"; fails=$((fails + 1)); }
+expect 1 "plan_png_in_a_missing_directory" -- "$bin" plan --planner GridAStar --random 40 --png "$tmp/none/p.png"
+expect_err_line "none/p.png: --png: cannot create it"
+expect 0 "plan_start_equals_goal_has_ratio_1" -- "$bin" plan --planner GridAStar --random 40 --start 3,3 --goal 3,3
+grep -q "optimal 0.00 m (ratio 1.000)" "$tmp/out" || { echo "FAIL: start = goal ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 3 "plan_approximate_solution_has_no_ratio" -- "$bin" plan --planner GridGreedy --random 200 --seed 2
+grep -q "Approximate solution" "$tmp/out" && grep -q "(ratio n/a, approximate)" "$tmp/out" ||
+  { echo "FAIL: approximate ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 2 "convert_cell_pixels_range" -- "$bin" convert "$tmp/bad.map" "$tmp/c.png" --cell-pixels -1
+expect_err_line "--cell-pixels must be in \[0, 64\]"
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"
