@@ -1,8 +1,15 @@
 #include "Cli.h"
 
+#include <fcntl.h>
 #include <ompl/util/Console.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -42,7 +49,7 @@ void installOmplOutputHandler() {
 
 bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,
            const po::positional_options_description& positional, const std::vector<std::string>& args,
-           po::variables_map& vm) {
+           po::variables_map& vm, const std::function<void(po::variables_map&)>& afterCommandLine) {
   po::options_description all(options);
   all.add_options()("help,h", "show this help");
   try {
@@ -51,6 +58,7 @@ bool parse(const std::string& command, const std::string& synopsis, const po::op
       std::cout << "usage: ompl_dqn " << command << " " << synopsis << "\n\n" << all << "\n";
       return false;
     }
+    if (afterCommandLine) afterCommandLine(vm);
     po::notify(vm);
   } catch (const po::error& e) {
     std::ostringstream usage;
@@ -59,6 +67,48 @@ bool parse(const std::string& command, const std::string& synopsis, const po::op
     throw UsageError(usage.str());
   }
   return true;
+}
+
+namespace {
+template <class T>
+std::string rangeText(T lo, T hi) {
+  std::ostringstream s;
+  s << std::setprecision(12) << "[" << lo << ", " << hi << "]";
+  return s.str();
+}
+}  // namespace
+
+template <class T>
+void addRanged(po::options_description& options, const std::string& name, T lo, T hi,
+               std::optional<T> byDefault, const std::string& help) {
+  auto* value = po::value<T>();
+  if (byDefault) value->default_value(*byDefault);
+  value->notifier([name, lo, hi](const T& v) {
+    if (!(lo <= v && v <= hi)) {
+      std::ostringstream got;
+      got << std::setprecision(12) << v;
+      throw UsageError("--" + name + " must be in " + rangeText(lo, hi) + ", got " + got.str());
+    }
+  });
+  options.add_options()(name.c_str(), value, (help + " " + rangeText(lo, hi)).c_str());
+}
+
+template void addRanged<long long>(po::options_description&, const std::string&, long long, long long,
+                                   std::optional<long long>, const std::string&);
+template void addRanged<double>(po::options_description&, const std::string&, double, double,
+                                std::optional<double>, const std::string&);
+
+void checkOutputFile(const std::string& label, const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw maps::FileError(file, label + ": exists and is not a regular file");
+  // A probe beside the output: the directory takes new files (outputs are renamed into place).
+  const std::string probe = file + ".probe." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) throw maps::FileError(file, label + ": cannot create it: " + std::strerror(errno));
+  ::close(fd);
+  std::remove(probe.c_str());
 }
 
 maps::Cell parseCell(const std::string& option, const std::string& text) {

@@ -214,5 +214,75 @@ tail -n 1 "$tmp/err" | grep -q "nostat.db: ompl_benchmark_statistics is not inst
 ! grep -q " at line [0-9]* in " "$tmp/err" ||
   { echo "FAIL: ompl_messages_carry_no_build_path"; cat "$tmp/err"; fails=$((fails + 1)); }
 
+# Every numeric option of benchmark has a range, checked before work starts (exit 2 naming option and range).
+for bad in "--runs -1" "--maps -1" "--size 100000" "--time 0" "--time -1" "--time nan" "--memory inf" \
+  "--seed -1" "--pairs 0" "--maps 100000 --size 2000"; do
+  expect 2 "benchmark_option_ranges: $bad" -- "$bin" benchmark --random 40 $bad --planners GridAStar --output "$tmp/rng"
+  expect_err_line "${bad%% *}"
+done
+grep -q "must be in \[1, 100000\], got -1" <("$bin" benchmark --random 40 --runs -1 --output "$tmp/rng" 2>&1) ||
+  { echo "FAIL: --runs -1 does not state the range"; fails=$((fails + 1)); }
+"$bin" benchmark --help | tr -s " \n" " " | grep -q "runs of each planner on each query \[1, 100000\]" ||
+  { echo "FAIL: benchmark --help states no range"; fails=$((fails + 1)); }
+# Outputs are checked before the work starts.
+expect 2 "benchmark_output_without_a_file_name: ''" -- "$bin" benchmark --random 40 --output ""
+expect_err_line "--output"
+expect 2 "benchmark_output_without_a_file_name: dir/" -- "$bin" benchmark --random 40 --output "$tmp/outdir/"
+expect_err_line "--output"
+ls -A "$tmp/outdir" 2>/dev/null | grep -q . && { echo "FAIL: benchmark --output dir/ wrote files"; fails=$((fails + 1)); }
+mkdir -p "$tmp/taken.log"
+expect 1 "benchmark_output_that_is_a_directory" -- "$bin" benchmark --random 40 --maps 2 --output "$tmp/taken"
+expect_err_line "taken.log: --output: exists and is not a regular file"
+# A model may not take a planner's name (two identical rows before).
+expect 2 "benchmark_model_named_like_a_planner" -- "$bin" benchmark --random 40 --maps 2 --planners GridAStar \
+  --model gridastar="$tmp/m.model" --output "$tmp/coll"
+expect_err_line "collides with the planner 'GridAStar'"
+# Experiment files are read with Boost.Program_options' config parser; the command line overrides them.
+printf '[problem]\nrandom = 40\nmaps = 2\nsize = 7\n[benchmark]\nrun_count = -3\noutput = neg\n[planner]\ngridastar =\n' \
+  >"$tmp/neg.ini"
+expect 2 "benchmark_config_values_are_range_checked" -- "$bin" benchmark --config "$tmp/neg.ini"
+expect_err_line "--runs must be in"
+expect 0 "benchmark_command_line_overrides_config" -- "$bin" benchmark --config "$tmp/neg.ini" --runs 2 --size 9 \
+  --time 0.2
+grep -q "| gridastar | 4 |" "$tmp/neg.md" && grep -q "9x9" "$tmp/neg.md" ||
+  { echo "FAIL: command-line --runs/--size did not override the file"; cat "$tmp/neg.md"; fails=$((fails + 1)); }
+printf '[problem]\nrandom = 40\ncolour = red\n[planner]\ngridastar =\n' >"$tmp/key.ini"
+expect 1 "benchmark_config_with_an_unknown_key" -- "$bin" benchmark --config "$tmp/key.ini" --output "$tmp/key"
+expect_err_line "key.ini: \[problem\] has no key 'colour'"
+
+# SIGTERM stops a long benchmark between two runs: exit 130, no outputs.
+"$bin" benchmark --random 40 --maps 500 --planners RRTConnect,GridAStar --runs 20 --time 0.5 --output "$tmp/long" \
+  >/dev/null 2>"$tmp/long.err" &
+pid=$!
+for _ in $(seq 300); do grep -q "^benchmark: " "$tmp/long.err" && break; sleep 0.1; done
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" = 130 ] || { echo "FAIL: benchmark_stops_on_sigterm: exit $rc"; cat "$tmp/long.err"; fails=$((fails + 1)); }
+ls "$tmp"/long.* 2>/dev/null | grep -v long.err && { echo "FAIL: a stopped benchmark left outputs"; fails=$((fails + 1)); }
+
+# plan and convert: ranged options, a --png that is not .png, the length ratio of approximate and zero-length
+# solutions.
+for bad in "--time 0" "--time -1" "--time nan" "--size 100000" "--seed -1"; do
+  expect 2 "plan_option_ranges: $bad" -- "$bin" plan --planner GridAStar --random 40 $bad
+  expect_err_line "${bad%% *} must be in"
+done
+expect 2 "plan_option_ranges: --random -1" -- "$bin" plan --planner GridAStar --random -1
+expect_err_line "--random must be in"
+expect 2 "plan_option_ranges: --random 399 on 20 x 20" -- "$bin" plan --planner GridAStar --random 399
+expect_err_line "--random must be in \[0, SIZE x SIZE - 2\] = \[0, 398\]"
+expect 2 "plan_png_must_end_in_png" -- "$bin" plan --planner GridAStar --random 40 --png "$tmp/p.txt"
+expect_err_line "must end in .png"
+[ ! -e "$tmp/p.txt" ] || { echo "FAIL: plan wrote a PNG into p.txt"; fails=$((fails + 1)); }
+expect 1 "plan_png_in_a_missing_directory" -- "$bin" plan --planner GridAStar --random 40 --png "$tmp/none/p.png"
+expect_err_line "none/p.png: --png: cannot create it"
+expect 0 "plan_start_equals_goal_has_ratio_1" -- "$bin" plan --planner GridAStar --random 40 --start 3,3 --goal 3,3
+grep -q "optimal 0.00 m (ratio 1.000)" "$tmp/out" || { echo "FAIL: start = goal ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 3 "plan_approximate_solution_has_no_ratio" -- "$bin" plan --planner GridGreedy --random 200 --seed 2
+grep -q "Approximate solution" "$tmp/out" && grep -q "(ratio n/a, approximate)" "$tmp/out" ||
+  { echo "FAIL: approximate ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 2 "convert_cell_pixels_range" -- "$bin" convert "$tmp/bad.map" "$tmp/c.png" --cell-pixels -1
+expect_err_line "--cell-pixels must be in \[0, 64\]"
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,10 +46,20 @@ struct GridBenchmarkConfig {
   /// \brief Check motions exactly on the grid (GridMotionValidator). false: OMPL's default
   /// DiscreteMotionValidator, which samples segments and can slip through pinches; for comparison only.
   bool exactMotions{true};
+  /// \brief Polled before every run; when it returns true the benchmark ends with BenchmarkStopped (no log).
+  std::function<bool()> stop;
   /// \brief Validates; throws std::invalid_argument naming the fault.
   void validate() const;
   /// \brief The model file of a learned planner name (NAME or NAME_plain), or "" for a classical planner.
   std::string modelOf(const std::string& planner) const;
+};
+
+/// \brief Thrown by runGridBenchmark when GridBenchmarkConfig::stop asked it to end. Not a
+/// std::runtime_error, which ompl::tools::Benchmark catches around its events.
+class BenchmarkStopped : public std::exception {
+ public:
+  /// \brief What happened.
+  const char* what() const noexcept override { return "benchmark: stopped on request"; }
 };
 
 /// \brief One run as this project reads it back from the benchmark.
@@ -102,6 +113,10 @@ std::string summaryMarkdown(const std::string& title, const std::vector<PlannerS
 /// Throws maps::FileError naming \p db and the reason: the program is not installed, the disk is full, or
 /// its exit status and the last line of its stderr.
 void writeBenchmarkDatabase(const std::string& log, const std::string& db);
+
+/// \brief Throws the maps::FileError of writeBenchmarkDatabase (naming \p db) when ompl_benchmark_statistics
+/// cannot be run: checked before a benchmark starts.
+void requireBenchmarkStatistics(const std::string& db);
 
 /// \brief Why a finished ompl_benchmark_statistics run failed, in one line (the reason
 /// writeBenchmarkDatabase reports); "" when it succeeded.
