@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/GridLimits.h"
 
 namespace ompl_dqn::cli {
 
@@ -60,8 +61,12 @@ std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
 }
 
 po::options_description projectionOptions() {
-  po::options_description o("OctoMap projection (for .bt/.ot maps)");
-  o.add_options()("zmin", po::value<double>(), "lower end of the z band, metres (default: no limit)")(
+  po::options_description o("Map reading (--zmin/--zmax for .bt/.ot maps)");
+  o.add_options()(
+      "max-cells", po::value<long long>()->default_value(static_cast<long long>(maps::kDefaultMaxGridCells)),
+      ("largest grid any map reader allocates, cells, in [1, 2^31]; larger maps are refused before "
+       "they are read (default 2^24: 4096 x 4096)"))("zmin", po::value<double>(),
+                                                     "lower end of the z band, metres (default: no limit)")(
       "zmax", po::value<double>(), "upper end of the z band, metres, exclusive (default: no limit)")(
       "unknown-free", po::bool_switch(), "treat never-observed cells as free (default: obstacles)")(
       "inflate", po::value<double>()->default_value(0.0), "inflate obstacles by this robot radius, metres");
@@ -79,6 +84,11 @@ maps::OctoMapProjection projectionFrom(const po::variables_map& vm) {
   } catch (const maps::InvalidArgument& e) {
     throw UsageError(std::string("--zmin/--zmax/--inflate: ") + e.what());
   }
+  const long long cells = vm["max-cells"].as<long long>();
+  if (cells < 1 || cells > static_cast<long long>(maps::kMaxGridCellsCeiling))
+    throw UsageError("--max-cells must be in [1, " + std::to_string(maps::kMaxGridCellsCeiling) + "], got " +
+                     std::to_string(cells));
+  maps::setMaxGridCells(static_cast<std::size_t>(cells));
   return p;
 }
 

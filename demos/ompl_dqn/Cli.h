@@ -32,9 +32,11 @@ maps::Cell parseCell(const std::string& option, const std::string& text);
 /// "i/n" with 0 <= i < n; throws UsageError.
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 
-/// The OctoMap options shared by convert and benchmark (--zmin, --zmax, --unknown-free, --inflate).
+/// The map-reading options of every command that reads maps: --max-cells (the readers' one grid-size limit),
+/// and the OctoMap projection (--zmin, --zmax, --unknown-free, --inflate).
 po::options_description projectionOptions();
-/// Reads them back; throws UsageError on an invalid band or radius.
+/// Reads them back and sets the readers' grid-size limit; throws UsageError on an invalid band, radius or
+/// limit.
 maps::OctoMapProjection projectionFrom(const po::variables_map& vm);
 
 /// The one stop request of the process: set by SIGINT/SIGTERM once installStopHandlers() ran; long work polls

@@ -8,6 +8,7 @@
 #include "Cli.h"
 #include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/maps/Errors.h"
 
 namespace ompl_dqn::cli {
 
@@ -28,14 +29,16 @@ int inspectCommand(const std::vector<std::string>& args) {
     weights += static_cast<std::size_t>(layer.w.size() + layer.b.size());
   }
   const learning::EncoderConfig& e = m.encoder;
-  std::cout << file << "\n  observation: window radius " << e.radius << ", visited channel "
-            << (e.visitedChannel ? "on" : "off") << ", coarse radius " << e.coarseRadius << " (block "
-            << e.coarseBlock << "), distance scale " << e.distanceScale << ": "
-            << learning::ObservationEncoder(e).size() << " inputs\n  network:";
+  std::cout << maps::escapeExcerpt(file, 4096) << "\n  observation: window radius " << e.radius
+            << ", visited channel " << (e.visitedChannel ? "on" : "off") << ", coarse radius "
+            << e.coarseRadius << " (block " << e.coarseBlock << "), distance scale " << e.distanceScale
+            << ": " << learning::ObservationEncoder(e).size() << " inputs\n  network:";
   for (int s : m.network.sizes()) std::cout << " " << s;
   std::cout << " (" << weights << " weights)\n  weights_crc32: " << std::hex << std::setw(8)
             << std::setfill('0') << crc.checksum() << std::dec << "\n";
-  for (const auto& [k, v] : m.metadata) std::cout << "  " << k << ": " << v << "\n";
+  // Metadata is text from the file: printed escaped (no terminal escape sequences, NULs or line breaks).
+  for (const auto& [k, v] : m.metadata)
+    std::cout << "  " << maps::escapeExcerpt(k, 80) << ": " << maps::escapeExcerpt(v, 2000) << "\n";
   return 0;
 }
 

@@ -5,10 +5,12 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "Cli.h"
+#include "ompl_dqn/maps/Errors.h"
 
 namespace {
 
@@ -54,6 +56,14 @@ int main(int argc, char** argv) {
   } catch (const ompl_dqn::cli::UsageError& e) {
     std::cerr << "ompl_dqn " << command << ": " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Every size read from a file or option is bounded; this names what was being read when one still was
+    // not.
+    std::string what;
+    for (const std::string& a : args) what += (what.empty() ? "" : " ") + a;
+    std::cerr << "ompl_dqn " << command << ": out of memory while running it on "
+              << ompl_dqn::maps::quoteExcerpt(what, 200) << " (maps larger than --max-cells are refused)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "ompl_dqn " << command << ": " << e.what() << "\n";
     return 1;

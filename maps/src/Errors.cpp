@@ -12,13 +12,15 @@ FormatError::FormatError(const std::string& file, std::size_t position, bool isL
     : MapError(isLine ? file + ":" + std::to_string(position) + ": " + what
                       : file + ": byte " + std::to_string(position) + ": " + what) {}
 
-std::string quoteExcerpt(const std::string& text, std::size_t maxChars) {
+namespace {
+
+std::string escaped(const std::string& text, std::size_t maxChars, bool quoted) {
   static const char* kHex = "0123456789abcdef";
-  std::string out = "'";
+  std::string out;
   const std::size_t n = std::min(text.size(), maxChars);
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
-    if (c == '\\' || c == '\'') {
+    if (c == '\\' || (quoted && c == '\'')) {
       out += '\\';
       out += static_cast<char>(c);
     } else if (c < 0x20 || c >= 0x7f) {
@@ -29,9 +31,17 @@ std::string quoteExcerpt(const std::string& text, std::size_t maxChars) {
       out += static_cast<char>(c);
     }
   }
-  out += '\'';
-  if (text.size() > n) out += "...";
-  return out;
+  return quoted ? "'" + out + "'" + (text.size() > n ? "..." : "") : out + (text.size() > n ? "..." : "");
+}
+
+}  // namespace
+
+std::string quoteExcerpt(const std::string& text, std::size_t maxChars) {
+  return escaped(text, maxChars, true);
+}
+
+std::string escapeExcerpt(const std::string& text, std::size_t maxChars) {
+  return escaped(text, maxChars, false);
 }
 
 }  // namespace ompl_dqn::maps

@@ -44,4 +44,8 @@ class InvalidArgument : public MapError {
 /// sequence or a NUL byte.
 std::string quoteExcerpt(const std::string& text, std::size_t maxChars = 40);
 
+/// \brief quoteExcerpt() without the quotes (and with ' kept as it is), for printing stored text such as a
+/// model's metadata.
+std::string escapeExcerpt(const std::string& text, std::size_t maxChars);
+
 }  // namespace ompl_dqn::maps
