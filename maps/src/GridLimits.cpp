@@ -17,6 +17,15 @@ std::string number(double v) {
   s << v;
   return s.str();
 }
+
+// A whole number of cells or megabytes, in full below 1e15.
+std::string count(double v) {
+  if (!(v < 1e15)) return number(v);
+  std::ostringstream s;
+  s.precision(0);
+  s << std::fixed << v;
+  return s.str();
+}
 }  // namespace
 
 std::size_t maxGridCells() { return gMaxCells.load(); }
@@ -32,10 +41,10 @@ void checkGridSize(const std::string& file, double width, double height, std::si
   if (!(width >= 1 && height >= 1)) throw FormatError(file, "the grid has an empty extent");
   const double cells = width * height;
   if (cells > static_cast<double>(maxGridCells()))
-    throw FormatError(file, "the grid would be " + number(std::round(width)) + " x " +
-                                number(std::round(height)) + " = " + number(std::round(cells)) +
+    throw FormatError(file, "the grid would be " + count(std::round(width)) + " x " +
+                                count(std::round(height)) + " = " + count(std::round(cells)) +
                                 " cells (about " +
-                                number(std::ceil(cells * static_cast<double>(bytesPerCell) / 1e6)) +
+                                count(std::ceil(cells * static_cast<double>(bytesPerCell) / 1e6)) +
                                 " MB to read), more than the limit of " + std::to_string(maxGridCells()) +
                                 " cells (raise it with --max-cells)");
 }

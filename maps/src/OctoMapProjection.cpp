@@ -27,10 +27,11 @@ void OctoMapProjection::validate() const {
   if (std::isnan(zmin) || std::isnan(zmax) || !(zmin < zmax))
     throw InvalidArgument("OctoMap projection: z band must have zmin < zmax, got [" + std::to_string(zmin) +
                           ", " + std::to_string(zmax) + ")");
-  if (!(inflateRadius >= 0.0 && inflateRadius <= kMaxInflateRadius))
-    throw InvalidArgument("inflation radius must be in [0, " +
-                          std::to_string(static_cast<int>(kMaxInflateRadius)) + "] m, got " +
-                          std::to_string(inflateRadius));
+  if (!(inflateRadius >= 0.0 && inflateRadius <= kMaxInflateRadius)) {
+    std::ostringstream m;
+    m << "inflation radius must be in [0, " << kMaxInflateRadius << "] m, got " << inflateRadius;
+    throw InvalidArgument(m.str());
+  }
 }
 
 namespace {
