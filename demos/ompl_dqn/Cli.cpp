@@ -51,6 +51,15 @@ maps::Cell parseCell(const std::string& option, const std::string& text) {
   return {x, y};
 }
 
+std::vector<std::string> splitCommaList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
   std::istringstream s(text);
   long i, n;

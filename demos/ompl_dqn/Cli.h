@@ -29,6 +29,9 @@ bool parse(const std::string& command, const std::string& synopsis, const po::op
 /// "X,Y" -> cell; throws UsageError naming \p option.
 maps::Cell parseCell(const std::string& option, const std::string& text);
 
+/// "a,b,,c" -> {a, b, c}: the items of a comma-separated option value, empty ones dropped.
+std::vector<std::string> splitCommaList(const std::string& text);
+
 /// "i/n" with 0 <= i < n; throws UsageError.
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 

@@ -18,6 +18,7 @@
 #include "Cli.h"
 #include "Figures.h"
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ExperimentSchedule.h"
 #include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/learning/Trainer.h"
 #include "ompl_dqn/maps/AtomicFile.h"
@@ -40,9 +41,6 @@ struct Kind {
 const std::vector<Kind> kKinds{{"complex", 75, 0.55, 0.70, 20211, 9000001},
                                {"simple", 40, 0.75, 0.90, 20212, 9000002}};
 
-// The arms beyond the paper's two replays (ablations of the project's defaults, screened replay).
-const std::vector<std::string> kAblations{"key=code+action", "cap=2", "double-dqn=off", "no-progress-term"};
-
 struct Options {
   int seeds{5};
   int episodes{0};       // defaults setting (0: TrainerConfig default)
@@ -52,7 +50,6 @@ struct Options {
   int evalMaps{100};
   int evalEvery{100};
   int jobs{2};
-  bool ablations{false};
   std::vector<std::string> kinds{"complex", "simple"};
   std::vector<std::string> settings{"paper", "curriculum", "defaults"};
   int ablationSeeds{3};
@@ -63,16 +60,7 @@ struct Options {
   bool quick{false};
 };
 
-struct RunSpec {
-  std::string setting, kind, replay;
-  std::uint64_t seed{1};
-  std::string name() const {
-    std::string s = setting;
-    for (char& ch : s)
-      if (ch == '=' || ch == '+') ch = '_';
-    return s + "_" + kind + "_" + replay + "_s" + std::to_string(seed);
-  }
-};
+using RunSpec = learning::ExperimentRun;
 
 // What one trained model did.
 struct RunResult {
@@ -88,15 +76,6 @@ const Kind& kindOf(const std::string& name) {
   for (const Kind& k : kKinds)
     if (k.name == name) return k;
   throw UsageError("--kinds: unknown kind '" + name + "' (complex, simple)");
-}
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::path& runs) {
@@ -434,8 +413,9 @@ int reproduceCommand(const std::vector<std::string>& args) {
       "--shard to collect)")("quick", po::bool_switch(),
                              "a reduced run for smoke tests: 2 seeds, 300 episodes, 100 test maps");
   po::variables_map vm;
-  if (!parse("reproduce", "[--output DIR] [--seeds K] [--quick] [--shard i/n] [--ablations]", opts, {}, args,
-             vm))
+  if (!parse("reproduce",
+             "[--output DIR] [--seeds K] [--settings LIST] [--ablation-seeds N] [--quick] [--shard i/n]",
+             opts, {}, args, vm))
     return 0;
   o.output = vm["output"].as<std::string>();
   o.seeds = vm["seeds"].as<int>();
@@ -448,10 +428,8 @@ int reproduceCommand(const std::vector<std::string>& args) {
   o.jobs = vm["jobs"].as<int>();
   o.ablationSeeds = vm["ablation-seeds"].as<int>();
   if (o.ablationSeeds < 0) throw UsageError("--ablation-seeds must be >= 0");
-  o.ablations =
-      o.ablationSeeds > 0 && std::find(o.settings.begin(), o.settings.end(), "defaults") != o.settings.end();
-  o.kinds = splitList(vm["kinds"].as<std::string>());
-  o.settings = splitList(vm["settings"].as<std::string>());
+  o.kinds = splitCommaList(vm["kinds"].as<std::string>());
+  o.settings = splitCommaList(vm["settings"].as<std::string>());
   o.quick = vm["quick"].as<bool>();
   if (o.quick) {
     const auto given = [&](const char* k) { return !vm[k].defaulted(); };
@@ -478,19 +456,14 @@ int reproduceCommand(const std::vector<std::string>& args) {
   const fs::path out = o.output, figures = out / "reproduce", runs = figures / "runs";
   fs::create_directories(runs);
 
-  // Every run: settings x kinds x replays x seeds, then the ablation arms.
-  std::vector<RunSpec> specs;
-  for (const std::string& setting : o.settings)
-    for (const std::string& kind : o.kinds)
-      for (const std::string replay : {"uniform", "screened"})
-        for (int seed = 1; seed <= o.seeds; ++seed)
-          specs.push_back({setting, kind, replay, std::uint64_t(seed)});
-  if (o.ablations)
-    for (const std::string& arm : kAblations)
-      for (const std::string& kind : o.ablationKinds)
-        if (std::find(o.kinds.begin(), o.kinds.end(), kind) != o.kinds.end())
-          for (int seed = 1; seed <= o.ablationSeeds; ++seed)
-            specs.push_back({arm, kind, "screened", std::uint64_t(seed)});
+  // Every run: settings x kinds x replays x seeds, then the ablation arms (of the settings read above).
+  learning::ExperimentPlan plan;
+  plan.settings = o.settings;
+  plan.kinds = o.kinds;
+  plan.seeds = o.seeds;
+  plan.ablationSeeds = o.ablationSeeds;
+  plan.ablationKinds = o.ablationKinds;
+  const std::vector<RunSpec> specs = learning::scheduleRuns(plan);
   for (const RunSpec& s : specs) configFor(s, o, runs).validate();
 
   std::vector<RunResult> results(specs.size());
@@ -681,7 +654,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
       md << "\n\n";
     }
   }
-  if (o.ablations) {
+  if (plan.hasAblations()) {
     md << "## Ablations of the defaults (screened replay)\n\n| Kind | Arm | Plain greedy, " << o.testMaps
        << " maps (%) | DQNPlanner, " << o.testMaps
        << " maps (%) | Median length / optimal | Training time (s) |\n|---|---|---|---|---|---|\n";

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ExperimentSchedule.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
 using namespace ompl_dqn;
@@ -108,4 +109,41 @@ TEST(Convergence, EvaluationThresholds) {
   EXPECT_EQ(evaluationStaysAtLeast(log, 0.7), 400);
   EXPECT_EQ(firstEvaluationAtLeast(log, 0.95), 0);
   EXPECT_EQ(evaluationStaysAtLeast(log, 0.95), 0);
+}
+
+namespace {
+
+ompl_dqn::learning::ExperimentPlan planOf(std::vector<std::string> settings, int seeds,
+                                          int ablationSeeds = 3) {
+  ompl_dqn::learning::ExperimentPlan p;
+  p.settings = std::move(settings);
+  p.seeds = seeds;
+  p.ablationSeeds = ablationSeeds;
+  return p;
+}
+
+}  // namespace
+
+// Issue 10: the ablation flag was computed from the default --settings, so `--settings paper --seeds 1`
+// scheduled 16 runs (4 + 12 ablations) instead of 4.
+TEST(ExperimentSchedule, AblationsFollowTheSettingsGiven) {
+  using ompl_dqn::learning::scheduleRuns;
+  EXPECT_EQ(scheduleRuns(planOf({"paper"}, 1)).size(), 4u);  // 1 setting x 2 kinds x 2 replays
+  EXPECT_EQ(scheduleRuns(planOf({"paper", "curriculum"}, 3)).size(), 24u);
+  EXPECT_EQ(scheduleRuns(planOf({"defaults"}, 1)).size(), 4u + 4u * 3u);  // + 4 arms x complex x 3 seeds
+  EXPECT_EQ(scheduleRuns(planOf({"paper", "curriculum", "defaults"}, 5)).size(), 60u + 12u);
+  EXPECT_EQ(scheduleRuns(planOf({"defaults"}, 2, 0)).size(), 8u);  // --ablation-seeds 0
+  ompl_dqn::learning::ExperimentPlan simpleOnly = planOf({"defaults"}, 1, 2);
+  simpleOnly.kinds = {"simple"};  // the ablations run on complex maps only
+  EXPECT_EQ(scheduleRuns(simpleOnly).size(), 2u);
+}
+
+TEST(ExperimentSchedule, RunsComeInTheirOrderWithTheirNames) {
+  const auto runs = ompl_dqn::learning::scheduleRuns(planOf({"defaults"}, 1, 1));
+  ASSERT_EQ(runs.size(), 8u);
+  EXPECT_EQ(runs[0].name(), "defaults_complex_uniform_s1");
+  EXPECT_EQ(runs[1].name(), "defaults_complex_screened_s1");
+  EXPECT_EQ(runs[2].name(), "defaults_simple_uniform_s1");
+  EXPECT_EQ(runs[4].name(), "key_code_action_complex_screened_s1");
+  EXPECT_EQ(runs[7].name(), "no-progress-term_complex_screened_s1");
 }
