@@ -145,5 +145,28 @@ runs=$(sqlite3 "$tmp/all.db" "SELECT COUNT(*) FROM runs")
 [ "$runs" = 16 ] || { echo "FAIL: merged shards hold $runs runs, expected 16"; fails=$((fails + 1)); }
 grep -q "| GridAStar | 4 | 100.0 % |" "$tmp/s0.md" || { echo "FAIL: summary row"; cat "$tmp/s0.md"; fails=$((fails + 1)); }
 
+# --- h3 (issue 10, items 5-7): hostile map files get one line naming the file and the true reason, exit 1;
+# --max-cells is range-checked and raises or lowers the readers' one grid-size limit.
+printf 'discretization(cells): 65536 65536\nstart(cells): 0 0\nend(cells): 1 1\nenvironment:\n0 0\n' >"$tmp/huge.txt"
+expect 1 "convert a 91-byte grid text claiming 65536 x 65536 cells" -- "$bin" convert "$tmp/huge.txt" "$tmp/o.png"
+expect_err_line "huge.txt: the grid would be 65536 x 65536"
+printf 'type octile\nheight 3\nwidth 3\nmap\n...\n...\n...\n' >"$tmp/small.map"
+expect 1 "plan on a map above --max-cells" -- "$bin" plan --map "$tmp/small.map" --planner GridAStar \
+  --start 0,0 --goal 2,2 --max-cells 8
+expect_err_line "small.map: the grid would be 3 x 3 = 9 cells"
+expect 2 "convert with --max-cells 0" -- "$bin" convert "$tmp/small.map" "$tmp/o.png" --max-cells 0
+expect 2 "convert with --inflate 1e30" -- "$bin" convert "$tmp/small.map" "$tmp/o.png" --inflate 1e30
+printf 'P2 2 2 255 254 254 254 254\n' >"$tmp/m.pgm"
+printf 'image: m.pgm\nresolution: 1e308\norigin: [0, 0, 0]\n' >"$tmp/far.yaml"
+expect 1 "convert a ROS map of resolution 1e308" -- "$bin" convert "$tmp/far.yaml" "$tmp/o.png"
+expect_err_line "far.yaml: resolution 1e+308 m is outside"
+printf 'type octile\nheight 1\nwidth 1\nmap\n\033]0;x\007\n' >"$tmp/esc.map"
+expect 1 "convert a map whose row holds terminal escapes" -- "$bin" convert "$tmp/esc.map" "$tmp/o.png"
+if grep -q $'\033' "$tmp/err"; then echo "FAIL: an error echoed a raw escape byte"; fails=$((fails + 1)); fi
+ln -s loop2.map "$tmp/loop1.map" && ln -s loop1.map "$tmp/loop2.map"
+expect 1 "convert a symlink loop" -- "$bin" convert "$tmp/loop1.map" "$tmp/o.png"
+expect_err_line "loop1.map: cannot open for reading (a loop of symbolic links)"
+# --- end h3
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"
