@@ -1,6 +1,7 @@
 ompl_dqn_library(learning
   src/DqnAgent.cpp
   src/Experiment.cpp
+  src/ExperimentReport.cpp
   src/ExperimentSchedule.cpp
   src/GridMdp.cpp
   src/Mlp.cpp

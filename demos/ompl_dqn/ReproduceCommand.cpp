@@ -18,6 +18,7 @@
 #include "Cli.h"
 #include "Figures.h"
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ExperimentReport.h"
 #include "ompl_dqn/learning/ExperimentSchedule.h"
 #include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/learning/Trainer.h"
@@ -62,15 +63,7 @@ struct Options {
 
 using RunSpec = learning::ExperimentRun;
 
-// What one trained model did.
-struct RunResult {
-  RunSpec spec;
-  std::map<std::string, double> v;  // metrics by name, as written to NAME.result
-  double get(const std::string& k) const {
-    auto it = v.find(k);
-    return it == v.end() ? NAN : it->second;
-  }
-};
+using RunResult = learning::RunMetrics;  // what one trained model did, as written to NAME.result
 
 const Kind& kindOf(const std::string& name) {
   for (const Kind& k : kKinds)
@@ -175,23 +168,24 @@ RunResult runOne(const RunSpec& spec, const Options& o, const fs::path& runs, st
   const learning::PolicyOutcome ts = learning::evaluatePolicy(test, score, learning::plannerSafeguards());
   const auto& log = trainer->log();
   const double threshold = kind.paperScreened;
-  res.v = {{"episodes", static_cast<double>(log.size())},
-           {"steps", static_cast<double>(trainer->environmentSteps())},
-           {"wall_time_s", log.empty() ? 0.0 : log.back().wallTime},
-           {"eval_best", std::stod(model.metadata.count("eval_success") ? model.metadata.at("eval_success")
-                                                                        : std::string("nan"))},
-           {"loss_converged_episode", static_cast<double>(learning::lossConvergenceEpisode(log))},
-           {"eval_first_at_threshold", static_cast<double>(learning::firstEvaluationAtLeast(log, threshold))},
-           {"eval_stays_at_threshold", static_cast<double>(learning::evaluationStaysAtLeast(log, threshold))},
-           {"protocol_plain", pp.successRate()},
-           {"protocol_safeguards", ps.successRate()},
-           {"test_plain", tp.successRate()},
-           {"test_plain_length_ratio", tp.medianLengthRatio()},
-           {"test_safeguards", ts.successRate()},
-           {"test_safeguards_length_ratio", ts.medianLengthRatio()}};
+  res.metrics = {
+      {"episodes", static_cast<double>(log.size())},
+      {"steps", static_cast<double>(trainer->environmentSteps())},
+      {"wall_time_s", log.empty() ? 0.0 : log.back().wallTime},
+      {"eval_best", std::stod(model.metadata.count("eval_success") ? model.metadata.at("eval_success")
+                                                                   : std::string("nan"))},
+      {"loss_converged_episode", static_cast<double>(learning::lossConvergenceEpisode(log))},
+      {"eval_first_at_threshold", static_cast<double>(learning::firstEvaluationAtLeast(log, threshold))},
+      {"eval_stays_at_threshold", static_cast<double>(learning::evaluationStaysAtLeast(log, threshold))},
+      {"protocol_plain", pp.successRate()},
+      {"protocol_safeguards", ps.successRate()},
+      {"test_plain", tp.successRate()},
+      {"test_plain_length_ratio", tp.medianLengthRatio()},
+      {"test_safeguards", ts.successRate()},
+      {"test_safeguards_length_ratio", ts.medianLengthRatio()}};
   std::ostringstream text;
   text << std::setprecision(10) << "signature " << signature(spec, o, runs) << "\n";
-  for (const auto& [k, v] : res.v) text << k << " " << v << "\n";
+  for (const auto& [k, v] : res.metrics) text << k << " " << v << "\n";
   maps::writeFileAtomically((runs / (spec.name() + ".result")).string(),
                             [&](std::ostream& out) { out << text.str(); });
   fs::remove(c.output + ".ckpt");  // the replay buffer inside makes it tens of MB; the run is complete
@@ -214,7 +208,7 @@ bool loadResult(const RunSpec& spec, const Options& o, const fs::path& runs, Run
     } catch (const std::exception&) {
       v = NAN;
     }
-    res.v[key] = v;
+    res.metrics[key] = v;
   }
   return true;
 }
@@ -274,7 +268,7 @@ Interval pairedDifference(const std::vector<const RunResult*>& screened,
   std::vector<double> d;
   for (const RunResult* s : screened)
     for (const RunResult* u : uniform)
-      if (s->spec.seed == u->spec.seed) d.push_back(s->get(key) - u->get(key));
+      if (s->run.seed == u->run.seed) d.push_back(s->get(key) - u->get(key));
   return clipped(learning::meanInterval(d), -1.0, 1.0);
 }
 
@@ -530,30 +524,11 @@ int reproduceCommand(const std::vector<std::string>& args) {
         v.push_back(&results[i]);
     return v;
   };
-  std::ostringstream md, csv;
-  csv << "run,setting,kind,replay,seed";
-  const std::vector<std::string> keys{"episodes",
-                                      "steps",
-                                      "wall_time_s",
-                                      "eval_best",
-                                      "loss_converged_episode",
-                                      "eval_first_at_threshold",
-                                      "eval_stays_at_threshold",
-                                      "protocol_plain",
-                                      "protocol_safeguards",
-                                      "test_plain",
-                                      "test_plain_length_ratio",
-                                      "test_safeguards",
-                                      "test_safeguards_length_ratio"};
-  for (const auto& k : keys) csv << "," << k;
-  csv << "\n";
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    if (!have[i]) continue;
-    const RunSpec& s = specs[i];
-    csv << s.name() << "," << s.setting << "," << s.kind << "," << s.replay << "," << s.seed;
-    for (const auto& k : keys) csv << "," << std::setprecision(8) << results[i].get(k);
-    csv << "\n";
-  }
+  std::ostringstream md;
+  std::vector<RunResult> measured;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (have[i]) measured.push_back(results[i]);
+  const std::string csv = learning::runsCsv(measured);
   std::string command = "ompl_dqn reproduce";
   for (const std::string& a : args) command += " " + a;
   md << "# The paper's experiment, rerun\n\n"
@@ -637,7 +612,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
       std::map<std::string, std::vector<std::vector<double>>> curves;
       for (const std::string replay : {"uniform", "screened"})
         for (const RunResult* r : select(setting, kn, replay))
-          curves[replay].push_back(lossCurve((runs / (r->spec.name() + ".model.csv")).string()));
+          curves[replay].push_back(lossCurve((runs / (r->run.name() + ".model.csv")).string()));
       if (curves.empty()) continue;
       const std::string name = "figure3_" + setting + "_" + kn + ".png";
       figure3((figures / name).string(), "Figure 3 form: TD loss, " + kn + " maps, " + setting + " setting",
@@ -679,7 +654,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
      << " minutes of training time in all (each run on one core, " << o.jobs
      << " at a time). This invocation took " << total / 60.0
      << " minutes; runs already on disk (`reproduce/runs/`) are reused, not retrained.\n";
-  maps::writeFileAtomically((figures / "runs.csv").string(), [&](std::ostream& f) { f << csv.str(); });
+  maps::writeFileAtomically((figures / "runs.csv").string(), [&](std::ostream& f) { f << csv; });
   maps::writeFileAtomically((out / "RESULTS.md").string(), [&](std::ostream& f) { f << md.str(); });
   std::cout << "wrote " << (out / "RESULTS.md").string() << ", " << (figures / "runs.csv").string()
             << " and the figures in " << figures.string() << "\n";

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ExperimentReport.h"
 #include "ompl_dqn/learning/ExperimentSchedule.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
@@ -146,4 +147,21 @@ TEST(ExperimentSchedule, RunsComeInTheirOrderWithTheirNames) {
   EXPECT_EQ(runs[2].name(), "defaults_simple_uniform_s1");
   EXPECT_EQ(runs[4].name(), "key_code_action_complex_screened_s1");
   EXPECT_EQ(runs[7].name(), "no-progress-term_complex_screened_s1");
+}
+
+TEST(ExperimentReport, RunsCsvHasOneRowARunInTheMetricColumns) {
+  using namespace ompl_dqn::learning;
+  RunMetrics a{{"paper", "complex", "uniform", 2}, {{"episodes", 300}, {"test_plain", 0.123456789}}};
+  RunMetrics b{{"cap=2", "complex", "screened", 1}, {{"steps", 1e6}}};
+  const std::string csv = runsCsv({a, b});
+  EXPECT_EQ(
+      csv,
+      "run,setting,kind,replay,seed,episodes,steps,wall_time_s,eval_best,loss_converged_episode,"
+      "eval_first_at_threshold,eval_stays_at_threshold,protocol_plain,protocol_safeguards,test_plain,"
+      "test_plain_length_ratio,test_safeguards,test_safeguards_length_ratio\n"
+      "paper_complex_uniform_s2,paper,complex,uniform,2,300,nan,nan,nan,nan,nan,nan,nan,nan,0.12345679,nan,"
+      "nan,nan\n"
+      "cap_2_complex_screened_s1,cap=2,complex,screened,1,nan,1000000,nan,nan,nan,nan,nan,nan,nan,nan,nan,"
+      "nan,nan\n");
+  EXPECT_EQ(runMetricNames().size(), 13u);
 }
