@@ -5,6 +5,8 @@ ompl_dqn_library(learning
   src/Evaluation.cpp
   src/ExactCost.cpp
   src/Experiment.cpp
+  src/ExperimentReport.cpp
+  src/ExperimentSchedule.cpp
   src/GridMdp.cpp
   src/Hindsight.cpp
   src/Mlp.cpp
