@@ -93,16 +93,30 @@ int ObservationEncoder::frame(const maps::OccupancyGrid& grid, maps::Cell agent,
 int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
                                const std::vector<std::uint16_t>& visits, float* out) const {
   const int s = frame(grid, agent, goal, visits);
-  const int r = config_.radius, side = 2 * r + 1;
+  const int r = config_.radius, side = 2 * r + 1, w = grid.width();
   float* occ = out;
   float* vis = out + side * side;
-  for (int v = -r; v <= r; ++v)
-    for (int u = -r; u <= r; ++u) {
-      const Offset o = invertSymmetry(s, u, v);
-      const int x = agent.x + o.x, y = agent.y + o.y, k = (v + r) * side + (u + r);
-      occ[k] = occupied(grid, x, y);
-      if (config_.visitedChannel) vis[k] = visited(grid, visits, x, y);
+  // Canonical (u, v) is world agent + u U + v V: a window row is a straight, strided run of world cells.
+  const Offset U = invertSymmetry(s, 1, 0), V = invertSymmetry(s, 0, 1);
+  const std::ptrdiff_t stride = U.x + static_cast<std::ptrdiff_t>(U.y) * w;
+  const maps::CellState* cells = grid.cells().data();
+  for (int v = -r; v <= r; ++v) {
+    const int x0 = agent.x - r * U.x + v * V.x, y0 = agent.y - r * U.y + v * V.y;
+    const int k0 = (v + r) * side;
+    if (grid.inBounds(x0, y0) && grid.inBounds(x0 + 2 * r * U.x, y0 + 2 * r * U.y)) {
+      std::ptrdiff_t i = static_cast<std::ptrdiff_t>(grid.index(x0, y0));
+      for (int k = k0; k < k0 + side; ++k, i += stride) {
+        occ[k] = cells[i] == maps::CellState::Free ? 0.0f : 1.0f;
+        if (config_.visitedChannel) vis[k] = visits[static_cast<std::size_t>(i)] > 0 ? 1.0f : 0.0f;
+      }
+      continue;
     }
+    for (int u = 0; u < side; ++u) {
+      const int x = x0 + u * U.x, y = y0 + u * U.y;
+      occ[k0 + u] = occupied(grid, x, y);
+      if (config_.visitedChannel) vis[k0 + u] = visited(grid, visits, x, y);
+    }
+  }
   float* tail = out + side * side * (config_.visitedChannel ? 2 : 1);
   const int k = config_.coarseRadius;
   for (int by = -k; by <= k && k > 0; ++by)
