@@ -4,6 +4,7 @@
 #include "ompl_dqn/learning/DqnAgent.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
 #include "ompl_dqn/learning/Screening.h"
+#include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
 using namespace ompl_dqn;
@@ -81,6 +82,21 @@ void encode(benchmark::State& state) {
   }
 }
 
+// One GridWindow step's scores (Dijkstra inside the 9 x 9 window) at an interior cell of a paper world.
+void windowScores(benchmark::State& state) {
+  maps::Rng wr(4);
+  const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
+  const std::vector<std::uint16_t> visits(w.grid.size(), 0);
+  WindowSearchScorer window(4, 0.5);
+  maps::Cell agent{10, 9};
+  while (!w.grid.isFree(agent)) ++agent.x;
+  float s[kActions];
+  for (auto _ : state) {
+    window(w.grid, agent, w.goal, visits, s);
+    benchmark::DoNotOptimize(s);
+  }
+}
+
 void forwardBatch(benchmark::State& state) {
   const ObservationEncoder enc;
   std::mt19937_64 rng(3);
@@ -110,6 +126,7 @@ void sample(benchmark::State& state) {
 
 BENCHMARK(update)->Name("DqnUpdate/batch64_165-128-128-8")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(encode)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(windowScores)->Name("WindowSearchScorer/radius4");
 BENCHMARK(forwardBatch)->Name("Forward/batch64_165-128-128-8")->Unit(benchmark::kMicrosecond);
 BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax");
 BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");

@@ -10,7 +10,8 @@ ompl_dqn_library(learning
   src/Replay.cpp
   src/Rollout.cpp
   src/Screening.cpp
-  src/Trainer.cpp)
+  src/Trainer.cpp
+  src/WindowSearch.cpp)
 # Eigen is public (the network's matrices are in the headers); no OMPL here. Users of the installed package
 # compile with the same architecture flags, so that Eigen's vectorisation and alignment agree.
 target_link_libraries(ompl_dqn_learning PUBLIC ompl_dqn::maps Eigen3::Eigen PRIVATE Boost::boost)

@@ -2,6 +2,7 @@ ompl_dqn_library(plugin
   src/DQNPlanner.cpp
   src/GridBenchmark.cpp
   src/GridGreedy.cpp
+  src/GridWindow.cpp
   src/GridMotionValidator.cpp
   src/GridPlanners.cpp
   src/GridSearchPlanner.cpp

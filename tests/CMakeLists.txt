@@ -33,12 +33,14 @@ ompl_dqn_test(test_learning
   learning/RolloutTest.cpp
   learning/ScreeningTest.cpp
   learning/TrainerTest.cpp
+  learning/WindowSearchTest.cpp
   learning/ValueIterationTest.cpp)
 target_link_libraries(test_learning PRIVATE ompl_dqn::learning)
 
 ompl_dqn_test(test_plugin
   plugin/GridSetupTest.cpp
   plugin/GridPlannersTest.cpp
+  plugin/GridWindowTest.cpp
   plugin/GridBenchmarkTest.cpp
   plugin/RolloutPlannersTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)

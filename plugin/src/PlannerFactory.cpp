@@ -10,11 +10,12 @@
 #include "ompl_dqn/plugin/GridAStar.h"
 #include "ompl_dqn/plugin/GridDijkstra.h"
 #include "ompl_dqn/plugin/GridGreedy.h"
+#include "ompl_dqn/plugin/GridWindow.h"
 
 namespace ompl_dqn::plugin {
 
 std::vector<std::string> plannerNames() {
-  return {"RRT", "RRTConnect", "PRM", "RRTstar", "GridDijkstra", "GridAStar", "GridGreedy"};
+  return {"RRT", "RRTConnect", "PRM", "RRTstar", "GridDijkstra", "GridAStar", "GridGreedy", "GridWindow"};
 }
 
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si) {
@@ -26,6 +27,7 @@ ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::Sp
   if (name == "GridDijkstra") return std::make_shared<GridDijkstra>(si);
   if (name == "GridAStar") return std::make_shared<GridAStar>(si);
   if (name == "GridGreedy") return std::make_shared<GridGreedy>(si);
+  if (name == "GridWindow") return std::make_shared<GridWindow>(si);
   std::string known;
   for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
   throw ompl::Exception("makePlanner", "unknown planner '" + name + "' (known: " + known + ")");
