@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
@@ -33,54 +34,70 @@ void ranked(const float scores[kActions], int order[kActions], const RolloutOpti
 
 maps::Cell moved(maps::Cell c, int a) { return {c.x + maps::kMoveDx[a], c.y + maps::kMoveDy[a]}; }
 
-// Depth-first search in score order from the start: complete on the grid (each cell entered once).
+// Weighted A* from the start, f = g + w h (octile h), equal f broken by the policy: the rank of the move
+// that reached the node in its parent's scores (0: the scorer's first choice), then the earlier push.
+// Closed cells are not reopened; with the consistent octile h the path is at most w times optimal.
 bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
-                    const ActionScorer& score, const std::function<bool()>& stop, RolloutResult& r) {
-  std::vector<std::uint16_t> seen(grid.size(), 0);
-  std::vector<maps::Cell> stack{start};
-  std::vector<std::array<int, kActions>> orders;
-  std::vector<int> next;
-  const auto push = [&](maps::Cell c) {
-    seen[grid.index(c.x, c.y)] = 1;
-    float s[kActions];
-    score(grid, c, goal, seen, s);
-    std::array<int, kActions> o;
-    ranked(s, o.data(), {}, grid, c, goal, seen);
-    orders.push_back(o);
-    next.push_back(0);
-    ++r.expansions;
+                    const ActionScorer& score, const RolloutOptions& options,
+                    const std::function<bool()>& stop, RolloutResult& r) {
+  struct Entry {
+    double f;
+    int rank;
+    std::uint64_t order;
+    std::size_t index;
   };
-  stack.clear();
-  stack.push_back(start);
-  push(start);
-  while (!stack.empty()) {
+  const auto later = [](const Entry& a, const Entry& b) {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.rank != b.rank) return a.rank > b.rank;
+    return a.order > b.order;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double w = options.fallbackWeight;
+  const std::vector<std::uint16_t> noVisits(grid.size(), 0);
+  std::vector<double> g(grid.size(), kInf);
+  std::vector<std::int64_t> parent(grid.size(), -1);
+  std::vector<std::uint8_t> closed(grid.size(), 0);
+  std::vector<Entry> open;
+  std::uint64_t pushes = 0;
+  const std::size_t s = grid.index(start.x, start.y), t = grid.index(goal.x, goal.y);
+  g[s] = 0.0;
+  open.push_back({w * maps::octileDistance(start, goal), 0, pushes++, s});
+  float scores[kActions];
+  int order[kActions];
+  while (!open.empty()) {
     if (stop && stop()) {
       r.stopped = true;
       return false;
     }
-    const maps::Cell c = stack.back();
-    if (c == goal) {
-      r.path = stack;
-      return true;
-    }
-    bool advanced = false;
-    while (next.back() < kActions) {
-      const int a = orders.back()[next.back()++];
+    std::pop_heap(open.begin(), open.end(), later);
+    const Entry e = open.back();
+    open.pop_back();
+    if (closed[e.index]) continue;
+    closed[e.index] = 1;
+    ++r.expansions;
+    if (e.index == t) break;
+    const maps::Cell c = grid.cellOf(e.index);
+    score(grid, c, goal, noVisits, scores);
+    ranked(scores, order, options, grid, c, goal, noVisits);
+    for (int k = 0; k < kActions; ++k) {
+      const int a = order[k];
       if (!maps::moveAllowed(grid, c, maps::kMoveDx[a], maps::kMoveDy[a])) continue;
       const maps::Cell n = moved(c, a);
-      if (seen[grid.index(n.x, n.y)]) continue;
-      stack.push_back(n);
-      push(n);
-      advanced = true;
-      break;
-    }
-    if (!advanced) {
-      stack.pop_back();
-      orders.pop_back();
-      next.pop_back();
+      const std::size_t ni = grid.index(n.x, n.y);
+      const double ng = g[e.index] + ((a & 1) ? maps::kSqrt2 : 1.0);
+      if (closed[ni] || ng >= g[ni]) continue;
+      g[ni] = ng;
+      parent[ni] = static_cast<std::int64_t>(e.index);
+      open.push_back({ng + w * maps::octileDistance(n, goal), k, pushes++, ni});
+      std::push_heap(open.begin(), open.end(), later);
     }
   }
-  return false;
+  if (!closed[t]) return false;
+  r.path.clear();
+  for (std::int64_t i = static_cast<std::int64_t>(t); i != -1; i = parent[static_cast<std::size_t>(i)])
+    r.path.push_back(grid.cellOf(static_cast<std::size_t>(i)));
+  std::reverse(r.path.begin(), r.path.end());
+  return true;
 }
 
 }  // namespace
@@ -152,7 +169,7 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
   if (options.fallback && !r.stopped) {
     r.fallbackUsed = true;
     std::vector<maps::Cell> greedyPath = r.path;
-    if (fallbackSearch(grid, start, goal, score, stop, r)) {
+    if (fallbackSearch(grid, start, goal, score, options, stop, r)) {
       r.reached = true;
       r.closest = goal;
     } else {

@@ -28,6 +28,8 @@ RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::str
                      &RolloutPlanner::getAvoidRevisits, "0,1");
   declareParam<std::string>("fallback", this, &RolloutPlanner::setFallback, &RolloutPlanner::getFallback,
                             "none,search");
+  declareParam<double>("fallback_weight", this, &RolloutPlanner::setFallbackWeight,
+                       &RolloutPlanner::getFallbackWeight, "1.:0.1:10.");
   declareParam<double>("cell_size", this, &RolloutPlanner::setCellSize, &RolloutPlanner::getCellSize,
                        "0.:0.01:100.");
 }
@@ -41,6 +43,12 @@ void RolloutPlanner::setFallback(const std::string& fallback) {
   if (fallback != "none" && fallback != "search")
     throw ompl::Exception(getName(), "fallback must be none or search, got '" + fallback + "'");
   options_.fallback = fallback == "search";
+}
+
+void RolloutPlanner::setFallbackWeight(double weight) {
+  if (!(weight >= 1.0) || !std::isfinite(weight))
+    throw ompl::Exception(getName(), "fallback_weight must be >= 1 (1: optimal)");
+  options_.fallbackWeight = weight;
 }
 
 void RolloutPlanner::setCellSize(double size) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "../HandGrid.h"
 #include "ompl_dqn/learning/Rollout.h"
 #include "ompl_dqn/maps/GridSearch.h"
@@ -16,6 +18,17 @@ RolloutOptions plainGreedy() {
   o.maskInvalid = false;
   o.avoidRevisits = false;
   return o;
+}
+
+// The length of a path whose every move is allowed on the grid (a failed test otherwise).
+double validLength(const maps::OccupancyGrid& g, const std::vector<maps::Cell>& path) {
+  double length = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const int dx = path[k].x - path[k - 1].x, dy = path[k].y - path[k - 1].y;
+    EXPECT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && maps::moveAllowed(g, path[k - 1], dx, dy)) << k;
+    length += dx != 0 && dy != 0 ? maps::kSqrt2 : 1.0;
+  }
+  return length;
 }
 
 }  // namespace
@@ -83,13 +96,77 @@ TEST(Rollout, FallbackFindsAPathOnEverySolvableWorld) {
     solvable += truth;
     used += r.fallbackUsed;
     if (!r.reached) continue;
-    for (std::size_t k = 1; k < r.path.size(); ++k) {
-      const int dx = r.path[k].x - r.path[k - 1].x, dy = r.path[k].y - r.path[k - 1].y;
-      ASSERT_TRUE(maps::moveAllowed(w.grid, r.path[k - 1], dx, dy)) << "world " << i;
-    }
+    EXPECT_EQ(r.path.front(), w.start);  // searched from the start, not appended to the failed rollout
+    EXPECT_LE(validLength(w.grid, r.path),
+              o.fallbackWeight * maps::dijkstra(w.grid, w.start, w.goal).length + 1e-9)
+        << "world " << i;
   }
   EXPECT_GT(solvable, 800);
   EXPECT_GT(used, 100);
+}
+
+TEST(Rollout, FallbackWithWeightOneIsOptimal) {
+  maps::Rng rng(9);
+  maps::RandomWorldOptions wo = maps::complexWorld();
+  wo.solvableOnly = true;
+  RolloutOptions o;
+  o.fallback = true;
+  o.fallbackWeight = 1.0;
+  o.maxSteps = 1;  // the fallback does all the work
+  for (int i = 0; i < 200; ++i) {
+    const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
+    const RolloutResult r = rollout(w.grid, w.start, w.goal, greedyDistanceScores, o);
+    ASSERT_TRUE(r.reached) << "world " << i;
+    EXPECT_NEAR(validLength(w.grid, r.path), maps::dijkstra(w.grid, w.start, w.goal).length, 1e-9)
+        << "world " << i;
+  }
+}
+
+TEST(Rollout, FallbackFollowsACorridorExactly) {
+  // A serpentine corridor one cell wide: the only path, whatever the weight; greedy runs into its first wall.
+  const maps::OccupancyGrid g = gridFrom({
+      "S......",
+      "######.",
+      ".......",
+      ".######",
+      "......G",
+  });
+  RolloutOptions o;
+  o.fallback = true;
+  o.maxSteps = 3;
+  const RolloutResult r = rollout(g, {0, 4}, {6, 0}, greedyDistanceScores, o);
+  ASSERT_TRUE(r.reached);
+  EXPECT_TRUE(r.fallbackUsed);
+  EXPECT_EQ(r.path, maps::dijkstra(g, {0, 4}, {6, 0}).path);
+  EXPECT_NEAR(validLength(g, r.path), 22.0, 1e-9);  // 6 + 2 + 6 + 2 + 6: every turn is a corner, no diagonal
+  EXPECT_EQ(r.expansions, r.path.size());           // nothing off the path was expanded
+}
+
+TEST(Rollout, FallbackSolvesEveryConnectedPairOfARandomBatchWithinItsBound) {
+  // 200 random 32 x 32 maps at 20 % obstacles, a random free pair each; the grid decides connectivity.
+  maps::Rng rng(10);
+  maps::RandomWorldOptions wo;
+  wo.width = wo.height = 32;
+  wo.obstacles = 205;
+  RolloutOptions o;
+  o.fallback = true;
+  o.maxSteps = 1;
+  int connected = 0;
+  for (int i = 0; i < 200; ++i) {
+    const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
+    maps::Cell a{0, 0}, b{0, 0};
+    do {
+      a = w.grid.cellOf(maps::uniformBelow(rng, w.grid.size()));
+      b = w.grid.cellOf(maps::uniformBelow(rng, w.grid.size()));
+    } while (!w.grid.isFree(a) || !w.grid.isFree(b) || a == b);
+    const maps::SearchResult truth = maps::dijkstra(w.grid, a, b);
+    const RolloutResult r = rollout(w.grid, a, b, greedyDistanceScores, o);
+    ASSERT_EQ(r.reached, truth.solved()) << "world " << i;
+    if (!truth.solved()) continue;
+    ++connected;
+    EXPECT_LE(validLength(w.grid, r.path), o.fallbackWeight * truth.length + 1e-9) << "world " << i;
+  }
+  EXPECT_GT(connected, 150);
 }
 
 TEST(Rollout, StopsWhenAsked) {

@@ -25,8 +25,12 @@ struct RolloutOptions {
   int maxSteps{0};           ///< Step limit (0: 4 * (width + height)).
   bool maskInvalid{true};    ///< Never take a move that collides: take the best one that does not.
   bool avoidRevisits{true};  ///< Prefer the best move to a cell not yet visited.
-  bool fallback{
-      false};  ///< When the rollout fails, search depth-first in score order (complete on the grid).
+  /// \brief When the rollout fails, search from the start: weighted A* (f = g + w h, octile h) with equal f
+  /// ordered by the scorer's preference for the move that reached a cell. Complete on the grid; the path is
+  /// at most fallbackWeight times optimal (weighted A* with a consistent heuristic, no reopening).
+  bool fallback{false};
+  /// \brief The fallback's weight w >= 1 (1: an optimal path).
+  double fallbackWeight{1.5};
   /// \brief Where scores tie, the order of the moves: without a frame, lower world action first; with one,
   /// lower action of the scorer's frame first (asked only when a tie occurs), so that the safeguards' choices
   /// are as equivariant as the scores.
@@ -44,7 +48,7 @@ struct RolloutResult {
   int maskedMoves{0};         ///< Steps where the best-scoring move was masked because it collides.
   int revisits{0};            ///< Steps into an already visited cell.
   bool fallbackUsed{false};   ///< The fallback search ran.
-  std::size_t expansions{0};  ///< Cells the fallback expanded.
+  std::size_t expansions{0};  ///< Cells the fallback expanded (each asks the scorer once).
   maps::Cell closest;         ///< The visited cell nearest the goal (Euclidean).
 };
 

@@ -21,14 +21,15 @@ namespace ompl_dqn::plugin {
 /// over the state space bounds are asked of the validity checker at their centres, lazily, as the rollout
 /// needs them, and each move of the path is checked with the motion validator (a move that fails blocks its
 /// cell and the rollout is repeated).
-/// Parameters: `max_steps` (0: 4 (W + H)), `mask_invalid`, `avoid_revisits`, `fallback` ("none" or "search",
-/// a depth-first search in score order that is complete on the grid), `cell_size` (metres, for problems
-/// without a grid checker). With every safeguard off it is the plain greedy policy. Statuses: INVALID_START /
-/// INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that cannot be sampled,
-/// TIMEOUT when the termination condition stops it before it reaches anything, APPROXIMATE_SOLUTION (the path
-/// to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION. PlannerData holds the last
-/// path; its properties "steps INTEGER", "masked moves INTEGER", "revisits INTEGER", "fallback used BOOLEAN"
-/// and "expansions INTEGER" go into OMPL benchmark logs.
+/// Parameters: `max_steps` (0: 4 (W + H)), `mask_invalid`, `avoid_revisits`, `fallback` ("none" or "search":
+/// when the rollout fails, weighted A* from the start with equal f ordered by the policy's scores, complete
+/// on the grid, at most `fallback_weight` (default 1.5, >= 1) times optimal), `cell_size` (metres, for
+/// problems without a grid checker). With every safeguard off it is the plain greedy policy. Statuses:
+/// INVALID_START / INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that
+/// cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
+/// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
+/// PlannerData holds the last path; its properties "steps INTEGER", "masked moves INTEGER", "revisits
+/// INTEGER", "fallback used BOOLEAN" and "expansions INTEGER" go into OMPL benchmark logs.
 class RolloutPlanner : public ompl::base::Planner {
  public:
   /// \brief A planner named \p name.
@@ -59,6 +60,10 @@ class RolloutPlanner : public ompl::base::Planner {
   void setFallback(const std::string& fallback);
   /// \brief "none" or "search".
   std::string getFallback() const { return options_.fallback ? "search" : "none"; }
+  /// \brief The fallback's length bound w (>= 1; 1: optimal); throws ompl::Exception otherwise.
+  void setFallbackWeight(double weight);
+  /// \brief The fallback's length bound.
+  double getFallbackWeight() const { return options_.fallbackWeight; }
   /// \brief Cell side in metres for problems without a grid checker; throws ompl::Exception unless > 0.
   void setCellSize(double size);
   /// \brief Cell side for problems without a grid checker.
