@@ -6,3 +6,7 @@ target_link_libraries(ompl_dqn_bench PRIVATE ompl_dqn::plugin ompl_dqn::learning
 # The planners under stress (time limits, memory, solve/clear, threads): build/bench/ompl_dqn_stress
 add_executable(ompl_dqn_stress PlannerStress.cpp)
 target_link_libraries(ompl_dqn_stress PRIVATE ompl_dqn::plugin ompl_dqn::learning ompl_dqn_warnings)
+
+# The complete mode (the rollout's fallback) against GridAStar: length ratios and expansions.
+add_executable(ompl_dqn_fallback FallbackMeasure.cpp)
+target_link_libraries(ompl_dqn_fallback PRIVATE ompl_dqn::learning ompl_dqn_warnings)
