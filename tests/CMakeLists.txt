@@ -41,6 +41,7 @@ ompl_dqn_test(test_plugin
   plugin/GridSetupTest.cpp
   plugin/GridPlannersTest.cpp
   plugin/GridWindowTest.cpp
+  plugin/CanonicalPlannerTest.cpp
   plugin/GridBenchmarkTest.cpp
   plugin/RolloutPlannersTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
