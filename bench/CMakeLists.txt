@@ -10,3 +10,7 @@ target_link_libraries(ompl_dqn_stress PRIVATE ompl_dqn::plugin ompl_dqn::learnin
 # The complete mode (the rollout's fallback) against GridAStar: length ratios and expansions.
 add_executable(ompl_dqn_fallback FallbackMeasure.cpp)
 target_link_libraries(ompl_dqn_fallback PRIVATE ompl_dqn::learning ompl_dqn_warnings)
+
+# The non-learned controls (GridGreedy, GridWindow) on paper worlds: success and length.
+add_executable(ompl_dqn_controls ControlsMeasure.cpp)
+target_link_libraries(ompl_dqn_controls PRIVATE ompl_dqn::learning ompl_dqn_warnings)
