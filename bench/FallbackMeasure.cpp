@@ -5,7 +5,8 @@
 //     length / optimal, median expansions;
 //   - the planner as users run it (safeguarded rollout, fallback when it fails): the same figures;
 // beside GridAStar's (optimal A*) and plain weighted A*'s median expansions.
-// Run: build/bench/ompl_dqn_fallback [--maps N] [--model FILE]
+// --size S (other than 20) uses S x S worlds at 15 % obstacles instead, still corner to corner.
+// Run: build/bench/ompl_dqn_fallback [--maps N] [--size S] [--model FILE]
 
 #include <algorithm>
 #include <cstdio>
@@ -60,25 +61,31 @@ void print(const char* scorer, const char* mode, double weight, const Figures& f
 }  // namespace
 
 int main(int argc, char** argv) {
-  int count = 200;
+  int count = 200, size = 20;
   std::string model;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--maps") == 0) {
       count = std::atoi(argv[i + 1]);
+    } else if (std::strcmp(argv[i], "--size") == 0) {
+      size = std::atoi(argv[i + 1]);
     } else if (std::strcmp(argv[i], "--model") == 0) {
       model = argv[i + 1];
     } else {
-      std::fprintf(stderr, "usage: ompl_dqn_fallback [--maps N] [--model FILE]\n");
+      std::fprintf(stderr, "usage: ompl_dqn_fallback [--maps N] [--size S] [--model FILE]\n");
       return 2;
     }
   }
-  if (count < 1 || count > 100000) {
-    std::fprintf(stderr, "ompl_dqn_fallback: --maps must be in [1, 100000]\n");
+  if (count < 1 || count > 100000 || size < 4 || size > 2048) {
+    std::fprintf(stderr, "ompl_dqn_fallback: --maps must be in [1, 100000] and --size in [4, 2048]\n");
     return 2;
   }
   maps::Rng rng(2024);
   maps::RandomWorldOptions wo = maps::complexWorld();
   wo.solvableOnly = true;
+  if (size != 20) {
+    wo.width = wo.height = size;
+    wo.obstacles = size * size * 15 / 100;
+  }
   std::vector<maps::RandomWorld> worlds;
   std::vector<double> optimal, astarExp, weightedExp;
   maps::GridSearch search;
@@ -91,9 +98,9 @@ int main(int argc, char** argv) {
         search.astar(worlds.back().grid, worlds.back().start, worlds.back().goal, 1.5).expansions));
   }
   std::printf(
-      "%d solvable complex paper worlds, corner query. GridAStar median expansions %.0f; "
+      "%d solvable %d x %d worlds, %d obstacles, corner query. GridAStar median expansions %.0f; "
       "plain weighted A* (w 1.5) %.0f\n\n",
-      count, quantile(astarExp, 0.5), quantile(weightedExp, 0.5));
+      count, size, size, wo.obstacles, quantile(astarExp, 0.5), quantile(weightedExp, 0.5));
   std::printf("| scorer | mode | w | reached | fallbacks | median ratio | p95 ratio | median expansions |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
 
