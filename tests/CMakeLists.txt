@@ -34,12 +34,15 @@ ompl_dqn_test(test_learning
   learning/RolloutTest.cpp
   learning/ScreeningTest.cpp
   learning/TrainerTest.cpp
+  learning/WindowSearchTest.cpp
   learning/ValueIterationTest.cpp)
 target_link_libraries(test_learning PRIVATE ompl_dqn::learning)
 
 ompl_dqn_test(test_plugin
   plugin/GridSetupTest.cpp
   plugin/GridPlannersTest.cpp
+  plugin/GridWindowTest.cpp
+  plugin/CanonicalPlannerTest.cpp
   plugin/GridBenchmarkTest.cpp
   plugin/RolloutPlannersTest.cpp
   plugin/RunProgramTest.cpp)
