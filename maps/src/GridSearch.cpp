@@ -16,11 +16,8 @@ bool moveAllowed(const OccupancyGrid& grid, Cell from, int dx, int dy) {
   return true;
 }
 
-void GridSearch::reset(const OccupancyGrid& grid) {
-  // The grid is copied into a passability array with a one-cell blocked border, so that neighbours need
-  // no bounds checks: padded index (x + 1) + (y + 1) * (width + 2).
-  const int pw = grid.width() + 2, ph = grid.height() + 2;
-  const std::size_t n = static_cast<std::size_t>(pw) * ph;
+void GridSearch::reserve(const OccupancyGrid& grid) {
+  const std::size_t n = static_cast<std::size_t>(grid.width() + 2) * (grid.height() + 2);
   if (g_.size() != n) {
     g_.assign(n, kInf);
     parent_.assign(n, -1);
@@ -29,6 +26,13 @@ void GridSearch::reset(const OccupancyGrid& grid) {
     free_.assign(n, 0);
     current_ = 0;
   }
+}
+
+void GridSearch::reset(const OccupancyGrid& grid) {
+  // The grid is copied into a passability array with a one-cell blocked border, so that neighbours need
+  // no bounds checks: padded index (x + 1) + (y + 1) * (width + 2).
+  const int pw = grid.width() + 2;
+  reserve(grid);
   const CellState* cells = grid.cells().data();
   for (int y = 0; y < grid.height(); ++y) {
     std::uint8_t* row = free_.data() + static_cast<std::size_t>(y + 1) * pw + 1;

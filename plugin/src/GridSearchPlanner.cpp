@@ -31,6 +31,7 @@ void GridSearchPlanner::setup() {
     throw ompl::Exception(getName(),
                           "needs the grid validity checker (use ompl_dqn::plugin::makeGridSetup or "
                           "GridStateValidityChecker)");
+  search_.reserve(gridChecker(*si_)->grid());  // the search allocates nothing inside the time limit
 }
 
 ob::PlannerStatus GridSearchPlanner::solve(const ob::PlannerTerminationCondition& ptc) {

@@ -59,6 +59,9 @@ class GridSearch {
   /// \brief Polled every 1024 expansions; returning true stops the search with Stopped.
   using StopFn = std::function<bool()>;
 
+  /// \brief Sizes the search's arrays for grids of \p grid's extent, so that the searches that follow
+  /// allocate nothing (a planner does it in setup(), outside its time limit).
+  void reserve(const OccupancyGrid& grid);
   /// \brief Dijkstra from \p start to \p goal.
   SearchResult dijkstra(const OccupancyGrid& grid, Cell start, Cell goal, const StopFn& stop = {});
   /// \brief A* with the octile heuristic multiplied by \p weight (1: optimal; > 1: weighted A*,
