@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "Cli.h"
@@ -129,7 +130,14 @@ int trainCommand(const std::vector<std::string>& args) {
 
   // Ctrl-C and SIGTERM ask the trainer to write a checkpoint and stop at the next episode boundary.
   installStopHandlers();
-  learning::Trainer trainer(c);
+  std::unique_ptr<learning::Trainer> made;
+  try {
+    made = std::make_unique<learning::Trainer>(c, &stopRequested());
+  } catch (const learning::TrainingStopped&) {
+    std::cerr << "interrupted while the training maps were made (before the first episode; no checkpoint)\n";
+    return 130;
+  }
+  learning::Trainer& trainer = *made;
   if (resume) trainer.resume();
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;

@@ -24,7 +24,7 @@ maps::RandomWorld trainingWorld(const TrainingMaps& m, maps::Rng& rng) {
 
 }  // namespace
 
-EpisodeSource::EpisodeSource(const TrainerConfig& config) : config_(config) {
+EpisodeSource::EpisodeSource(const TrainerConfig& config, const std::atomic<bool>* stop) : config_(config) {
   const TrainingMaps& m = config.maps;
   if (m.pool > 0) {
     const std::filesystem::path dir = config.output + ".maps";
@@ -33,7 +33,7 @@ EpisodeSource::EpisodeSource(const TrainerConfig& config) : config_(config) {
     maps::OctoMapProjection band;
     band.zmin = 0.0;
     band.zmax = 1.0;
-    for (int i = 0; i < m.pool; ++i) {
+    for (int i = 0; i < m.pool && !(stop && stop->load()); ++i) {
       const maps::RandomWorld w = trainingWorld(m, poolRng);
       std::ostringstream name;
       name << "world_" << std::setw(5) << std::setfill('0') << i << ".bt";

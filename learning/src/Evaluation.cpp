@@ -2,10 +2,11 @@
 
 namespace ompl_dqn::learning {
 
-std::vector<maps::RandomWorld> evaluationWorlds(int count, std::uint64_t seed, int obstacles) {
+std::vector<maps::RandomWorld> evaluationWorlds(int count, std::uint64_t seed, int obstacles,
+                                                const std::atomic<bool>* stop) {
   std::vector<maps::RandomWorld> worlds;
   maps::Rng rng(seed);
-  for (int i = 0; i < count; ++i) {
+  for (int i = 0; i < count && !(stop && stop->load()); ++i) {
     maps::RandomWorldOptions o = i % 2 == 0 ? maps::complexWorld() : maps::simpleWorld();
     if (obstacles > 0) o.obstacles = obstacles;
     o.solvableOnly = true;

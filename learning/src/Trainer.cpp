@@ -48,15 +48,17 @@ struct Trainer::State {
   Clock::time_point started{Clock::now()};
   std::vector<std::size_t> indices;
 
-  explicit State(const TrainerConfig& c)
+  State(const TrainerConfig& c, const std::atomic<bool>* stop)
       : config((c.validate(), c)),
         encoder(c.encoder),
         rng(c.seed),
         agent(encoder.size(), c.agent, rng),
         replay(makeReplay(c.replay, c.screening)),
         store(c.bufferCapacity, encoder.size()),
-        source(config),
-        evalWorlds(evaluationWorlds(c.evalMaps, c.evalSeed, c.evalObstacles)) {
+        source(config, stop),
+        evalWorlds(evaluationWorlds(c.evalMaps, c.evalSeed, c.evalObstacles, stop)) {
+    if (stop && stop->load())
+      throw TrainingStopped("stopped while the training and evaluation maps were made");
     progress.best = agent.online();
     progress.averaged = agent.online();
   }
@@ -68,7 +70,8 @@ struct Trainer::State {
   std::string checkpointPath() const { return config.output + ".ckpt"; }
 };
 
-Trainer::Trainer(const TrainerConfig& config) : s_(std::make_unique<State>(config)) {}
+Trainer::Trainer(const TrainerConfig& config, const std::atomic<bool>* stop)
+    : s_(std::make_unique<State>(config, stop)) {}
 
 Trainer::~Trainer() = default;
 

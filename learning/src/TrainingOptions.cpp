@@ -344,7 +344,7 @@ std::vector<TrainingOption> makeTable() {
                    kLearner,
                    "probability that an exploratory move is drawn among the moves that do not collide"));
   t.back().paper = "0";
-  t.push_back(integer("max-steps", "max_steps", FIELD(mdp.maxSteps), 0, 1000000, kEnvironment,
+  t.push_back(integer("max-steps", "max_steps", FIELD(mdp.maxSteps), 0, 100000, kEnvironment,
                       "step limit (0: 4 * (W + H))"));
   t.push_back(flag("progress-term", "progress_term", FIELD(mdp.progressTerm), kEnvironment,
                    "potential-based progress term"));
@@ -406,7 +406,7 @@ std::vector<TrainingOption> makeTable() {
                    kEnvironment, "fraction of episodes on the real maps"));
   t.push_back(integer("eval-every", "eval_every", FIELD(evalEvery), 0, kEpisodes, kRun,
                       "episodes between greedy evaluations (0: none)"));
-  t.push_back(integer("eval-maps", "eval_maps", FIELD(evalMaps), 0, 100000, kRun,
+  t.push_back(integer("eval-maps", "eval_maps", FIELD(evalMaps), 0, 10000, kRun,
                       "unseen solvable paper maps of the evaluation"));
   t.push_back(
       integer("eval-seed", "eval_seed", FIELD(evalSeed), 0, kU64, kRun, "seed of the evaluation maps"));

@@ -151,6 +151,16 @@ done_rows=$(($(wc -l <"$tmp/int.model.csv") - 1))
 expect 0 "resuming the interrupted run" -- "$bin" train --episodes $((done_rows + 5)) "${tiny[@]}" \
   --output "$tmp/int.model" --resume
 
+# A stop request while 100000 pool maps are made ends the run there (exit 130), not after them.
+"$bin" train --pool 100000 --output "$tmp/pool.model" >/dev/null 2>"$tmp/pool.err" &
+pid=$!
+for _ in $(seq 300); do [ -s "$tmp/pool.model.maps/world_00000.bt" ] && break; sleep 0.1; done
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" = 130 ] || { echo "FAIL: SIGINT during map generation: exit $rc, expected 130"; cat "$tmp/pool.err"; fails=$((fails + 1)); }
+[ "$(ls "$tmp/pool.model.maps" | wc -l)" -lt 100000 ] || { echo "FAIL: the pool was finished despite SIGINT"; fails=$((fails + 1)); }
+
 # inspect and reproduce: usage errors exit 2, unreadable or malformed files exit 1 with one line naming them.
 expect 2 "inspect without a model" -- "$bin" inspect
 expect 2 "inspect with an unknown option" -- "$bin" inspect "$tmp/m.model" --bogus

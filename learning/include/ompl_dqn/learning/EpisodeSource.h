@@ -4,6 +4,7 @@
 /// and which start and goal (the paper's corners, one of the four diagonals, or a reachable pair over free
 /// space within the curriculum's distance).
 
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -28,8 +29,8 @@ class EpisodeSource {
  public:
   /// \brief Prepares the maps of \p config: the pool is generated from its own engine, written as OctoMap
   /// .bt files beside the output and read back through the projection path that real maps take; the real
-  /// maps are read.
-  explicit EpisodeSource(const TrainerConfig& config);
+  /// maps are read. Stops early (with fewer pool maps) when \p stop becomes true.
+  explicit EpisodeSource(const TrainerConfig& config, const std::atomic<bool>* stop = nullptr);
   /// \brief The setting of episode \p episode (0-based), drawn from \p rng; nothing when the drawn map has
   /// no two connected free cells within the distance limits.
   std::optional<EpisodeSetting> next(int episode, maps::Rng& rng);

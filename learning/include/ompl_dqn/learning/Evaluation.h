@@ -2,6 +2,7 @@
 /// \file Evaluation.h
 /// \brief Greedy evaluation during training: rollouts of the current network on unseen solvable paper maps.
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -20,8 +21,10 @@ struct Evaluation {
 };
 
 /// \brief \p count unseen solvable paper maps from their own \p seed (never used for training maps): half
-/// complex, half simple, or all with \p obstacles obstacles when it is > 0.
-std::vector<maps::RandomWorld> evaluationWorlds(int count, std::uint64_t seed, int obstacles);
+/// complex, half simple, or all with \p obstacles obstacles when it is > 0. Returns what was made so far
+/// when \p stop becomes true.
+std::vector<maps::RandomWorld> evaluationWorlds(int count, std::uint64_t seed, int obstacles,
+                                                const std::atomic<bool>* stop = nullptr);
 
 /// \brief Greedy rollouts (no safeguards) of \p agent on the paper's protocol over \p worlds.
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,

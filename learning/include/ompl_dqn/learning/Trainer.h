@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,14 +21,21 @@ namespace ompl_dqn::learning {
 
 struct EpisodeSetting;
 
+/// \brief A stop request came while the trainer prepared its maps (before any episode).
+class TrainingStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// \brief Progress callback: after every episode.
 using ProgressFn = std::function<void(const EpisodeLog&, const TrainerConfig&)>;
 
 /// \brief Runs training.
 class Trainer {
  public:
-  /// \brief Validates \p config and prepares maps (writing the pool's .bt files beside the output).
-  explicit Trainer(const TrainerConfig& config);
+  /// \brief Validates \p config and prepares maps (writing the pool's .bt files beside the output). Throws
+  /// TrainingStopped when \p stop becomes true while the maps are made.
+  explicit Trainer(const TrainerConfig& config, const std::atomic<bool>* stop = nullptr);
   ~Trainer();
 
   /// \brief Resumes from OUTPUT.ckpt; throws ModelFileError when it is missing, corrupt or from another
