@@ -71,6 +71,26 @@ TEST(GridLimit, OmplGridTextHeaderClaimingMoreCellsThanBytesIsRefused) {
   expectOneLine([&] { readOmplGridText(f); }, {f, "truncated", "16000000 cells"});
 }
 
+// A 122-byte .bt: two chains of inner nodes down to occupied leaves in opposite corners of OctoMap's key
+// space, so the projection's extent is 65536 x 65536 voxels.
+TEST(GridLimit, OctoMapTreeReachingTwoFarCornersIsRefusedBeforeProjecting) {
+  const auto node = [](int child, unsigned code) {
+    std::string b(2, '\0');
+    b[child / 4] = static_cast<char>(code << (2 * (child % 4)));
+    return b;
+  };
+  std::string data = node(0, 3);
+  data[1] = static_cast<char>(3u << 6);  // children 0 and 7 are inner nodes
+  for (const int child : {0, 7}) {
+    for (int depth = 1; depth < 15; ++depth) data += node(child, 3);
+    data += node(child, 2);  // an occupied leaf at the deepest level
+  }
+  TempDir dir;
+  const std::string f =
+      dir.write("corners.bt", "# Octomap OcTree binary file\nid OcTree\nsize 33\nres 0.1\ndata\n" + data);
+  expectOneLine([&] { readOctoMap(f); }, {f, "65536 x 65536", "limit"});
+}
+
 TEST(GridLimit, MovingAIHeaderIsCheckedAgainstTheLimit) {
   TempDir dir;
   const std::string f = dir.write("big.map", "type octile\nheight 8192\nwidth 8192\nmap\n..\n");
