@@ -1,5 +1,6 @@
 #include "ompl_dqn/maps/FileInput.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -12,9 +13,16 @@ namespace ompl_dqn::maps {
 
 namespace {
 
-// Opens \p file for reading after checking that it is a regular file of at most kMaxInputBytes; returns its
+// Opens \p file for reading after checking that it is a regular file of at most \p maxBytes; returns its
 // size. Every refusal names the true reason (a symlink loop is not "no such file").
-std::uintmax_t openInput(const std::string& file, std::ifstream& in) {
+std::string tooLarge(std::size_t maxBytes) {
+  return maxBytes == kMaxInputBytes
+             ? "is larger than 1 GiB"
+             : "is larger than " + std::to_string(maxBytes) + " bytes, more than a map " +
+                   "within the grid-size limit needs (see --max-cells)";
+}
+
+std::uintmax_t openInput(const std::string& file, std::ifstream& in, std::size_t maxBytes = kMaxInputBytes) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(file, ec);
@@ -27,7 +35,7 @@ std::uintmax_t openInput(const std::string& file, std::ifstream& in) {
   if (!fs::is_regular_file(st)) throw FileError(file, "is not a regular file");
   const auto size = fs::file_size(file, ec);
   if (ec) throw FileError(file, "cannot read its size (" + ec.message() + ")");
-  if (size > kMaxInputBytes) throw FileError(file, "is larger than 1 GiB");
+  if (size > maxBytes) throw FileError(file, tooLarge(maxBytes));
   in.open(file, std::ios::binary);
   if (!in) throw FileError(file, std::string("cannot open for reading (") + std::strerror(errno) + ")");
   return size;
@@ -43,14 +51,15 @@ std::string readUpTo(const std::string& file, std::ifstream& in, std::size_t n) 
 
 }  // namespace
 
-std::string readFileBytes(const std::string& file) {
+std::string readFileBytes(const std::string& file, std::size_t maxBytes) {
+  maxBytes = std::min(maxBytes, kMaxInputBytes);
   std::ifstream in;
-  const auto size = openInput(file, in);
+  const auto size = openInput(file, in, maxBytes);
   std::string bytes = readUpTo(file, in, static_cast<std::size_t>(size));
   // The size was read before the file; a file that grew since is read to its end in small steps.
   for (std::string more; !(more = readUpTo(file, in, 1 << 16)).empty();) {
     bytes += more;
-    if (bytes.size() > kMaxInputBytes) throw FileError(file, "is larger than 1 GiB");
+    if (bytes.size() > maxBytes) throw FileError(file, tooLarge(maxBytes));
   }
   return bytes;
 }

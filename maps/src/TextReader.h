@@ -7,17 +7,24 @@
 
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/FileInput.h"
+#include "ompl_dqn/maps/GridLimits.h"
 
 namespace ompl_dqn::maps::detail {
 
-/// Reads a whole text file into lines; throws FileError when it cannot be read.
+/// Reads a whole text file into lines; throws FileError when it cannot be read. A text map within the
+/// grid-size limit takes a few bytes a cell: files over 4 bytes a cell of maxGridCells() (plus 1 MiB) are
+/// refused before they are read, so the lines held here stay within a small multiple of the grid's memory.
 inline std::vector<std::string> readLines(const std::string& file) {
-  std::istringstream in(readFileBytes(file));
+  const std::size_t maxBytes = 4 * maxGridCells() + (std::size_t{1} << 20);
+  const std::string bytes = readFileBytes(file, maxBytes);
   std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
+  for (std::size_t begin = 0; begin < bytes.size();) {
+    std::size_t end = bytes.find('\n', begin);
+    if (end == std::string::npos) end = bytes.size();
+    std::size_t stop = end;
+    if (stop > begin && bytes[stop - 1] == '\r') --stop;
+    lines.emplace_back(bytes, begin, stop - begin);
+    begin = end + 1;
   }
   return lines;
 }

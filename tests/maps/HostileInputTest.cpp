@@ -120,6 +120,13 @@ TEST_F(GridLimitSetting, TheLimitIsRaisableAndLowerable) {
   EXPECT_THROW(setMaxGridCells(kMaxGridCellsCeiling + 1), InvalidArgument);
 }
 
+TEST_F(GridLimitSetting, ATextMapFarLargerThanTheLimitNeedsIsRefusedBeforeItIsRead) {
+  TempDir dir;
+  setMaxGridCells(1000);  // text maps of up to 4 * 1000 + 1 MiB bytes
+  const std::string f = dir.write("long.map", "type octile\n" + std::string((1 << 20) + 4000, '.') + "\n");
+  expectOneLine([&] { readMovingAIMap(f); }, {f, "is larger than 1052576 bytes", "--max-cells"});
+}
+
 TEST(PngErrors, CorruptPngsGiveTheTrueReasonNotOutOfMemory) {
   TempDir dir;
   const std::string cut = dir.write("cut.png", pngHeader(4, 4));

@@ -11,8 +11,8 @@ namespace ompl_dqn::maps {
 inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;
 
 /// \brief The bytes of \p file. Throws FileError naming it when it is missing, is not a regular file (a
-/// directory, say), is larger than kMaxInputBytes, or cannot be read.
-std::string readFileBytes(const std::string& file);
+/// directory, say), is larger than \p maxBytes (at most kMaxInputBytes), or cannot be read.
+std::string readFileBytes(const std::string& file, std::size_t maxBytes = kMaxInputBytes);
 
 /// \brief The first \p maxBytes bytes of \p file (all of it when shorter), with readFileBytes()'s checks:
 /// readers check a format's magic on these before they read the whole file.
