@@ -71,6 +71,26 @@ TEST(GridLimit, OmplGridTextHeaderClaimingMoreCellsThanBytesIsRefused) {
   expectOneLine([&] { readOmplGridText(f); }, {f, "truncated", "16000000 cells"});
 }
 
+// A 122-byte .bt: two chains of inner nodes down to occupied leaves in opposite corners of OctoMap's key
+// space, so the projection's extent is 65536 x 65536 voxels.
+TEST(GridLimit, OctoMapTreeReachingTwoFarCornersIsRefusedBeforeProjecting) {
+  const auto node = [](int child, unsigned code) {
+    std::string b(2, '\0');
+    b[child / 4] = static_cast<char>(code << (2 * (child % 4)));
+    return b;
+  };
+  std::string data = node(0, 3);
+  data[1] = static_cast<char>(3u << 6);  // children 0 and 7 are inner nodes
+  for (const int child : {0, 7}) {
+    for (int depth = 1; depth < 15; ++depth) data += node(child, 3);
+    data += node(child, 2);  // an occupied leaf at the deepest level
+  }
+  TempDir dir;
+  const std::string f =
+      dir.write("corners.bt", "# Octomap OcTree binary file\nid OcTree\nsize 33\nres 0.1\ndata\n" + data);
+  expectOneLine([&] { readOctoMap(f); }, {f, "65536 x 65536", "limit"});
+}
+
 TEST(GridLimit, MovingAIHeaderIsCheckedAgainstTheLimit) {
   TempDir dir;
   const std::string f = dir.write("big.map", "type octile\nheight 8192\nwidth 8192\nmap\n..\n");
@@ -98,6 +118,13 @@ TEST_F(GridLimitSetting, TheLimitIsRaisableAndLowerable) {
   EXPECT_EQ(readMovingAIMap(f).size(), 6u);
   EXPECT_THROW(setMaxGridCells(0), InvalidArgument);
   EXPECT_THROW(setMaxGridCells(kMaxGridCellsCeiling + 1), InvalidArgument);
+}
+
+TEST_F(GridLimitSetting, ATextMapFarLargerThanTheLimitNeedsIsRefusedBeforeItIsRead) {
+  TempDir dir;
+  setMaxGridCells(1000);  // text maps of up to 4 * 1000 + 1 MiB bytes
+  const std::string f = dir.write("long.map", "type octile\n" + std::string((1 << 20) + 4000, '.') + "\n");
+  expectOneLine([&] { readMovingAIMap(f); }, {f, "is larger than 1052576 bytes", "--max-cells"});
 }
 
 TEST(PngErrors, CorruptPngsGiveTheTrueReasonNotOutOfMemory) {
