@@ -34,7 +34,7 @@ class WindowSearchScorer {
   };
   int radius_, side_;
   double penalty_;
-  std::vector<double> cost_;        // path cost from the agent, window-local row-major
+  std::vector<double> cost_;  // least cost to a target and on to the goal, window-local row-major
   std::vector<std::uint8_t> free_, closed_;
   std::vector<Entry> heap_;
 };
