@@ -34,7 +34,9 @@ class WindowSearchScorer {
   };
   int radius_, side_;
   double penalty_;
-  std::vector<double> cost_;  // least cost to a target and on to the goal, window-local row-major
+  // Window-local, row-major with a blocked frame: index (u + 1) + (v + 1) (side + 2).
+  std::vector<double> cost_;      // least cost to a target and on to the goal
+  std::vector<double> entering_;  // the visited penalty of moving into the cell
   std::vector<std::uint8_t> free_, closed_;
   std::vector<Entry> heap_;
 };
