@@ -1,8 +1,14 @@
 ompl_dqn_library(learning
+  src/Checkpoint.cpp
   src/DqnAgent.cpp
+  src/EpisodeSource.cpp
+  src/Evaluation.cpp
   src/ExactCost.cpp
   src/Experiment.cpp
+  src/ExperimentReport.cpp
+  src/ExperimentSchedule.cpp
   src/GridMdp.cpp
+  src/Hindsight.cpp
   src/Mlp.cpp
   src/ModelFile.cpp
   src/NStepReturns.cpp
@@ -11,6 +17,9 @@ ompl_dqn_library(learning
   src/Rollout.cpp
   src/Screening.cpp
   src/Trainer.cpp
+  src/TrainerConfig.cpp
+  src/TrainingLog.cpp
+  src/TrainingOptions.cpp
   src/WindowSearch.cpp)
 # Eigen is public (the network's matrices are in the headers); no OMPL here. Users of the installed package
 # compile with the same architecture flags, so that Eigen's vectorisation and alignment agree.

@@ -1,10 +1,21 @@
 #include "Cli.h"
 
+#include <fcntl.h>
+#include <ompl/util/Console.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/GridLimits.h"
+#include "ompl_dqn/plugin/RunProgram.h"
 
 namespace ompl_dqn::cli {
 
@@ -20,9 +31,26 @@ void installStopHandlers() {
   std::signal(SIGTERM, onStopSignal);
 }
 
+namespace {
+class OneLineOmplOutput : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override {
+    const char* kind = level >= ompl::msg::LOG_ERROR  ? "error"
+                       : level == ompl::msg::LOG_WARN ? "warning"
+                                                      : "info";
+    std::cerr << "OMPL " << kind << ": " << plugin::escapedLine(text, 300) << "\n";
+  }
+};
+}  // namespace
+
+void installOmplOutputHandler() {
+  static OneLineOmplOutput handler;
+  ompl::msg::useOutputHandler(&handler);
+}
+
 bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,
            const po::positional_options_description& positional, const std::vector<std::string>& args,
-           po::variables_map& vm) {
+           po::variables_map& vm, const std::function<void(po::variables_map&)>& afterCommandLine) {
   po::options_description all(options);
   all.add_options()("help,h", "show this help");
   try {
@@ -31,6 +59,7 @@ bool parse(const std::string& command, const std::string& synopsis, const po::op
       std::cout << "usage: ompl_dqn " << command << " " << synopsis << "\n\n" << all << "\n";
       return false;
     }
+    if (afterCommandLine) afterCommandLine(vm);
     po::notify(vm);
   } catch (const po::error& e) {
     std::ostringstream usage;
@@ -41,6 +70,48 @@ bool parse(const std::string& command, const std::string& synopsis, const po::op
   return true;
 }
 
+namespace {
+template <class T>
+std::string rangeText(T lo, T hi) {
+  std::ostringstream s;
+  s << std::setprecision(12) << "[" << lo << ", " << hi << "]";
+  return s.str();
+}
+}  // namespace
+
+template <class T>
+void addRanged(po::options_description& options, const std::string& name, T lo, T hi,
+               std::optional<T> byDefault, const std::string& help) {
+  auto* value = po::value<T>();
+  if (byDefault) value->default_value(*byDefault);
+  value->notifier([name, lo, hi](const T& v) {
+    if (!(lo <= v && v <= hi)) {
+      std::ostringstream got;
+      got << std::setprecision(12) << v;
+      throw UsageError("--" + name + " must be in " + rangeText(lo, hi) + ", got " + got.str());
+    }
+  });
+  options.add_options()(name.c_str(), value, (help + " " + rangeText(lo, hi)).c_str());
+}
+
+template void addRanged<long long>(po::options_description&, const std::string&, long long, long long,
+                                   std::optional<long long>, const std::string&);
+template void addRanged<double>(po::options_description&, const std::string&, double, double,
+                                std::optional<double>, const std::string&);
+
+void checkOutputFile(const std::string& label, const std::string& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw maps::FileError(file, label + ": exists and is not a regular file");
+  // A probe beside the output: the directory takes new files (outputs are renamed into place).
+  const std::string probe = file + ".probe." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) throw maps::FileError(file, label + ": cannot create it: " + std::strerror(errno));
+  ::close(fd);
+  std::remove(probe.c_str());
+}
+
 maps::Cell parseCell(const std::string& option, const std::string& text) {
   std::istringstream s(text);
   int x, y;
@@ -48,6 +119,15 @@ maps::Cell parseCell(const std::string& option, const std::string& text) {
   if (!(s >> x >> comma >> y) || comma != ',' || !(s >> std::ws).eof())
     throw UsageError("--" + option + " expects X,Y (cell column and row), got '" + text + "'");
   return {x, y};
+}
+
+std::vector<std::string> splitCommaList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
@@ -60,8 +140,12 @@ std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
 }
 
 po::options_description projectionOptions() {
-  po::options_description o("OctoMap projection (for .bt/.ot maps)");
-  o.add_options()("zmin", po::value<double>(), "lower end of the z band, metres (default: no limit)")(
+  po::options_description o("Map reading (--zmin/--zmax for .bt/.ot maps)");
+  o.add_options()(
+      "max-cells", po::value<long long>()->default_value(static_cast<long long>(maps::kDefaultMaxGridCells)),
+      ("largest grid any map reader allocates, cells, in [1, 2^31]; larger maps are refused before "
+       "they are read (default 2^24: 4096 x 4096)"))("zmin", po::value<double>(),
+                                                     "lower end of the z band, metres (default: no limit)")(
       "zmax", po::value<double>(), "upper end of the z band, metres, exclusive (default: no limit)")(
       "unknown-free", po::bool_switch(), "treat never-observed cells as free (default: obstacles)")(
       "inflate", po::value<double>()->default_value(0.0), "inflate obstacles by this robot radius, metres");
@@ -79,6 +163,11 @@ maps::OctoMapProjection projectionFrom(const po::variables_map& vm) {
   } catch (const maps::InvalidArgument& e) {
     throw UsageError(std::string("--zmin/--zmax/--inflate: ") + e.what());
   }
+  const long long cells = vm["max-cells"].as<long long>();
+  if (cells < 1 || cells > static_cast<long long>(maps::kMaxGridCellsCeiling))
+    throw UsageError("--max-cells must be in [1, " + std::to_string(maps::kMaxGridCellsCeiling) + "], got " +
+                     std::to_string(cells));
+  maps::setMaxGridCells(static_cast<std::size_t>(cells));
   return p;
 }
 

@@ -3,6 +3,8 @@
 
 #include <atomic>
 #include <boost/program_options.hpp>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,20 +23,39 @@ class UsageError : public std::runtime_error {
 };
 
 /// Parses \p args against \p options (and positional \p positional); throws UsageError on any fault.
-/// Returns false when --help was given (the help has then been printed).
+/// Returns false when --help was given (the help has then been printed). \p afterCommandLine, when given,
+/// runs after the command line is stored and before the values are checked: it may store more values, which
+/// then count only where the command line gave none (an experiment file's settings).
 bool parse(const std::string& command, const std::string& synopsis, const po::options_description& options,
            const po::positional_options_description& positional, const std::vector<std::string>& args,
-           po::variables_map& vm);
+           po::variables_map& vm, const std::function<void(po::variables_map&)>& afterCommandLine = {});
+
+/// Adds the numeric option --\p name whose values must lie in [\p lo, \p hi]: its help ends in the range, and
+/// parse() refuses a value outside it (or NaN) with a UsageError naming the option and the range. T is
+/// long long or double: counts are read as signed, so "-1" is refused rather than wrapped.
+template <class T>
+void addRanged(po::options_description& options, const std::string& name, T lo, T hi,
+               std::optional<T> byDefault, const std::string& help);
+
+/// Checks, before the work starts, that the output \p file (given as \p label, e.g. "--png") can be created:
+/// its directory exists and takes new files, and \p file is not a directory or other non-regular file. Throws
+/// maps::FileError naming the file.
+void checkOutputFile(const std::string& label, const std::string& file);
 
 /// "X,Y" -> cell; throws UsageError naming \p option.
 maps::Cell parseCell(const std::string& option, const std::string& text);
 
+/// "a,b,,c" -> {a, b, c}: the items of a comma-separated option value, empty ones dropped.
+std::vector<std::string> splitCommaList(const std::string& text);
+
 /// "i/n" with 0 <= i < n; throws UsageError.
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 
-/// The OctoMap options shared by convert and benchmark (--zmin, --zmax, --unknown-free, --inflate).
+/// The map-reading options of every command that reads maps: --max-cells (the readers' one grid-size limit),
+/// and the OctoMap projection (--zmin, --zmax, --unknown-free, --inflate).
 po::options_description projectionOptions();
-/// Reads them back; throws UsageError on an invalid band or radius.
+/// Reads them back and sets the readers' grid-size limit; throws UsageError on an invalid band, radius or
+/// limit.
 maps::OctoMapProjection projectionFrom(const po::variables_map& vm);
 
 /// The one stop request of the process: set by SIGINT/SIGTERM once installStopHandlers() ran; long work polls
@@ -42,6 +63,10 @@ maps::OctoMapProjection projectionFrom(const po::variables_map& vm);
 const std::atomic<bool>& stopRequested();
 /// Installs the SIGINT/SIGTERM handlers that set stopRequested().
 void installStopHandlers();
+
+/// Routes OMPL's messages (warnings and errors at the tool's log level) to stderr as one line each,
+/// "OMPL warning: TEXT", without the build path and line that OMPL's default handler adds.
+void installOmplOutputHandler();
 
 /// Subcommands.
 int convertCommand(const std::vector<std::string>& args);

@@ -18,6 +18,8 @@
 #include "Cli.h"
 #include "Figures.h"
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ExperimentReport.h"
+#include "ompl_dqn/learning/ExperimentSchedule.h"
 #include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/learning/Trainer.h"
 #include "ompl_dqn/maps/AtomicFile.h"
@@ -40,9 +42,6 @@ struct Kind {
 const std::vector<Kind> kKinds{{"complex", 75, 0.55, 0.70, 20211, 9000001},
                                {"simple", 40, 0.75, 0.90, 20212, 9000002}};
 
-// The arms beyond the paper's two replays (ablations of the project's defaults, screened replay).
-const std::vector<std::string> kAblations{"key=code+action", "cap=2", "double-dqn=off", "no-progress-term"};
-
 struct Options {
   int seeds{5};
   int episodes{0};       // defaults setting (0: TrainerConfig default)
@@ -52,7 +51,6 @@ struct Options {
   int evalMaps{100};
   int evalEvery{100};
   int jobs{2};
-  bool ablations{false};
   std::vector<std::string> kinds{"complex", "simple"};
   std::vector<std::string> settings{"paper", "curriculum", "defaults"};
   int ablationSeeds{3};
@@ -63,40 +61,14 @@ struct Options {
   bool quick{false};
 };
 
-struct RunSpec {
-  std::string setting, kind, replay;
-  std::uint64_t seed{1};
-  std::string name() const {
-    std::string s = setting;
-    for (char& ch : s)
-      if (ch == '=' || ch == '+') ch = '_';
-    return s + "_" + kind + "_" + replay + "_s" + std::to_string(seed);
-  }
-};
+using RunSpec = learning::ExperimentRun;
 
-// What one trained model did.
-struct RunResult {
-  RunSpec spec;
-  std::map<std::string, double> v;  // metrics by name, as written to NAME.result
-  double get(const std::string& k) const {
-    auto it = v.find(k);
-    return it == v.end() ? NAN : it->second;
-  }
-};
+using RunResult = learning::RunMetrics;  // what one trained model did, as written to NAME.result
 
 const Kind& kindOf(const std::string& name) {
   for (const Kind& k : kKinds)
     if (k.name == name) return k;
   throw UsageError("--kinds: unknown kind '" + name + "' (complex, simple)");
-}
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::path& runs) {
@@ -196,23 +168,24 @@ RunResult runOne(const RunSpec& spec, const Options& o, const fs::path& runs, st
   const learning::PolicyOutcome ts = learning::evaluatePolicy(test, score, learning::plannerSafeguards());
   const auto& log = trainer->log();
   const double threshold = kind.paperScreened;
-  res.v = {{"episodes", static_cast<double>(log.size())},
-           {"steps", static_cast<double>(trainer->environmentSteps())},
-           {"wall_time_s", log.empty() ? 0.0 : log.back().wallTime},
-           {"eval_best", std::stod(model.metadata.count("eval_success") ? model.metadata.at("eval_success")
-                                                                        : std::string("nan"))},
-           {"loss_converged_episode", static_cast<double>(learning::lossConvergenceEpisode(log))},
-           {"eval_first_at_threshold", static_cast<double>(learning::firstEvaluationAtLeast(log, threshold))},
-           {"eval_stays_at_threshold", static_cast<double>(learning::evaluationStaysAtLeast(log, threshold))},
-           {"protocol_plain", pp.successRate()},
-           {"protocol_safeguards", ps.successRate()},
-           {"test_plain", tp.successRate()},
-           {"test_plain_length_ratio", tp.medianLengthRatio()},
-           {"test_safeguards", ts.successRate()},
-           {"test_safeguards_length_ratio", ts.medianLengthRatio()}};
+  res.metrics = {
+      {"episodes", static_cast<double>(log.size())},
+      {"steps", static_cast<double>(trainer->environmentSteps())},
+      {"wall_time_s", log.empty() ? 0.0 : log.back().wallTime},
+      {"eval_best", std::stod(model.metadata.count("eval_success") ? model.metadata.at("eval_success")
+                                                                   : std::string("nan"))},
+      {"loss_converged_episode", static_cast<double>(learning::lossConvergenceEpisode(log))},
+      {"eval_first_at_threshold", static_cast<double>(learning::firstEvaluationAtLeast(log, threshold))},
+      {"eval_stays_at_threshold", static_cast<double>(learning::evaluationStaysAtLeast(log, threshold))},
+      {"protocol_plain", pp.successRate()},
+      {"protocol_safeguards", ps.successRate()},
+      {"test_plain", tp.successRate()},
+      {"test_plain_length_ratio", tp.medianLengthRatio()},
+      {"test_safeguards", ts.successRate()},
+      {"test_safeguards_length_ratio", ts.medianLengthRatio()}};
   std::ostringstream text;
   text << std::setprecision(10) << "signature " << signature(spec, o, runs) << "\n";
-  for (const auto& [k, v] : res.v) text << k << " " << v << "\n";
+  for (const auto& [k, v] : res.metrics) text << k << " " << v << "\n";
   maps::writeFileAtomically((runs / (spec.name() + ".result")).string(),
                             [&](std::ostream& out) { out << text.str(); });
   fs::remove(c.output + ".ckpt");  // the replay buffer inside makes it tens of MB; the run is complete
@@ -235,7 +208,7 @@ bool loadResult(const RunSpec& spec, const Options& o, const fs::path& runs, Run
     } catch (const std::exception&) {
       v = NAN;
     }
-    res.v[key] = v;
+    res.metrics[key] = v;
   }
   return true;
 }
@@ -295,7 +268,7 @@ Interval pairedDifference(const std::vector<const RunResult*>& screened,
   std::vector<double> d;
   for (const RunResult* s : screened)
     for (const RunResult* u : uniform)
-      if (s->spec.seed == u->spec.seed) d.push_back(s->get(key) - u->get(key));
+      if (s->run.seed == u->run.seed) d.push_back(s->get(key) - u->get(key));
   return clipped(learning::meanInterval(d), -1.0, 1.0);
 }
 
@@ -434,8 +407,9 @@ int reproduceCommand(const std::vector<std::string>& args) {
       "--shard to collect)")("quick", po::bool_switch(),
                              "a reduced run for smoke tests: 2 seeds, 300 episodes, 100 test maps");
   po::variables_map vm;
-  if (!parse("reproduce", "[--output DIR] [--seeds K] [--quick] [--shard i/n] [--ablations]", opts, {}, args,
-             vm))
+  if (!parse("reproduce",
+             "[--output DIR] [--seeds K] [--settings LIST] [--ablation-seeds N] [--quick] [--shard i/n]",
+             opts, {}, args, vm))
     return 0;
   o.output = vm["output"].as<std::string>();
   o.seeds = vm["seeds"].as<int>();
@@ -448,10 +422,8 @@ int reproduceCommand(const std::vector<std::string>& args) {
   o.jobs = vm["jobs"].as<int>();
   o.ablationSeeds = vm["ablation-seeds"].as<int>();
   if (o.ablationSeeds < 0) throw UsageError("--ablation-seeds must be >= 0");
-  o.ablations =
-      o.ablationSeeds > 0 && std::find(o.settings.begin(), o.settings.end(), "defaults") != o.settings.end();
-  o.kinds = splitList(vm["kinds"].as<std::string>());
-  o.settings = splitList(vm["settings"].as<std::string>());
+  o.kinds = splitCommaList(vm["kinds"].as<std::string>());
+  o.settings = splitCommaList(vm["settings"].as<std::string>());
   o.quick = vm["quick"].as<bool>();
   if (o.quick) {
     const auto given = [&](const char* k) { return !vm[k].defaulted(); };
@@ -478,19 +450,14 @@ int reproduceCommand(const std::vector<std::string>& args) {
   const fs::path out = o.output, figures = out / "reproduce", runs = figures / "runs";
   fs::create_directories(runs);
 
-  // Every run: settings x kinds x replays x seeds, then the ablation arms.
-  std::vector<RunSpec> specs;
-  for (const std::string& setting : o.settings)
-    for (const std::string& kind : o.kinds)
-      for (const std::string replay : {"uniform", "screened"})
-        for (int seed = 1; seed <= o.seeds; ++seed)
-          specs.push_back({setting, kind, replay, std::uint64_t(seed)});
-  if (o.ablations)
-    for (const std::string& arm : kAblations)
-      for (const std::string& kind : o.ablationKinds)
-        if (std::find(o.kinds.begin(), o.kinds.end(), kind) != o.kinds.end())
-          for (int seed = 1; seed <= o.ablationSeeds; ++seed)
-            specs.push_back({arm, kind, "screened", std::uint64_t(seed)});
+  // Every run: settings x kinds x replays x seeds, then the ablation arms (of the settings read above).
+  learning::ExperimentPlan plan;
+  plan.settings = o.settings;
+  plan.kinds = o.kinds;
+  plan.seeds = o.seeds;
+  plan.ablationSeeds = o.ablationSeeds;
+  plan.ablationKinds = o.ablationKinds;
+  const std::vector<RunSpec> specs = learning::scheduleRuns(plan);
   for (const RunSpec& s : specs) configFor(s, o, runs).validate();
 
   std::vector<RunResult> results(specs.size());
@@ -557,30 +524,11 @@ int reproduceCommand(const std::vector<std::string>& args) {
         v.push_back(&results[i]);
     return v;
   };
-  std::ostringstream md, csv;
-  csv << "run,setting,kind,replay,seed";
-  const std::vector<std::string> keys{"episodes",
-                                      "steps",
-                                      "wall_time_s",
-                                      "eval_best",
-                                      "loss_converged_episode",
-                                      "eval_first_at_threshold",
-                                      "eval_stays_at_threshold",
-                                      "protocol_plain",
-                                      "protocol_safeguards",
-                                      "test_plain",
-                                      "test_plain_length_ratio",
-                                      "test_safeguards",
-                                      "test_safeguards_length_ratio"};
-  for (const auto& k : keys) csv << "," << k;
-  csv << "\n";
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    if (!have[i]) continue;
-    const RunSpec& s = specs[i];
-    csv << s.name() << "," << s.setting << "," << s.kind << "," << s.replay << "," << s.seed;
-    for (const auto& k : keys) csv << "," << std::setprecision(8) << results[i].get(k);
-    csv << "\n";
-  }
+  std::ostringstream md;
+  std::vector<RunResult> measured;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (have[i]) measured.push_back(results[i]);
+  const std::string csv = learning::runsCsv(measured);
   std::string command = "ompl_dqn reproduce";
   for (const std::string& a : args) command += " " + a;
   md << "# The paper's experiment, rerun\n\n"
@@ -664,7 +612,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
       std::map<std::string, std::vector<std::vector<double>>> curves;
       for (const std::string replay : {"uniform", "screened"})
         for (const RunResult* r : select(setting, kn, replay))
-          curves[replay].push_back(lossCurve((runs / (r->spec.name() + ".model.csv")).string()));
+          curves[replay].push_back(lossCurve((runs / (r->run.name() + ".model.csv")).string()));
       if (curves.empty()) continue;
       const std::string name = "figure3_" + setting + "_" + kn + ".png";
       figure3((figures / name).string(), "Figure 3 form: TD loss, " + kn + " maps, " + setting + " setting",
@@ -681,7 +629,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
       md << "\n\n";
     }
   }
-  if (o.ablations) {
+  if (plan.hasAblations()) {
     md << "## Ablations of the defaults (screened replay)\n\n| Kind | Arm | Plain greedy, " << o.testMaps
        << " maps (%) | DQNPlanner, " << o.testMaps
        << " maps (%) | Median length / optimal | Training time (s) |\n|---|---|---|---|---|---|\n";
@@ -706,7 +654,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
      << " minutes of training time in all (each run on one core, " << o.jobs
      << " at a time). This invocation took " << total / 60.0
      << " minutes; runs already on disk (`reproduce/runs/`) are reused, not retrained.\n";
-  maps::writeFileAtomically((figures / "runs.csv").string(), [&](std::ostream& f) { f << csv.str(); });
+  maps::writeFileAtomically((figures / "runs.csv").string(), [&](std::ostream& f) { f << csv; });
   maps::writeFileAtomically((out / "RESULTS.md").string(), [&](std::ostream& f) { f << md.str(); });
   std::cout << "wrote " << (out / "RESULTS.md").string() << ", " << (figures / "runs.csv").string()
             << " and the figures in " << figures.string() << "\n";

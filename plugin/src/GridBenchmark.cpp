@@ -3,15 +3,22 @@
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 #include "ompl_dqn/plugin/PlannerFactory.h"
@@ -48,6 +55,21 @@ void GridBenchmarkConfig::validate() const {
       throw std::invalid_argument("benchmark: start or goal outside the map in query '" + q.label + "'");
   }
   const auto names = plannerNames();
+  const auto lower = [](std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+  };
+  for (const auto& [model, file] : models)
+    for (const std::string& n : names)
+      if (lower(n) == lower(model) || lower(n) == lower(model + "_plain"))
+        throw std::invalid_argument("benchmark: the model name '" + model + "' collides with the planner '" +
+                                    n +
+                                    "' (names are compared case-insensitively): give the model another name");
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (lower(planners[i]) == lower(planners[j]))
+        throw std::invalid_argument("benchmark: the planner name '" + planners[i] +
+                                    "' is given twice (names are compared case-insensitively)");
   for (const std::string& p : planners) {
     const auto t = types.find(p);
     const std::string& type = t == types.end() ? p : t->second;
@@ -121,6 +143,7 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   std::map<const ob::Planner*, std::size_t> runIndex;
   std::map<const ob::Planner*, std::size_t> currentQuery;
   b.setPreRunEvent([&](const ob::PlannerPtr& planner) {
+    if (config.stop && config.stop()) throw BenchmarkStopped();
     const std::size_t q = runIndex[planner.get()]++ / config.runsPerQuery;
     currentQuery[planner.get()] = q;
     const GridQuery& query = config.queries[q];
@@ -151,7 +174,12 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   ot::Benchmark::Request req(config.timeLimit, config.memoryLimit,
                              static_cast<unsigned>(config.queries.size() * config.runsPerQuery), 0.05,
                              config.progress, false, false);
-  b.benchmark(req);
+  try {
+    b.benchmark(req);
+  } catch (const BenchmarkStopped&) {
+    ompl::msg::restorePreviousOutputHandler();  // the benchmark silenced OMPL's output while it ran
+    throw;
+  }
   // The log goes to a temporary file renamed into place, so an interrupted run never leaves a partial one.
   if (!config.logFile.empty())
     maps::writeFileAtomically(config.logFile, [&](std::ostream& out) {
@@ -233,6 +261,50 @@ std::string summaryMarkdown(const std::string& title, const std::vector<PlannerS
         "Solutions of unsolvable queries: paths reported where the grid proves none exists (slips through "
         "pinches).\n";
   return md.str();
+}
+
+std::string statisticsFailure(const ProgramResult& result) {
+  if (result.succeeded()) return {};
+  const std::string said = lastLine(result.errorOutput);
+  const bool full = result.errorOutput.find("disk is full") != std::string::npos ||
+                    result.errorOutput.find(std::strerror(ENOSPC)) != std::string::npos;
+  if (full) return "disk full (ompl_benchmark_statistics: " + said + ")";
+  const std::string how = result.signal != 0 ? "killed by signal " + std::to_string(result.signal)
+                                             : "exit " + std::to_string(result.exitCode);
+  return "ompl_benchmark_statistics failed (" + how + ")" + (said.empty() ? "" : ": " + said);
+}
+
+namespace {
+ProgramResult runStatistics(const std::vector<std::string>& args, const std::string& db) {
+  try {
+    return runProgram("ompl_benchmark_statistics", args);
+  } catch (const ProgramNotFound&) {
+    throw maps::FileError(db,
+                          "ompl_benchmark_statistics is not installed (it comes with Debian's ompl-demos; "
+                          "scripts/install_deps.sh)");
+  }
+}
+}  // namespace
+
+void requireBenchmarkStatistics(const std::string& db) {
+  const ProgramResult result = runStatistics({"--help"}, db);
+  if (!result.succeeded()) throw maps::FileError(db, statisticsFailure(result));
+}
+
+void writeBenchmarkDatabase(const std::string& log, const std::string& db) {
+  const std::string tmp = db + ".tmp." + std::to_string(::getpid());
+  std::remove(tmp.c_str());
+  // "--database=" and "--" keep names that start with '-' from being read as options.
+  const ProgramResult result = runStatistics({"--database=" + tmp, "--", log}, db);
+  if (const std::string why = statisticsFailure(result); !why.empty()) {
+    std::remove(tmp.c_str());
+    throw maps::FileError(db, why);
+  }
+  if (std::rename(tmp.c_str(), db.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw maps::FileError(db, std::string("cannot rename the database into place: ") + std::strerror(err));
+  }
 }
 
 }  // namespace ompl_dqn::plugin

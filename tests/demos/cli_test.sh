@@ -49,6 +49,50 @@ expect 2 "train without --output" -- "$bin" train
 expect 2 "train with a negative learning rate" -- "$bin" train --output "$tmp/x.model" --lr -1
 expect 2 "train with a batch larger than the buffer" -- "$bin" train --output "$tmp/x.model" --batch 600 --buffer 500
 expect 2 "train with a bad replay" -- "$bin" train --output "$tmp/x.model" --replay prioritised
+# Every numeric train option has a range, checked before work starts: one line naming the option and range.
+train_refuses() {  # train_refuses "MESSAGE PART" OPTIONS...
+  local part=$1
+  shift
+  expect 2 "train $*" -- "$bin" train --output "$tmp/x.model" "$@"
+  expect_err_line "$part"
+}
+train_refuses "--buffer must be an integer in \[1, 10000000\], got '-1'" --buffer -1
+train_refuses "--buffer must be an integer" --buffer 1e8
+train_refuses "--batch must be an integer in \[1, 4096\], got '-1'" --batch -1
+train_refuses "--seed must be an integer in \[0, 2^64-1\], got '-1'" --seed -1
+train_refuses "--pairs must be paper, corners or free, got '-1'" --pairs -1
+train_refuses "--size must be an integer in \[3, 1024\], got '100000'" --size 100000
+train_refuses "--draw-budget must be a number in \[1, 1000\], got 'inf'" --draw-budget inf
+train_refuses "--draw-budget must be a number in \[1, 1000\], got '1e15'" --draw-budget 1e15
+train_refuses "--hidden must be 1 to 16 layer sizes" --hidden "$(printf '8,%.0s' $(seq 63))8"
+train_refuses "--min-pair-distance must be a number in \[0, 10000\], got 'inf'" --min-pair-distance inf
+train_refuses "--min-pair-distance 100 exceeds the training worlds' diagonal" --min-pair-distance 100
+train_refuses "--curriculum-start must be a number in \[1, 10000\], got 'inf'" --curriculum-start inf
+train_refuses "--buffer 10000000: transitions of 8453 floats need" --buffer 10000000 --radius 32
+train_refuses "--episodes must be an integer in \[1, 100000000\], got 'nan'" --episodes nan
+[ -e "$tmp/x.model" ] && { echo "FAIL: a refused train wrote a model"; fails=$((fails + 1)); }
+# Outputs are checked before the work starts, one writer holds OUTPUT.lock, stale temporaries are removed.
+micro=(--episodes 3 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0 --size 5 --max-obstacles 3)
+expect 2 "train --output into a directory name" -- "$bin" train "${micro[@]}" --output "$tmp/outdir/"
+expect_err_line "--output must be a file name"
+expect 1 "train --output in a missing directory" -- "$bin" train "${micro[@]}" --output "$tmp/missing/x.model"
+expect_err_line "cannot write $tmp/missing/x.model: directory $tmp/missing"
+mkdir "$tmp/isdir.model"
+expect 1 "train --output naming a directory" -- "$bin" train "${micro[@]}" --output "$tmp/isdir.model"
+expect_err_line "cannot write $tmp/isdir.model: it is a directory"
+exec 9>"$tmp/locked.model.lock"
+flock 9
+expect 1 "a second writer of one output" -- "$bin" train "${micro[@]}" --output "$tmp/locked.model"
+expect_err_line "locked.model is being written by another run"
+exec 9>&-
+[ -e "$tmp/locked.model" ] || [ -e "$tmp/locked.model.csv" ] && { echo "FAIL: the refused writer wrote"; fails=$((fails + 1)); }
+expect 0 "the output once the lock is free" -- "$bin" train "${micro[@]}" --output "$tmp/locked.model"
+: >"$tmp/stale.model.csv.tmp.999999"
+: >"$tmp/stale.model.tmp.$$"
+expect 0 "a run after a killed one" -- "$bin" train "${micro[@]}" --output "$tmp/stale.model"
+[ -e "$tmp/stale.model.csv.tmp.999999" ] && { echo "FAIL: a dead run's temporary was left"; fails=$((fails + 1)); }
+[ -e "$tmp/stale.model.tmp.$$" ] || { echo "FAIL: a live process's temporary was removed"; fails=$((fails + 1)); }
+rm -f "$tmp/stale.model.tmp.$$"
 tiny=(--pool 10 --eval-every 10 --eval-maps 4 --warmup 50 --buffer 500 --batch 16 --hidden 16,16 --checkpoint-every 10)
 expect 0 "a tiny training run" -- "$bin" train --episodes 30 "${tiny[@]}" --output "$tmp/m.model"
 for f in m.model m.model.csv m.model.ckpt m.model.png; do
@@ -144,6 +188,124 @@ ompl_benchmark_statistics "$tmp/s0.log" "$tmp/s1.log" -d "$tmp/all.db" >/dev/nul
 runs=$(sqlite3 "$tmp/all.db" "SELECT COUNT(*) FROM runs")
 [ "$runs" = 16 ] || { echo "FAIL: merged shards hold $runs runs, expected 16"; fails=$((fails + 1)); }
 grep -q "| GridAStar | 4 | 100.0 % |" "$tmp/s0.md" || { echo "FAIL: summary row"; cat "$tmp/s0.md"; fails=$((fails + 1)); }
+
+# --- benchmark, plan and convert: hostile outputs and option values (issue 10) ---
+# A quote in --output or in an experiment file's output is a character of the name, never shell syntax; no
+# stray benchmark.db lands in the working directory.
+mkdir -p "$tmp/cwd" "$tmp/O'Brien"
+abs_bin=$(realpath "$bin")
+hostile="$tmp/O'Brien/r'; touch PWNED; echo '"
+(cd "$tmp/cwd" && "$abs_bin" benchmark --random 40 --maps 2 --planners GridAStar --time 0.2 --output "$hostile" \
+  >/dev/null 2>&1) || { echo "FAIL: benchmark_output_with_quotes_runs_no_shell: exit $?"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/PWNED" ] || { echo "FAIL: a quote in --output ran a shell command"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/benchmark.db" ] || { echo "FAIL: benchmark left benchmark.db in the cwd"; fails=$((fails + 1)); }
+[ -s "$hostile.db" ] || { echo "FAIL: no database for an output with quotes"; fails=$((fails + 1)); }
+printf '[problem]\nrandom = 40\nmaps = 2\n[benchmark]\ntime_limit = 0.2\noutput = r'"'"'; touch PWNED; echo '"'"'\n[planner]\ngridastar =\n' \
+  >"$tmp/cwd/inject.ini"
+(cd "$tmp/cwd" && "$abs_bin" benchmark --config inject.ini >/dev/null 2>&1) ||
+  { echo "FAIL: benchmark_config_output_with_quotes_runs_no_shell: exit $?"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/PWNED" ] || { echo "FAIL: a quote in an experiment's output ran a shell command"; fails=$((fails + 1)); }
+[ -s "$tmp/cwd/r'; touch PWNED; echo '.db" ] || { echo "FAIL: no database for the experiment"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/benchmark.db" ] || { echo "FAIL: benchmark left benchmark.db in the cwd"; fails=$((fails + 1)); }
+expect 1 "benchmark_without_ompl_benchmark_statistics" -- env PATH=/nonexistent "$bin" benchmark --random 40 \
+  --maps 2 --planners GridAStar --time 0.2 --output "$tmp/nostat"
+tail -n 1 "$tmp/err" | grep -q "nostat.db: ompl_benchmark_statistics is not installed" ||
+  { echo "FAIL: a missing ompl_benchmark_statistics is not named"; cat "$tmp/err"; fails=$((fails + 1)); }
+! grep -q " at line [0-9]* in " "$tmp/err" ||
+  { echo "FAIL: ompl_messages_carry_no_build_path"; cat "$tmp/err"; fails=$((fails + 1)); }
+
+# Every numeric option of benchmark has a range, checked before work starts (exit 2 naming option and range).
+for bad in "--runs -1" "--maps -1" "--size 100000" "--time 0" "--time -1" "--time nan" "--memory inf" \
+  "--seed -1" "--pairs 0" "--maps 100000 --size 2000"; do
+  expect 2 "benchmark_option_ranges: $bad" -- "$bin" benchmark --random 40 $bad --planners GridAStar --output "$tmp/rng"
+  expect_err_line "${bad%% *}"
+done
+grep -q "must be in \[1, 100000\], got -1" <("$bin" benchmark --random 40 --runs -1 --output "$tmp/rng" 2>&1) ||
+  { echo "FAIL: --runs -1 does not state the range"; fails=$((fails + 1)); }
+"$bin" benchmark --help | tr -s " \n" " " | grep -q "runs of each planner on each query \[1, 100000\]" ||
+  { echo "FAIL: benchmark --help states no range"; fails=$((fails + 1)); }
+# Outputs are checked before the work starts.
+expect 2 "benchmark_output_without_a_file_name: ''" -- "$bin" benchmark --random 40 --output ""
+expect_err_line "--output"
+expect 2 "benchmark_output_without_a_file_name: dir/" -- "$bin" benchmark --random 40 --output "$tmp/outdir/"
+expect_err_line "--output"
+ls -A "$tmp/outdir" 2>/dev/null | grep -q . && { echo "FAIL: benchmark --output dir/ wrote files"; fails=$((fails + 1)); }
+mkdir -p "$tmp/taken.log"
+expect 1 "benchmark_output_that_is_a_directory" -- "$bin" benchmark --random 40 --maps 2 --output "$tmp/taken"
+expect_err_line "taken.log: --output: exists and is not a regular file"
+# A model may not take a planner's name (two identical rows before).
+expect 2 "benchmark_model_named_like_a_planner" -- "$bin" benchmark --random 40 --maps 2 --planners GridAStar \
+  --model gridastar="$tmp/m.model" --output "$tmp/coll"
+expect_err_line "collides with the planner 'GridAStar'"
+# Experiment files are read with Boost.Program_options' config parser; the command line overrides them.
+printf '[problem]\nrandom = 40\nmaps = 2\nsize = 7\n[benchmark]\nrun_count = -3\noutput = neg\n[planner]\ngridastar =\n' \
+  >"$tmp/neg.ini"
+expect 2 "benchmark_config_values_are_range_checked" -- "$bin" benchmark --config "$tmp/neg.ini"
+expect_err_line "--runs must be in"
+expect 0 "benchmark_command_line_overrides_config" -- "$bin" benchmark --config "$tmp/neg.ini" --runs 2 --size 9 \
+  --time 0.2
+grep -q "| gridastar | 4 |" "$tmp/neg.md" && grep -q "9x9" "$tmp/neg.md" ||
+  { echo "FAIL: command-line --runs/--size did not override the file"; cat "$tmp/neg.md"; fails=$((fails + 1)); }
+printf '[problem]\nrandom = 40\ncolour = red\n[planner]\ngridastar =\n' >"$tmp/key.ini"
+expect 1 "benchmark_config_with_an_unknown_key" -- "$bin" benchmark --config "$tmp/key.ini" --output "$tmp/key"
+expect_err_line "key.ini: \[problem\] has no key 'colour'"
+
+# SIGTERM stops a long benchmark between two runs: exit 130, no outputs.
+"$bin" benchmark --random 40 --maps 500 --planners RRTConnect,GridAStar --runs 20 --time 0.5 --output "$tmp/long" \
+  >/dev/null 2>"$tmp/long.err" &
+pid=$!
+for _ in $(seq 300); do grep -q "^benchmark: " "$tmp/long.err" && break; sleep 0.1; done
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+[ "$rc" = 130 ] || { echo "FAIL: benchmark_stops_on_sigterm: exit $rc"; cat "$tmp/long.err"; fails=$((fails + 1)); }
+ls "$tmp"/long.* 2>/dev/null | grep -v long.err && { echo "FAIL: a stopped benchmark left outputs"; fails=$((fails + 1)); }
+
+# plan and convert: ranged options, a --png that is not .png, the length ratio of approximate and zero-length
+# solutions.
+for bad in "--time 0" "--time -1" "--time nan" "--size 100000" "--seed -1"; do
+  expect 2 "plan_option_ranges: $bad" -- "$bin" plan --planner GridAStar --random 40 $bad
+  expect_err_line "${bad%% *} must be in"
+done
+expect 2 "plan_option_ranges: --random -1" -- "$bin" plan --planner GridAStar --random -1
+expect_err_line "--random must be in"
+expect 2 "plan_option_ranges: --random 399 on 20 x 20" -- "$bin" plan --planner GridAStar --random 399
+expect_err_line "--random must be in \[0, SIZE x SIZE - 2\] = \[0, 398\]"
+expect 2 "plan_png_must_end_in_png" -- "$bin" plan --planner GridAStar --random 40 --png "$tmp/p.txt"
+expect_err_line "must end in .png"
+[ ! -e "$tmp/p.txt" ] || { echo "FAIL: plan wrote a PNG into p.txt"; fails=$((fails + 1)); }
+expect 1 "plan_png_in_a_missing_directory" -- "$bin" plan --planner GridAStar --random 40 --png "$tmp/none/p.png"
+expect_err_line "none/p.png: --png: cannot create it"
+expect 0 "plan_start_equals_goal_has_ratio_1" -- "$bin" plan --planner GridAStar --random 40 --start 3,3 --goal 3,3
+grep -q "optimal 0.00 m (ratio 1.000)" "$tmp/out" || { echo "FAIL: start = goal ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 3 "plan_approximate_solution_has_no_ratio" -- "$bin" plan --planner GridGreedy --random 200 --seed 2
+grep -q "Approximate solution" "$tmp/out" && grep -q "(ratio n/a, approximate)" "$tmp/out" ||
+  { echo "FAIL: approximate ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 2 "convert_cell_pixels_range" -- "$bin" convert "$tmp/bad.map" "$tmp/c.png" --cell-pixels -1
+expect_err_line "--cell-pixels must be in \[0, 64\]"
+
+# --- h3 (issue 10, items 5-7): hostile map files get one line naming the file and the true reason, exit 1;
+# --max-cells is range-checked and raises or lowers the readers' one grid-size limit.
+printf 'discretization(cells): 65536 65536\nstart(cells): 0 0\nend(cells): 1 1\nenvironment:\n0 0\n' >"$tmp/huge.txt"
+expect 1 "convert a 91-byte grid text claiming 65536 x 65536 cells" -- "$bin" convert "$tmp/huge.txt" "$tmp/o.png"
+expect_err_line "huge.txt: the grid would be 65536 x 65536"
+printf 'type octile\nheight 3\nwidth 3\nmap\n...\n...\n...\n' >"$tmp/small.map"
+expect 1 "plan on a map above --max-cells" -- "$bin" plan --map "$tmp/small.map" --planner GridAStar \
+  --start 0,0 --goal 2,2 --max-cells 8
+expect_err_line "small.map: the grid would be 3 x 3 = 9 cells"
+expect 2 "convert with --max-cells 0" -- "$bin" convert "$tmp/small.map" "$tmp/o.png" --max-cells 0
+expect 2 "convert with --inflate 1e30" -- "$bin" convert "$tmp/small.map" "$tmp/o.png" --inflate 1e30
+printf 'P2 2 2 255 254 254 254 254\n' >"$tmp/m.pgm"
+printf 'image: m.pgm\nresolution: 1e308\norigin: [0, 0, 0]\n' >"$tmp/far.yaml"
+expect 1 "convert a ROS map of resolution 1e308" -- "$bin" convert "$tmp/far.yaml" "$tmp/o.png"
+expect_err_line "far.yaml: resolution 1e+308 m is outside"
+printf 'type octile\nheight 1\nwidth 1\nmap\n\033]0;x\007\n' >"$tmp/esc.map"
+expect 1 "convert a map whose row holds terminal escapes" -- "$bin" convert "$tmp/esc.map" "$tmp/o.png"
+if grep -q $'\033' "$tmp/err"; then echo "FAIL: an error echoed a raw escape byte"; fails=$((fails + 1)); fi
+ln -s loop2.map "$tmp/loop1.map" && ln -s loop1.map "$tmp/loop2.map"
+expect 1 "convert a symlink loop" -- "$bin" convert "$tmp/loop1.map" "$tmp/o.png"
+expect_err_line "loop1.map: cannot open for reading (a loop of symbolic links)"
+# --- end h3
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <sqlite3.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "../maps/TempDir.h"
@@ -41,7 +41,8 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   c.planners = {"RRTConnect", "GridAStar", "GridDijkstra"};
   c.runsPerQuery = 2;
   c.timeLimit = 1.0;
-  c.logFile = dir.file("b.log");
+  std::filesystem::create_directories(dir.file("runs/O'Brien"));
+  c.logFile = dir.file("runs/O'Brien/b.log");  // a quote in the path is an ordinary character
   std::size_t pathsSeen = 0;
   const plugin::GridBenchmarkResult r =
       plugin::runGridBenchmark(c, [&](const std::string&, std::size_t,
@@ -62,9 +63,10 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
     EXPECT_EQ(n, 2);
   }
 
-  const std::string db = dir.file("b.db");
-  const std::string cmd = "ompl_benchmark_statistics " + c.logFile + " -d " + db + " > /dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string db = dir.file("runs/O'Brien/b.db");
+  const bool strayBefore = std::filesystem::exists("benchmark.db");
+  plugin::writeBenchmarkDatabase(c.logFile, db);
+  EXPECT_EQ(std::filesystem::exists("benchmark.db"), strayBefore);  // no database in the working directory
   EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM runs"), 18);
   EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM plannerConfigs"), 3);
   EXPECT_EQ(countRows(db, "SELECT COUNT(DISTINCT query) FROM runs"), 3);
@@ -78,4 +80,37 @@ TEST(GridBenchmark, RejectsMixedExtentsAndUnknownPlanners) {
   c.planners = {"GridAStar"};
   c.queries.push_back({std::make_shared<maps::OccupancyGrid>(6, 5), {0, 0}, {4, 4}, "b"});
   EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+TEST(GridBenchmark, RefusesAModelNamedLikeAPlannerAndDuplicateNames) {
+  plugin::GridBenchmarkConfig c;
+  c.queries.push_back({std::make_shared<maps::OccupancyGrid>(5, 5), {0, 0}, {4, 4}, "a"});
+  c.planners = {"GridAStar", "gridastar", "gridastar_plain"};
+  c.models = {{"gridastar", "m.model"}};
+  try {
+    c.validate();
+    FAIL() << "a model named like a planner was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("model name 'gridastar' collides with the planner 'GridAStar'"),
+              std::string::npos)
+        << e.what();
+  }
+  c.models.clear();
+  c.planners = {"GridAStar", "RRTConnect", "gridASTAR"};
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c.planners = {"GridAStar", "RRTConnect"};
+  EXPECT_NO_THROW(c.validate());
+}
+
+TEST(GridBenchmark, AStopRequestEndsTheBenchmarkBetweenRuns) {
+  plugin::GridBenchmarkConfig c;
+  c.queries.push_back({std::make_shared<maps::OccupancyGrid>(5, 5), {0, 0}, {4, 4}, "a"});
+  c.planners = {"GridAStar"};
+  c.runsPerQuery = 100;
+  int polls = 0;
+  c.stop = [&] { return ++polls == 3; };
+  ompl::msg::OutputHandler* before = ompl::msg::getOutputHandler();
+  EXPECT_THROW(plugin::runGridBenchmark(c), plugin::BenchmarkStopped);
+  EXPECT_EQ(polls, 3);                               // polled before each run, stopped before the third
+  EXPECT_EQ(ompl::msg::getOutputHandler(), before);  // OMPL's output is restored
 }

@@ -38,4 +38,14 @@ class InvalidArgument : public MapError {
   using MapError::MapError;
 };
 
+/// \brief \p text as a short quoted excerpt for an error message: at most \p maxChars characters of it in
+/// single quotes, control and non-ASCII bytes escaped as \\xHH (and \\ and ' escaped), "..." appended when
+/// cut. Every reader quotes file content through this, so no message echoes a long line, a terminal escape
+/// sequence or a NUL byte.
+std::string quoteExcerpt(const std::string& text, std::size_t maxChars = 40);
+
+/// \brief quoteExcerpt() without the quotes (and with ' kept as it is), for printing stored text such as a
+/// model's metadata.
+std::string escapeExcerpt(const std::string& text, std::size_t maxChars);
+
 }  // namespace ompl_dqn::maps

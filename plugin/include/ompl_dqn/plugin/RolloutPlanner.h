@@ -24,7 +24,8 @@ namespace ompl_dqn::plugin {
 /// Parameters: `max_steps` (0: 4 (W + H)), `mask_invalid`, `avoid_revisits`, `fallback` ("none" or "search":
 /// when the rollout fails, weighted A* from the start with equal f ordered by the policy's scores, complete
 /// on the grid, at most `fallback_weight` (default 1.5, >= 1) times optimal), `cell_size` (metres, for
-/// problems without a grid checker). With every safeguard off it is the plain greedy policy. Statuses:
+/// problems without a grid checker; the bounds may span at most kMaxLazyCells of them, else solve() returns
+/// ABORT with an error naming cell_size). With every safeguard off it is the plain greedy policy. Statuses:
 /// INVALID_START / INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that
 /// cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
 /// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
@@ -32,6 +33,8 @@ namespace ompl_dqn::plugin {
 /// INTEGER", "fallback used BOOLEAN" and "expansions INTEGER" go into OMPL benchmark logs.
 class RolloutPlanner : public ompl::base::Planner {
  public:
+  /// \brief The most cells of side `cell_size` a problem without a grid checker may span (256 MB of cells).
+  static constexpr long long kMaxLazyCells = 1LL << 28;
   /// \brief A planner named \p name.
   RolloutPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name);
 
@@ -78,7 +81,7 @@ class RolloutPlanner : public ompl::base::Planner {
   virtual learning::FrameFn tieFrame() const { return {}; }
 
  private:
-  const maps::OccupancyGrid& cells();
+  const maps::OccupancyGrid* cells();
   learning::RolloutOptions options_;
   double cellSize_{0.1};
   std::shared_ptr<maps::OccupancyGrid> lazy_;  // cells asked of a foreign validity checker (Unknown: not yet)
