@@ -6,6 +6,7 @@ ompl_dqn_library(maps
   src/GridSearch.cpp
   src/GridSegment.cpp
   src/Image.cpp
+  src/MapFamilies.cpp
   src/MapFile.cpp
   src/MovingAI.cpp
   src/OccupancyGrid.cpp

@@ -20,7 +20,8 @@ ompl_dqn_test(test_maps
   maps/RandomWorldTest.cpp
   maps/FormatsTest.cpp
   maps/OctoMapProjectionTest.cpp
-  maps/HostileInputTest.cpp)
+  maps/HostileInputTest.cpp
+  maps/MapFamiliesTest.cpp)
 target_include_directories(test_maps SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(test_maps PRIVATE ${OCTOMAP_LIBRARIES} PkgConfig::CAIRO)
 
