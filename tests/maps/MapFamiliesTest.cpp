@@ -255,7 +255,9 @@ TEST(MapFamilies, RendersOnePngOfEachFamilyForInspection) {
   // Written next to the test binary (the build tree) so a person can look at them; not compared.
   Rng rng(2);
   for (MapFamily f : allMapFamilies()) {
-    const OccupancyGrid g = generateMapFamily(f, sized(96, 64), rng);
+    MapFamilyOptions o = sized(96, 64);
+    o.corridorWidth = 2;
+    const OccupancyGrid g = generateMapFamily(f, o, rng);
     RenderOptions options;
     options.title = mapFamilyName(f);
     const Query q = drawQuery(g, rng, 40.0);
