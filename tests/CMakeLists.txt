@@ -14,6 +14,7 @@ function(ompl_dqn_test name)
 endfunction()
 
 ompl_dqn_test(test_maps
+  maps/AtomicFileTest.cpp
   maps/OccupancyGridTest.cpp
   maps/GridSearchTest.cpp
   maps/GridSegmentTest.cpp

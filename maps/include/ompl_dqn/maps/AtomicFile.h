@@ -8,9 +8,10 @@
 
 namespace ompl_dqn::maps {
 
-/// \brief Calls \p write with a binary stream on a temporary file beside \p file, flushes it, then renames it
-/// over \p file. On any failure (including an exception from \p write) the temporary file is removed,
-/// \p file is left as it was, and FileError (or the exception) propagates.
+/// \brief Calls \p write with a binary stream, writes what it wrote to a temporary file beside \p file
+/// (`FILE.tmp.PID`), syncs it, then renames it over \p file. On any failure (including an exception from
+/// \p write) the temporary file is removed, \p file is left as it was, and FileError (naming \p file with
+/// the system's reason: "No space left on device", "File too large", ...) or the exception propagates.
 void writeFileAtomically(const std::string& file, const std::function<void(std::ostream&)>& write);
 
 }  // namespace ompl_dqn::maps
