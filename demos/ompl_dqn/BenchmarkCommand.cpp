@@ -37,15 +37,6 @@ constexpr long long kMaxWorldCells = 100000000;  // all random worlds together
 constexpr long long kMaxRunsPerQuery = 100000;
 constexpr double kMaxRuns = 1e8;  // planners x queries x runs
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // Random start/goal pairs on free cells, connected, at least minDistance cells apart (optimal length).
 std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::OccupancyGrid>& grid,
                                            std::size_t count, double minDistance, maps::Rng& rng) {
@@ -118,7 +109,7 @@ std::string lowerCase(std::string s) {
 void addExperimentPlanner(const std::string& file, const std::string& name, const std::string& value,
                           Experiment& x) {
   std::map<std::string, std::string> params;
-  for (const std::string& kv : splitList(value)) {
+  for (const std::string& kv : splitCommaList(value)) {
     const auto colon = kv.find(':');
     if (colon == std::string::npos || colon == 0)
       throw maps::FormatError(file, "planner '" + name + "': parameters are key:value, got '" + kv + "'");
@@ -340,7 +331,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   plugin::GridBenchmarkConfig config;
   config.experimentName = title;
   config.queries = queries;
-  config.planners = splitList(vm["planners"].as<std::string>());
+  config.planners = splitCommaList(vm["planners"].as<std::string>());
   if (experiment) {
     config.planners = experiment->planners;
     config.types = experiment->types;

@@ -32,15 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 using learning::Interval;
 
-// A map kind of the paper, with its reported success rates (20 maps, one run each).
-struct Kind {
-  std::string name;
-  int obstacles;
-  double paperUniform, paperScreened;  // the paper's DQN and improved DQN
-  std::uint64_t protocolSeed, testSeed;
-};
-const std::vector<Kind> kKinds{{"complex", 75, 0.55, 0.70, 20211, 9000001},
-                               {"simple", 40, 0.75, 0.90, 20212, 9000002}};
+using Kind = learning::MapKind;
 
 struct Options {
   int seeds{5};
@@ -66,8 +58,7 @@ using RunSpec = learning::ExperimentRun;
 using RunResult = learning::RunMetrics;  // what one trained model did, as written to NAME.result
 
 const Kind& kindOf(const std::string& name) {
-  for (const Kind& k : kKinds)
-    if (k.name == name) return k;
+  if (const Kind* k = learning::findMapKind(name)) return *k;
   throw UsageError("--kinds: unknown kind '" + name + "' (complex, simple)");
 }
 
@@ -111,26 +102,6 @@ std::string signature(const RunSpec& r, const Options& o, const fs::path& runs) 
   std::ostringstream s;
   s << "episodes=" << c.episodes << ";protocol=" << o.protocolMaps << ";test=" << o.testMaps
     << ";eval=" << o.evalMaps << "/" << o.evalEvery << ";replay=" << c.replay << ";seed=" << c.seed;
-  return s.str();
-}
-
-std::string percent(double v, int digits = 1) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << 100.0 * v;
-  return s.str();
-}
-
-std::string withInterval(const Interval& i, bool asPercent = true, int digits = 1) {
-  if (i.n == 0 || !std::isfinite(i.mean)) return "–";
-  std::ostringstream s;
-  const auto f = [&](double x) {
-    std::ostringstream t;
-    t << std::fixed << std::setprecision(digits) << (asPercent ? 100.0 * x : x);
-    return t.str();
-  };
-  s << f(i.mean);
-  if (i.n > 1) s << " [" << f(i.low) << ", " << f(i.high) << "]";
   return s.str();
 }
 
@@ -233,62 +204,6 @@ std::vector<double> lossCurve(const std::string& csv) {
   return loss;
 }
 
-struct GreedyBaseline {
-  learning::PolicyOutcome protocolPlain, protocolSafe, testPlain, testSafe;
-};
-
-GreedyBaseline gridGreedy(const Kind& kind, const Options& o) {
-  const auto protocol = learning::protocolMaps(kind.obstacles, o.protocolMaps, kind.protocolSeed);
-  const auto test = learning::protocolMaps(kind.obstacles, o.testMaps, kind.testSeed);
-  const learning::ActionScorer g = learning::greedyDistanceScores;
-  return {learning::evaluatePolicy(protocol, g, learning::plainGreedy()),
-          learning::evaluatePolicy(protocol, g, learning::plannerSafeguards()),
-          learning::evaluatePolicy(test, g, learning::plainGreedy()),
-          learning::evaluatePolicy(test, g, learning::plannerSafeguards())};
-}
-
-// The interval clipped to the values the metric can take (a rate lies in [0, 1], a length ratio is >= 1):
-// with few seeds Student's t reaches past them.
-Interval clipped(Interval i, double lo, double hi) {
-  i.low = std::max(i.low, lo);
-  i.high = std::min(i.high, hi);
-  return i;
-}
-
-Interval over(const std::vector<const RunResult*>& rs, const std::string& key, double lo = 0.0,
-              double hi = 1.0) {
-  std::vector<double> v;
-  for (const RunResult* r : rs) v.push_back(r->get(key));
-  return clipped(learning::meanInterval(v), lo, hi);
-}
-
-// Paired differences screened - uniform over the seeds both have.
-Interval pairedDifference(const std::vector<const RunResult*>& screened,
-                          const std::vector<const RunResult*>& uniform, const std::string& key) {
-  std::vector<double> d;
-  for (const RunResult* s : screened)
-    for (const RunResult* u : uniform)
-      if (s->run.seed == u->run.seed) d.push_back(s->get(key) - u->get(key));
-  return clipped(learning::meanInterval(d), -1.0, 1.0);
-}
-
-// Mean [interval] of an episode metric over the seeds that reached it, and how many never did.
-std::string episodeCell(const std::vector<const RunResult*>& rs, const std::string& key) {
-  std::vector<double> reached;
-  int never = 0;
-  for (const RunResult* r : rs) {
-    const double e = r->get(key);
-    if (e > 0)
-      reached.push_back(e);
-    else
-      ++never;
-  }
-  std::ostringstream s;
-  s << withInterval(clipped(learning::meanInterval(reached), 0.0, INFINITY), false, 0);
-  if (never > 0) s << " (" << never << " never)";
-  return s.str();
-}
-
 void figure3(const std::string& file, const std::string& title,
              const std::map<std::string, std::vector<std::vector<double>>>& curves) {
   Panel panel{"episode", "mean TD loss per episode (log)", {}, true};
@@ -364,13 +279,6 @@ std::vector<std::string> pathFigures(const Kind& kind, const std::string& settin
     written.push_back(name);
   }
   return written;
-}
-
-std::string describeDefaults() {
-  std::ostringstream s;
-  for (const auto& [k, v] : learning::describeConfig(learning::TrainerConfig{}))
-    if (k != "seed" && k != "output") s << (s.tellp() > 0 ? ", " : "") << "`" << k << "`=" << v;
-  return s.str();
 }
 
 }  // namespace
@@ -489,8 +397,8 @@ int reproduceCommand(const std::vector<std::string>& args) {
         std::lock_guard<std::mutex> lock(printMutex);
         const std::size_t n = ++done;
         std::cerr << "[" << n << "/" << todo.size() << "] " << specs[i].name() << ": plain greedy "
-                  << percent(results[i].get("test_plain")) << " %, with safeguards "
-                  << percent(results[i].get("test_safeguards")) << " % on " << o.testMaps << " test maps ("
+                  << learning::percent(results[i].get("test_plain")) << " %, with safeguards "
+                  << learning::percent(results[i].get("test_safeguards")) << " % on " << o.testMaps << " test maps ("
                   << std::fixed << std::setprecision(0) << results[i].get("wall_time_s") << " s; ETA "
                   << elapsed / n * (todo.size() - n) / 60.0 << " min)\n";
       } catch (const std::exception& e) {
@@ -516,146 +424,41 @@ int reproduceCommand(const std::vector<std::string>& args) {
     return 0;
   }
 
-  // Report.
-  const auto select = [&](const std::string& setting, const std::string& kind, const std::string& replay) {
-    std::vector<const RunResult*> v;
-    for (std::size_t i = 0; i < specs.size(); ++i)
-      if (have[i] && specs[i].setting == setting && specs[i].kind == kind && specs[i].replay == replay)
-        v.push_back(&results[i]);
-    return v;
-  };
-  std::ostringstream md;
-  std::vector<RunResult> measured;
+  // Figures, then the report.
+  learning::ReportInput report;
+  report.command = "ompl_dqn reproduce";
+  for (const std::string& a : args) report.command += " " + a;
+  report.plan = plan;
+  report.protocolMaps = o.protocolMaps;
+  report.testMaps = o.testMaps;
+  report.evalMaps = o.evalMaps;
+  report.evalEvery = o.evalEvery;
+  for (const std::string setting : {"paper", "curriculum", "defaults"})
+    report.episodes[setting] = configFor({setting, "complex", "uniform", 1}, o, runs).episodes;
   for (std::size_t i = 0; i < specs.size(); ++i)
-    if (have[i]) measured.push_back(results[i]);
-  const std::string csv = learning::runsCsv(measured);
-  std::string command = "ompl_dqn reproduce";
-  for (const std::string& a : args) command += " " + a;
-  md << "# The paper's experiment, rerun\n\n"
-     << "Made by `" << command << "` (`scripts/run_reproduce.sh` runs the default). Every number below comes "
-     << "from that command; nothing here is typed by hand. Per-run figures: "
-     << "[`reproduce/runs.csv`](reproduce/runs.csv).\n\n"
-     << "- **Protocol.** Test maps are 20 x 20 random worlds with 75 (complex) or 40 (simple) obstacle "
-        "cells, "
-        "start top-left, goal bottom-right, solvable only (as in the paper's figures). \"20 maps\" is the "
-        "paper's protocol ("
-     << o.protocolMaps << " maps, seed " << kKinds[0].protocolSeed << "/" << kKinds[1].protocolSeed << "); \""
-     << o.testMaps << " maps\" are unseen maps from seeds " << kKinds[0].testSeed << "/" << kKinds[1].testSeed
-     << ". Training draws its maps from the run's seed (1.." << o.seeds
-     << "), and chooses the kept network on " << o.evalMaps << " evaluation maps (seed " << d.evalSeed
-     << ", every " << o.evalEvery << " episodes): never on the test maps.\n"
-     << "- **Policies.** *Plain greedy* is the paper's metric: argmax Q at every step, no safeguard; a "
-        "collision or "
-        "the step limit (4 (W + H) = 160 steps) is a failure. *DQNPlanner* is the same network with the "
-        "planner's "
-        "default safeguards (mask colliding moves, avoid revisits, no fallback search). *GridGreedy* is the "
-        "non-learned control (move to the free neighbour nearest the goal) under the same safeguards.\n"
-     << "- **Intervals** are 95 % Student-t intervals over the seeds (mean [low, high]); the difference "
-        "screened - uniform is paired by seed.\n"
-     << "- **Convergence.** *Loss converges*: the first episode from which the 100-episode moving average of "
-        "the TD loss stays within +-25 % of its final level (the mean of the last tenth of the episodes). "
-        "*Evaluation at paper's improved*: the first greedy evaluation (on the evaluation maps, of the kind) "
-        "at "
-        "or above the paper's improved success (70 % complex, 90 % simple), and the evaluation from which "
-        "every later one stays there; \"never\" counts seeds that did not get there.\n"
-     << "- **Settings.** *paper*: the paper as written (fixed corners, reward (1) alone, squared loss, no "
-        "Double DQN, plain epsilon-greedy, one-step targets), "
-     << configFor({"paper", "complex", "uniform", 1}, o, runs).episodes
-     << " episodes. *curriculum*: the project's first defaults (start/goal pairs drawn over free space with "
-        "a distance curriculum, plain epsilon-greedy decaying over 50,000 steps, target sync 500, constant "
-        "learning rate), on the kind's maps only, "
-     << configFor({"curriculum", "complex", "uniform", 1}, o, runs).episodes
-     << " episodes: the setting where screening was seen to help. *defaults*: the project's defaults, "
-     << configFor({"defaults", "complex", "uniform", 1}, o, runs).episodes
-     << " episodes, with training worlds of " << d.maps.minObstacles
-     << " up to the kind's obstacle count. All defaults (recorded in every model file too): "
-     << describeDefaults() << ".\n\n";
-
-  std::vector<std::string> settingsShown = o.settings;
-  for (const std::string& setting : settingsShown) {
-    md << "## Setting: " << setting << "\n\n";
-    md << "| Kind | Replay | Plain greedy, " << o.protocolMaps << " maps (%) | Plain greedy, " << o.testMaps
-       << " maps (%) | DQNPlanner, " << o.testMaps
-       << " maps (%) | Median length / optimal (DQNPlanner) | "
-          "Loss converges (episode) | Best evaluation success (%) | Evaluation at paper's improved: first / "
-          "stays from (episode) | Training time (s) | Paper, 20 maps (%) |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    if (have[i]) report.runs.push_back(results[i]);
+  for (const std::string& kn : o.kinds)
+    report.baselines[kn] = learning::gridGreedyBaseline(kindOf(kn), o.protocolMaps, o.testMaps);
+  for (const std::string& setting : o.settings)
     for (const std::string& kn : o.kinds) {
-      const Kind& kind = kindOf(kn);
-      for (const std::string replay : {"uniform", "screened"}) {
-        const auto rs = select(setting, kn, replay);
-        if (rs.empty()) continue;
-        md << "| " << kn << " | " << replay << " (" << rs.size() << " seeds) | "
-           << withInterval(over(rs, "protocol_plain")) << " | " << withInterval(over(rs, "test_plain"))
-           << " | " << withInterval(over(rs, "test_safeguards")) << " | "
-           << withInterval(over(rs, "test_safeguards_length_ratio", 1.0, INFINITY), false, 3) << " | "
-           << withInterval(over(rs, "loss_converged_episode", 0.0, INFINITY), false, 0) << " | "
-           << withInterval(over(rs, "eval_best")) << " | " << episodeCell(rs, "eval_first_at_threshold")
-           << " / " << episodeCell(rs, "eval_stays_at_threshold") << " | "
-           << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " | "
-           << percent(replay == std::string("uniform") ? kind.paperUniform : kind.paperScreened, 0) << " |\n";
-      }
-      const auto s = select(setting, kn, "screened"), u = select(setting, kn, "uniform");
-      if (!s.empty() && !u.empty())
-        md << "| " << kn << " | **screened - uniform** (paired) | "
-           << withInterval(pairedDifference(s, u, "protocol_plain")) << " | "
-           << withInterval(pairedDifference(s, u, "test_plain")) << " | "
-           << withInterval(pairedDifference(s, u, "test_safeguards")) << " | | | | | | "
-           << percent(kind.paperScreened - kind.paperUniform, 0) << " |\n";
-      const GreedyBaseline g = gridGreedy(kind, o);
-      md << "| " << kn << " | GridGreedy (no learning) | " << percent(g.protocolPlain.successRate()) << " | "
-         << percent(g.testPlain.successRate()) << " | " << percent(g.testSafe.successRate()) << " | "
-         << std::fixed << std::setprecision(3) << g.testSafe.medianLengthRatio() << " | | | | | |\n";
-    }
-    md << "\n";
-    for (const std::string& kn : o.kinds) {
+      learning::ReportFigures& f = report.figures[{setting, kn}];
       std::map<std::string, std::vector<std::vector<double>>> curves;
-      for (const std::string replay : {"uniform", "screened"})
-        for (const RunResult* r : select(setting, kn, replay))
-          curves[replay].push_back(lossCurve((runs / (r->run.name() + ".model.csv")).string()));
-      if (curves.empty()) continue;
-      const std::string name = "figure3_" + setting + "_" + kn + ".png";
-      figure3((figures / name).string(), "Figure 3 form: TD loss, " + kn + " maps, " + setting + " setting",
-              curves);
-      md << "![Figure 3, " << kn << ", " << setting << "](reproduce/" << name << ")\n";
-    }
-    md << "\n";
-    for (const std::string& kn : o.kinds) {
-      const auto names = pathFigures(kindOf(kn), setting, o, runs, figures, 4);
-      if (names.empty()) continue;
-      md << "Plain greedy paths of seed 1 on the first " << names.size() << " " << kn
-         << " test maps (Figures 4-11 form; the paper draws only successes, these show both):\n\n";
-      for (const std::string& n : names) md << "<img src=\"reproduce/" << n << "\" width=\"240\"> ";
-      md << "\n\n";
-    }
-  }
-  if (plan.hasAblations()) {
-    md << "## Ablations of the defaults (screened replay)\n\n| Kind | Arm | Plain greedy, " << o.testMaps
-       << " maps (%) | DQNPlanner, " << o.testMaps
-       << " maps (%) | Median length / optimal | Training time (s) |\n|---|---|---|---|---|---|\n";
-    for (const std::string& kn : o.ablationKinds)
-      for (const std::string& arm : std::vector<std::string>{"defaults", "key=code+action", "cap=2",
-                                                             "double-dqn=off", "no-progress-term"}) {
-        const auto rs = select(arm, kn, "screened");
-        if (rs.empty()) continue;
-        md << "| " << kn << " | " << arm << " (" << rs.size() << " seeds) | "
-           << withInterval(over(rs, "test_plain")) << " | " << withInterval(over(rs, "test_safeguards"))
-           << " | " << withInterval(over(rs, "test_safeguards_length_ratio", 1.0, INFINITY), false, 3)
-           << " | " << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " |\n";
+      for (const RunResult& r : report.runs)
+        if (r.run.setting == setting && r.run.kind == kn)
+          curves[r.run.replay].push_back(lossCurve((runs / (r.run.name() + ".model.csv")).string()));
+      if (!curves.empty()) {
+        f.lossFigure = "figure3_" + setting + "_" + kn + ".png";
+        figure3((figures / f.lossFigure).string(),
+                "Figure 3 form: TD loss, " + kn + " maps, " + setting + " setting", curves);
       }
-    md << "\n";
-  }
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  double training = 0.0;
-  std::size_t shown = 0;
-  for (std::size_t i = 0; i < specs.size(); ++i)
-    if (have[i]) training += results[i].get("wall_time_s"), ++shown;
-  md << "Training the " << shown << " runs took " << std::fixed << std::setprecision(1) << training / 60.0
-     << " minutes of training time in all (each run on one core, " << o.jobs
-     << " at a time). This invocation took " << total / 60.0
-     << " minutes; runs already on disk (`reproduce/runs/`) are reused, not retrained.\n";
+      f.pathFigures = pathFigures(kindOf(kn), setting, o, runs, figures, 4);
+    }
+  report.jobs = o.jobs;
+  report.invocationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string csv = learning::runsCsv(report.runs);
+  const std::string md = learning::resultsMarkdown(report);
   maps::writeFileAtomically((figures / "runs.csv").string(), [&](std::ostream& f) { f << csv; });
-  maps::writeFileAtomically((out / "RESULTS.md").string(), [&](std::ostream& f) { f << md.str(); });
+  maps::writeFileAtomically((out / "RESULTS.md").string(), [&](std::ostream& f) { f << md; });
   std::cout << "wrote " << (out / "RESULTS.md").string() << ", " << (figures / "runs.csv").string()
             << " and the figures in " << figures.string() << "\n";
   return 0;

@@ -1,8 +1,13 @@
 #include "ompl_dqn/learning/ExperimentReport.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
+
+#include "ompl_dqn/learning/Rollout.h"
+#include "ompl_dqn/learning/TrainerConfig.h"
 
 namespace ompl_dqn::learning {
 
@@ -40,6 +45,241 @@ std::string runsCsv(const std::vector<RunMetrics>& runs) {
     csv << "\n";
   }
   return csv.str();
+}
+
+const std::vector<MapKind>& mapKinds() {
+  static const std::vector<MapKind> kinds{{"complex", 75, 0.55, 0.70, 20211, 9000001},
+                                          {"simple", 40, 0.75, 0.90, 20212, 9000002}};
+  return kinds;
+}
+
+const MapKind* findMapKind(const std::string& name) {
+  for (const MapKind& k : mapKinds())
+    if (k.name == name) return &k;
+  return nullptr;
+}
+
+GreedyBaseline gridGreedyBaseline(const MapKind& kind, int protocolMaps, int testMaps) {
+  const auto protocol = learning::protocolMaps(kind.obstacles, protocolMaps, kind.protocolSeed);
+  const auto test = learning::protocolMaps(kind.obstacles, testMaps, kind.testSeed);
+  const ActionScorer g = greedyDistanceScores;
+  return {evaluatePolicy(protocol, g, plainGreedy()), evaluatePolicy(protocol, g, plannerSafeguards()),
+          evaluatePolicy(test, g, plainGreedy()), evaluatePolicy(test, g, plannerSafeguards())};
+}
+
+std::string percent(double rate, int digits) {
+  if (!std::isfinite(rate)) return "–";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << 100.0 * rate;
+  return s.str();
+}
+
+namespace {
+
+using Runs = std::vector<const RunMetrics*>;
+
+std::string withInterval(const Interval& i, bool asPercent = true, int digits = 1) {
+  if (i.n == 0 || !std::isfinite(i.mean)) return "–";
+  std::ostringstream s;
+  const auto f = [&](double x) {
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(digits) << (asPercent ? 100.0 * x : x);
+    return t.str();
+  };
+  s << f(i.mean);
+  if (i.n > 1) s << " [" << f(i.low) << ", " << f(i.high) << "]";
+  return s.str();
+}
+
+// The interval clipped to the values the metric can take (a rate lies in [0, 1], a length ratio is >= 1):
+// with few seeds Student's t reaches past them.
+Interval clipped(Interval i, double lo, double hi) {
+  i.low = std::max(i.low, lo);
+  i.high = std::min(i.high, hi);
+  return i;
+}
+
+Interval over(const Runs& rs, const std::string& key, double lo = 0.0, double hi = 1.0) {
+  std::vector<double> v;
+  for (const RunMetrics* r : rs) v.push_back(r->get(key));
+  return clipped(meanInterval(v), lo, hi);
+}
+
+// Paired differences screened - uniform over the seeds both have.
+Interval pairedDifference(const Runs& screened, const Runs& uniform, const std::string& key) {
+  std::vector<double> d;
+  for (const RunMetrics* s : screened)
+    for (const RunMetrics* u : uniform)
+      if (s->run.seed == u->run.seed) d.push_back(s->get(key) - u->get(key));
+  return clipped(meanInterval(d), -1.0, 1.0);
+}
+
+// Mean [interval] of an episode metric over the seeds that reached it, and how many never did.
+std::string episodeCell(const Runs& rs, const std::string& key) {
+  std::vector<double> reached;
+  int never = 0;
+  for (const RunMetrics* r : rs) {
+    const double e = r->get(key);
+    if (e > 0)
+      reached.push_back(e);
+    else
+      ++never;
+  }
+  std::ostringstream s;
+  s << withInterval(clipped(meanInterval(reached), 0.0, INFINITY), false, 0);
+  if (never > 0) s << " (" << never << " never)";
+  return s.str();
+}
+
+// The defaults' settings as `key`=value, from describeConfig (without the seed and output of one run).
+std::string describeDefaults() {
+  std::ostringstream s;
+  for (const auto& [k, v] : describeConfig(TrainerConfig{}))
+    if (k != "seed" && k != "output") s << (s.tellp() > 0 ? ", " : "") << "`" << k << "`=" << v;
+  return s.str();
+}
+
+int episodesOf(const ReportInput& in, const std::string& setting) {
+  const auto it = in.episodes.find(setting);
+  return it == in.episodes.end() ? 0 : it->second;
+}
+
+void writeIntroduction(std::ostream& md, const ReportInput& in) {
+  const TrainerConfig d;
+  const std::vector<MapKind>& kinds = mapKinds();
+  md << "# The paper's experiment, rerun\n\n"
+     << "Made by `" << in.command << "` (`scripts/run_reproduce.sh` runs the default). Every number below "
+     << "comes from that command; nothing here is typed by hand. Per-run figures: "
+     << "[`reproduce/runs.csv`](reproduce/runs.csv).\n\n"
+     << "- **Protocol.** Test maps are 20 x 20 random worlds with 75 (complex) or 40 (simple) obstacle "
+        "cells, "
+        "start top-left, goal bottom-right, solvable only (as in the paper's figures). \"20 maps\" is the "
+        "paper's protocol ("
+     << in.protocolMaps << " maps, seed " << kinds[0].protocolSeed << "/" << kinds[1].protocolSeed << "); \""
+     << in.testMaps << " maps\" are unseen maps from seeds " << kinds[0].testSeed << "/" << kinds[1].testSeed
+     << ". Training draws its maps from the run's seed (1.." << in.plan.seeds
+     << "), and chooses the kept network on " << in.evalMaps << " evaluation maps (seed " << d.evalSeed
+     << ", every " << in.evalEvery << " episodes): never on the test maps.\n"
+     << "- **Policies.** *Plain greedy* is the paper's metric: argmax Q at every step, no safeguard; a "
+        "collision or "
+        "the step limit (4 (W + H) = 160 steps) is a failure. *DQNPlanner* is the same network with the "
+        "planner's "
+        "default safeguards (mask colliding moves, avoid revisits, no fallback search). *GridGreedy* is the "
+        "non-learned control (move to the free neighbour nearest the goal) under the same safeguards.\n"
+     << "- **Intervals** are 95 % Student-t intervals over the seeds (mean [low, high]); the difference "
+        "screened - uniform is paired by seed.\n"
+     << "- **Convergence.** *Loss converges*: the first episode from which the 100-episode moving average of "
+        "the TD loss stays within +-25 % of its final level (the mean of the last tenth of the episodes). "
+        "*Evaluation at paper's improved*: the first greedy evaluation (on the evaluation maps, of the kind) "
+        "at "
+        "or above the paper's improved success (70 % complex, 90 % simple), and the evaluation from which "
+        "every later one stays there; \"never\" counts seeds that did not get there.\n"
+     << "- **Settings.** *paper*: the paper as written (fixed corners, reward (1) alone, squared loss, no "
+        "Double DQN, plain epsilon-greedy, one-step targets), "
+     << episodesOf(in, "paper")
+     << " episodes. *curriculum*: the project's first defaults (start/goal pairs drawn over free space with "
+        "a distance curriculum, plain epsilon-greedy decaying over 50,000 steps, target sync 500, constant "
+        "learning rate), on the kind's maps only, "
+     << episodesOf(in, "curriculum")
+     << " episodes: the setting where screening was seen to help. *defaults*: the project's defaults, "
+     << episodesOf(in, "defaults") << " episodes, with training worlds of " << d.maps.minObstacles
+     << " up to the kind's obstacle count. All defaults (recorded in every model file too): "
+     << describeDefaults() << ".\n\n";
+}
+
+}  // namespace
+
+std::string resultsMarkdown(const ReportInput& in) {
+  const auto select = [&](const std::string& setting, const std::string& kind, const std::string& replay) {
+    Runs v;
+    for (const RunMetrics& r : in.runs)
+      if (r.run.setting == setting && r.run.kind == kind && r.run.replay == replay) v.push_back(&r);
+    return v;
+  };
+  const auto figuresOf = [&](const std::string& setting, const std::string& kind) {
+    const auto it = in.figures.find({setting, kind});
+    return it == in.figures.end() ? ReportFigures{} : it->second;
+  };
+  std::ostringstream md;
+  writeIntroduction(md, in);
+  for (const std::string& setting : in.plan.settings) {
+    md << "## Setting: " << setting << "\n\n";
+    md << "| Kind | Replay | Plain greedy, " << in.protocolMaps << " maps (%) | Plain greedy, " << in.testMaps
+       << " maps (%) | DQNPlanner, " << in.testMaps
+       << " maps (%) | Median length / optimal (DQNPlanner) | "
+          "Loss converges (episode) | Best evaluation success (%) | Evaluation at paper's improved: first / "
+          "stays from (episode) | Training time (s) | Paper, 20 maps (%) |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const std::string& kn : in.plan.kinds) {
+      const MapKind* kind = findMapKind(kn);
+      if (kind == nullptr) throw std::invalid_argument("unknown map kind '" + kn + "'");
+      for (const std::string replay : {"uniform", "screened"}) {
+        const auto rs = select(setting, kn, replay);
+        if (rs.empty()) continue;
+        md << "| " << kn << " | " << replay << " (" << rs.size() << " seeds) | "
+           << withInterval(over(rs, "protocol_plain")) << " | " << withInterval(over(rs, "test_plain"))
+           << " | " << withInterval(over(rs, "test_safeguards")) << " | "
+           << withInterval(over(rs, "test_safeguards_length_ratio", 1.0, INFINITY), false, 3) << " | "
+           << withInterval(over(rs, "loss_converged_episode", 0.0, INFINITY), false, 0) << " | "
+           << withInterval(over(rs, "eval_best")) << " | " << episodeCell(rs, "eval_first_at_threshold")
+           << " / " << episodeCell(rs, "eval_stays_at_threshold") << " | "
+           << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " | "
+           << percent(replay == std::string("uniform") ? kind->paperUniform : kind->paperScreened, 0)
+           << " |\n";
+      }
+      const auto s = select(setting, kn, "screened"), u = select(setting, kn, "uniform");
+      if (!s.empty() && !u.empty())
+        md << "| " << kn << " | **screened - uniform** (paired) | "
+           << withInterval(pairedDifference(s, u, "protocol_plain")) << " | "
+           << withInterval(pairedDifference(s, u, "test_plain")) << " | "
+           << withInterval(pairedDifference(s, u, "test_safeguards")) << " | | | | | | "
+           << percent(kind->paperScreened - kind->paperUniform, 0) << " |\n";
+      const auto g = in.baselines.find(kn);
+      if (g != in.baselines.end())
+        md << "| " << kn << " | GridGreedy (no learning) | " << percent(g->second.protocolPlain.successRate())
+           << " | " << percent(g->second.testPlain.successRate()) << " | "
+           << percent(g->second.testSafe.successRate()) << " | " << std::fixed << std::setprecision(3)
+           << g->second.testSafe.medianLengthRatio() << " | | | | | |\n";
+    }
+    md << "\n";
+    for (const std::string& kn : in.plan.kinds) {
+      const std::string name = figuresOf(setting, kn).lossFigure;
+      if (!name.empty()) md << "![Figure 3, " << kn << ", " << setting << "](reproduce/" << name << ")\n";
+    }
+    md << "\n";
+    for (const std::string& kn : in.plan.kinds) {
+      const std::vector<std::string> names = figuresOf(setting, kn).pathFigures;
+      if (names.empty()) continue;
+      md << "Plain greedy paths of seed 1 on the first " << names.size() << " " << kn
+         << " test maps (Figures 4-11 form; the paper draws only successes, these show both):\n\n";
+      for (const std::string& n : names) md << "<img src=\"reproduce/" << n << "\" width=\"240\"> ";
+      md << "\n\n";
+    }
+  }
+  if (in.plan.hasAblations()) {
+    md << "## Ablations of the defaults (screened replay)\n\n| Kind | Arm | Plain greedy, " << in.testMaps
+       << " maps (%) | DQNPlanner, " << in.testMaps
+       << " maps (%) | Median length / optimal | Training time (s) |\n|---|---|---|---|---|---|\n";
+    std::vector<std::string> arms{"defaults"};
+    arms.insert(arms.end(), ablationArms().begin(), ablationArms().end());
+    for (const std::string& kn : in.plan.ablationKinds)
+      for (const std::string& arm : arms) {
+        const auto rs = select(arm, kn, "screened");
+        if (rs.empty()) continue;
+        md << "| " << kn << " | " << arm << " (" << rs.size() << " seeds) | "
+           << withInterval(over(rs, "test_plain")) << " | " << withInterval(over(rs, "test_safeguards"))
+           << " | " << withInterval(over(rs, "test_safeguards_length_ratio", 1.0, INFINITY), false, 3)
+           << " | " << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " |\n";
+      }
+    md << "\n";
+  }
+  double training = 0.0;
+  for (const RunMetrics& r : in.runs) training += r.get("wall_time_s");
+  md << "Training the " << in.runs.size() << " runs took " << std::fixed << std::setprecision(1)
+     << training / 60.0 << " minutes of training time in all (each run on one core, " << in.jobs
+     << " at a time). This invocation took " << in.invocationSeconds / 60.0
+     << " minutes; runs already on disk (`reproduce/runs/`) are reused, not retrained.\n";
+  return md.str();
 }
 
 }  // namespace ompl_dqn::learning

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/ExperimentReport.h"
 #include "ompl_dqn/learning/ExperimentSchedule.h"
+#include "ompl_dqn/learning/TrainerConfig.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
 using namespace ompl_dqn;
@@ -164,4 +167,111 @@ TEST(ExperimentReport, RunsCsvHasOneRowARunInTheMetricColumns) {
       "cap_2_complex_screened_s1,cap=2,complex,screened,1,nan,1000000,nan,nan,nan,nan,nan,nan,nan,nan,nan,"
       "nan,nan\n");
   EXPECT_EQ(runMetricNames().size(), 13u);
+}
+
+namespace {
+
+// The line of \p md that starts with \p prefix ("" when there is none).
+std::string lineStarting(const std::string& md, const std::string& prefix) {
+  std::istringstream in(md);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) return line;
+  return "";
+}
+
+}  // namespace
+
+TEST(ExperimentReport, ResultsTableCellsFromHandMadeRuns) {
+  using namespace ompl_dqn::learning;
+  ReportInput in;
+  in.command = "ompl_dqn reproduce --settings paper --kinds complex";
+  in.plan.settings = {"paper"};
+  in.plan.kinds = {"complex"};
+  in.plan.seeds = 3;
+  in.protocolMaps = 20;
+  in.testMaps = 100;
+  in.episodes = {{"paper", 300}, {"curriculum", 300}, {"defaults", 300}};
+  const auto uniform = [](std::uint64_t seed, double protocol, double converged, double first, double time) {
+    return RunMetrics{{"paper", "complex", "uniform", seed},
+                      {{"protocol_plain", protocol},
+                       {"test_plain", 0.4},
+                       {"test_safeguards", 0.9},
+                       {"test_safeguards_length_ratio", 1.1},
+                       {"loss_converged_episode", converged},
+                       {"eval_best", 0.5},
+                       {"eval_first_at_threshold", first},
+                       {"eval_stays_at_threshold", 0},
+                       {"wall_time_s", time}}};
+  };
+  in.runs = {uniform(1, 0.5, 100, 0, 10), uniform(2, 0.6, 200, 100, 20), uniform(3, 0.7, 300, 200, 30)};
+  for (std::uint64_t seed : {1, 2})
+    in.runs.push_back(
+        {{"paper", "complex", "screened", seed}, {{"protocol_plain", 0.8}, {"wall_time_s", 60}}});
+  GreedyBaseline g;
+  g.protocolPlain = {20, 5, {}};
+  g.testPlain = {100, 30, {}};
+  g.testSafe = {4, 3, {1.0, 1.25, 1.5}};
+  in.baselines["complex"] = g;
+  in.figures[{"paper", "complex"}] = {"figure3_paper_complex.png", {"paths_a.png", "paths_b.png"}};
+  in.jobs = 2;
+  in.invocationSeconds = 90;
+  const std::string md = resultsMarkdown(in);
+
+  // 3 seeds: t(0.975, 2) = 4.303; 2 seeds: t(0.975, 1) = 12.706; rates clipped to [0, 1], episodes and
+  // times to [0, inf), length ratios to [1, inf).
+  EXPECT_EQ(
+      lineStarting(md, "| complex | uniform"),
+      "| complex | uniform (3 seeds) | 60.0 [35.2, 84.8] | 40.0 [40.0, 40.0] | 90.0 [90.0, 90.0] | "
+      "1.100 [1.100, 1.100] | 200 [0, 448] | 50.0 [50.0, 50.0] | 150 [0, 785] (1 never) / – (3 never) | "
+      "20 [0, 45] | 55 |");
+  // Missing measurements are "–"; a seed that never reached a threshold counts as never.
+  EXPECT_EQ(
+      lineStarting(md, "| complex | screened"),
+      "| complex | screened (2 seeds) | 80.0 [80.0, 80.0] | – | – | – | – | – | – (2 never) / – (2 never) | "
+      "60 [60, 60] | 70 |");
+  // Paired by seed: seeds 1 and 2 only, differences 0.3 and 0.2.
+  EXPECT_EQ(lineStarting(md, "| complex | **screened - uniform**"),
+            "| complex | **screened - uniform** (paired) | 25.0 [-38.5, 88.5] | – | – | | | | | | 15 |");
+  EXPECT_EQ(lineStarting(md, "| complex | GridGreedy"),
+            "| complex | GridGreedy (no learning) | 25.0 | 30.0 | 75.0 | 1.250 | | | | | |");
+  EXPECT_EQ(lineStarting(md, "![Figure 3"),
+            "![Figure 3, complex, paper](reproduce/figure3_paper_complex.png)");
+  EXPECT_EQ(
+      lineStarting(md, "<img"),
+      "<img src=\"reproduce/paths_a.png\" width=\"240\"> <img src=\"reproduce/paths_b.png\" width=\"240\"> ");
+  EXPECT_EQ(
+      lineStarting(md, "Made by"),
+      "Made by `ompl_dqn reproduce --settings paper --kinds complex` (`scripts/run_reproduce.sh` runs the "
+      "default). Every number below comes from that command; nothing here is typed by hand. Per-run "
+      "figures: [`reproduce/runs.csv`](reproduce/runs.csv).");
+  EXPECT_EQ(
+      lineStarting(md, "Training the"),
+      "Training the 5 runs took 3.0 minutes of training time in all (each run on one core, 2 at a time). "
+      "This invocation took 1.5 minutes; runs already on disk (`reproduce/runs/`) are reused, not "
+      "retrained.");
+  EXPECT_EQ(md.find("## Ablations"), std::string::npos);  // the plan has no defaults setting
+  EXPECT_EQ(md.find("## Setting: defaults"), std::string::npos);
+  // The settings list is describeConfig's, without a run's seed and output.
+  for (const auto& [k, v] : describeConfig(TrainerConfig{})) {
+    const std::string item = "`" + k + "`=" + v;
+    EXPECT_EQ(md.find(item) != std::string::npos, k != "seed" && k != "output") << item;
+  }
+}
+
+TEST(ExperimentReport, AblationTableListsTheDefaultsThenEachArm) {
+  using namespace ompl_dqn::learning;
+  ReportInput in;
+  in.plan.settings = {"defaults"};
+  in.plan.kinds = {"complex"};
+  in.plan.seeds = 1;
+  in.plan.ablationSeeds = 1;
+  for (const std::string arm : {"cap=2", "defaults", "no-progress-term"})
+    in.runs.push_back({{arm, "complex", "screened", 1}, {{"test_plain", 0.25}, {"wall_time_s", 7}}});
+  const std::string md = resultsMarkdown(in);
+  const std::string table = md.substr(md.find("## Ablations"));
+  EXPECT_NE(table.find("| complex | defaults (1 seeds) | 25.0 | – | – | 7 |\n"
+                       "| complex | cap=2 (1 seeds) | 25.0 | – | – | 7 |\n"
+                       "| complex | no-progress-term (1 seeds) | 25.0 | – | – | 7 |\n\n"),
+            std::string::npos)
+      << table;
 }

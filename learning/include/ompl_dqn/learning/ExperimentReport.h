@@ -1,11 +1,15 @@
 #pragma once
 /// \file ExperimentReport.h
-/// \brief What each run of the paper's comparison measured, and the per-run table (runs.csv) of the report.
+/// \brief What each run of the paper's comparison measured, the per-run table (runs.csv) and the report
+/// (RESULTS.md) written from those measurements.
 
+#include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/ExperimentSchedule.h"
 
 namespace ompl_dqn::learning {
@@ -26,5 +30,60 @@ const std::vector<std::string>& runMetricNames();
 /// \brief runs.csv: a header "run,setting,kind,replay,seed,METRIC..." and one row a run, in the order given,
 /// values with 8 significant digits ("nan" when missing).
 std::string runsCsv(const std::vector<RunMetrics>& runs);
+
+/// \brief \p rate as a percentage with \p digits decimals ("–" when it is not finite).
+std::string percent(double rate, int digits = 1);
+
+/// \brief A map kind of the paper, with its reported success rates (20 maps, one run each) and the seeds of
+/// its protocol and test maps.
+struct MapKind {
+  std::string name;               ///< "complex" or "simple".
+  int obstacles{0};               ///< Obstacle cells of a 20 x 20 world.
+  double paperUniform{0.0};       ///< The paper's DQN success.
+  double paperScreened{0.0};      ///< The paper's improved DQN success.
+  std::uint64_t protocolSeed{0};  ///< Seed of the paper's 20-map protocol.
+  std::uint64_t testSeed{0};      ///< Seed of the unseen test maps.
+};
+
+/// \brief The paper's map kinds: complex (75 obstacles) and simple (40).
+const std::vector<MapKind>& mapKinds();
+/// \brief The kind named \p name, or nullptr.
+const MapKind* findMapKind(const std::string& name);
+
+/// \brief What the non-learned control, GridGreedy, does on a kind's protocol and test maps.
+struct GreedyBaseline {
+  PolicyOutcome protocolPlain, protocolSafe, testPlain, testSafe;
+};
+/// \brief GridGreedy on the first \p protocolMaps protocol maps and \p testMaps test maps of \p kind, plain
+/// and with the planner's safeguards.
+GreedyBaseline gridGreedyBaseline(const MapKind& kind, int protocolMaps, int testMaps);
+
+/// \brief The figures drawn for one setting and kind (file names relative to OUTPUT/reproduce; empty: none).
+struct ReportFigures {
+  std::string lossFigure;                ///< Figure 3 form: TD loss with a band over seeds.
+  std::vector<std::string> pathFigures;  ///< Figures 4-11 form: paths of seed 1 on protocol maps.
+};
+
+/// \brief Everything RESULTS.md is written from.
+struct ReportInput {
+  std::string command;  ///< The command line that made the report.
+  ExperimentPlan plan;  ///< Settings, kinds, seeds and ablations run.
+  int protocolMaps{20};
+  int testMaps{1000};
+  int evalMaps{100};
+  int evalEvery{100};
+  std::map<std::string, int> episodes;  ///< Training episodes of each setting (paper, curriculum, defaults).
+  std::vector<RunMetrics> runs;         ///< The measured runs, in schedule order.
+  std::map<std::string, GreedyBaseline> baselines;                       ///< By kind.
+  std::map<std::pair<std::string, std::string>, ReportFigures> figures;  ///< By (setting, kind).
+  int jobs{1};                                                           ///< Runs trained at once.
+  double invocationSeconds{0};                                           ///< Wall time of this invocation.
+};
+
+/// \brief RESULTS.md: the protocol and the settings (the defaults listed from describeConfig), one table a
+/// setting (plain greedy and DQNPlanner success with 95 % intervals over seeds, the paired difference
+/// screened - uniform, GridGreedy, the paper's numbers) followed by its figures, the ablation table when the
+/// plan has ablations, and the training time.
+std::string resultsMarkdown(const ReportInput& input);
 
 }  // namespace ompl_dqn::learning
