@@ -14,3 +14,8 @@ target_link_libraries(ompl_dqn_fallback PRIVATE ompl_dqn::learning ompl_dqn_warn
 # The non-learned controls (GridGreedy, GridWindow) on paper worlds: success and length.
 add_executable(ompl_dqn_controls ControlsMeasure.cpp)
 target_link_libraries(ompl_dqn_controls PRIVATE ompl_dqn::learning ompl_dqn_warnings)
+
+# A model against the controls on the learned planner's targets (paper protocol, generated families, octant
+# balance, fallback length): build/bench/ompl_dqn_targets --model FILE [--maps N]
+add_executable(ompl_dqn_targets TargetsMeasure.cpp)
+target_link_libraries(ompl_dqn_targets PRIVATE ompl_dqn::learning ompl_dqn_warnings)

@@ -36,6 +36,7 @@ ompl_dqn_test(test_learning
   learning/RolloutTest.cpp
   learning/ScreeningTest.cpp
   learning/TrainerTest.cpp
+  learning/WindowPriorTest.cpp
   learning/WindowSearchTest.cpp
   learning/ValueIterationTest.cpp)
 target_link_libraries(test_learning PRIVATE ompl_dqn::learning)

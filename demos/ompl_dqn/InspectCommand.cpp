@@ -32,8 +32,9 @@ int inspectCommand(const std::vector<std::string>& args) {
   std::cout << maps::escapeExcerpt(file, 4096) << "\n  observation: window radius " << e.radius
             << ", visited channel " << (e.visitedChannel ? "on" : "off") << ", coarse radius "
             << e.coarseRadius << " (block " << e.coarseBlock << "), canonical frame "
-            << (e.canonicalFrame ? "on" : "off") << ", distance scale " << e.distanceScale << ": "
-            << learning::ObservationEncoder(e).size() << " inputs\n  network:";
+            << (e.canonicalFrame ? "on" : "off") << ", window prior " << (e.windowPrior ? "on" : "off")
+            << ", distance scale " << e.distanceScale << ": " << learning::ObservationEncoder(e).size()
+            << " inputs\n  network:";
   for (int s : m.network.sizes()) std::cout << " " << s;
   std::cout << " (" << weights << " weights)\n  weights_crc32: " << std::hex << std::setw(8)
             << std::setfill('0') << crc.checksum() << std::dec << "\n";

@@ -17,6 +17,9 @@ void AgentConfig::validate() const {
   if (targetSync < 1) throw std::invalid_argument("target sync must be at least 1 update");
   if (!(advantageLearning >= 0.0 && advantageLearning < 1.0))
     throw std::invalid_argument("advantage learning alpha must be in [0, 1)");
+  if (!(marginWeight >= 0.0 && marginWeight <= 1e3))
+    throw std::invalid_argument("margin weight must be in [0, 1000]");
+  if (!(margin > 0.0 && margin <= 1e3)) throw std::invalid_argument("margin must be in (0, 1000]");
 }
 
 double EpsilonSchedule::value(long step) const {
@@ -43,10 +46,15 @@ std::vector<int> layerSizes(int in, const std::vector<int>& hidden) {
   s.push_back(kActions);
   return s;
 }
+Mlp withSkip(Mlp net, int inputSkip) {
+  net.setInputSkip(inputSkip);
+  return net;
+}
 }  // namespace
 
-DqnAgent::DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng)
-    : DqnAgent((config.validate(), Mlp(layerSizes(observationSize, config.hidden), rng)), config) {}
+DqnAgent::DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng, int inputSkip)
+    : DqnAgent((config.validate(), withSkip(Mlp(layerSizes(observationSize, config.hidden), rng), inputSkip)),
+               config) {}
 
 DqnAgent::DqnAgent(Mlp online, const AgentConfig& config)
     : config_(config), online_(std::move(online)), target_(online_), adam_(online_, config.adam) {
@@ -61,6 +69,7 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
   s2_.resize(d, n);
   Vector r(n), disc(n);
   actions_.resize(indices.size());
+  optimal_.resize(indices.size());
   for (Eigen::Index j = 0; j < n; ++j) {
     const TransitionView t = store.at(indices[j]);
     s_.col(j) = Eigen::Map<const Vector>(t.observation, d);
@@ -68,6 +77,7 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
     r(j) = t.reward;
     disc(j) = t.discount;
     actions_[j] = t.action;
+    optimal_[j] = t.optimal;
   }
   const Matrix qNextTarget = target_.predict(s2_);
   Vector y;
@@ -84,6 +94,9 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
   UpdateStats stats;
   stats.batch = indices.size();
   stats.loss = tdLoss<float>(q, actions_, y, config_.loss, gradQ_);
+  if (config_.marginWeight > 0.0)
+    stats.marginLoss = largeMarginLoss<float>(q, optimal_, static_cast<float>(config_.margin),
+                                              static_cast<float>(config_.marginWeight), gradQ_);
   online_.backward(gradQ_, grads_);
   stats.gradientNorm = clipGradientNorm(grads_, config_.gradientClip);
   if (std::isfinite(stats.loss) && std::isfinite(stats.gradientNorm)) adam_.step(online_, grads_);
@@ -107,7 +120,8 @@ void DqnAgent::qValues(const float* observation, float* q) const {
     if (k + 1 < layers.size()) out = out.cwiseMax(0.0f);
     in = &out;
   }
-  for (int a = 0; a < kActions; ++a) q[a] = (*in)(a, 0);
+  const int skip = online_.inputSkip();
+  for (int a = 0; a < kActions; ++a) q[a] = (*in)(a, 0) + (skip >= 0 ? observation[skip + a] : 0.0f);
 }
 
 int DqnAgent::greedyAction(const float* observation) const {

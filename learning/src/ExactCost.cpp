@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
 namespace ompl_dqn::learning {
@@ -29,6 +30,15 @@ std::uint8_t optimalMoves(const maps::OccupancyGrid& grid, const std::vector<dou
   for (int a = 0; a < kActions; ++a)
     if (costs[a] <= best + tolerance) set |= static_cast<std::uint8_t>(1u << a);
   return set;
+}
+
+void OptimalMoveLabels::reset(const maps::OccupancyGrid& grid, maps::Cell goal) {
+  grid_ = &grid;
+  search_.costToGo(grid, goal, costToGo_);
+}
+
+std::uint8_t OptimalMoveLabels::at(maps::Cell cell, int frame) const {
+  return applySymmetryToActions(frame, optimalMoves(*grid_, costToGo_, cell));
 }
 
 }  // namespace ompl_dqn::learning

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/NStepReturns.h"
 #include "ompl_dqn/learning/Screening.h"
 
@@ -9,18 +10,22 @@ namespace ompl_dqn::learning {
 
 void storeHindsight(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell end,
                     const std::vector<int>& actions, const MdpConfig& mdp, int nStep,
-                    const ObservationEncoder& encoder, TransitionStore& store) {
+                    const ObservationEncoder& encoder, TransitionStore& store, OptimalMoveLabels* labels) {
   std::vector<float> obs(static_cast<std::size_t>(encoder.size())), next(obs.size());
   GridMdp h(grid, start, end, mdp);
   NStepReturns returns(nStep, mdp.gamma);
-  encoder.encode(h, obs.data());
+  if (labels) labels->reset(grid, end);
+  int frame = encoder.encode(h, obs.data());
   for (std::size_t k = 0; k < actions.size() && !h.done(); ++k) {
-    const std::uint8_t code = screeningCode(grid, h.agent());
+    const std::uint8_t code = screeningCode(grid, h.agent(), frame);
+    const std::uint8_t optimal = labels ? labels->at(h.agent(), frame) : 0;
+    const int action = applySymmetryToAction(frame, actions[k]);
     const StepResult r = h.step(actions[k]);
-    encoder.encode(h, next.data());
-    returns.add(store, obs.data(), actions[k], r.reward, code, next.data(), r.terminal,
+    const int nextFrame = encoder.encode(h, next.data());
+    returns.add(store, obs.data(), action, r.reward, code, optimal, next.data(), r.terminal,
                 h.done() || k + 1 == actions.size());
     std::swap(obs, next);
+    frame = nextFrame;
   }
 }
 

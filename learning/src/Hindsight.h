@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "ompl_dqn/learning/ExactCost.h"
 #include "ompl_dqn/learning/GridMdp.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
 #include "ompl_dqn/learning/Replay.h"
@@ -11,9 +12,10 @@
 
 namespace ompl_dqn::learning {
 
-// Replays \p actions from \p start on \p grid with \p end as the goal and stores the n-step transitions.
+// Replays the world \p actions from \p start on \p grid with \p end as the goal and stores the n-step
+// transitions, each in the frame its state is encoded in; with \p labels, labelled towards \p end.
 void storeHindsight(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell end,
                     const std::vector<int>& actions, const MdpConfig& mdp, int nStep,
-                    const ObservationEncoder& encoder, TransitionStore& store);
+                    const ObservationEncoder& encoder, TransitionStore& store, OptimalMoveLabels* labels);
 
 }  // namespace ompl_dqn::learning

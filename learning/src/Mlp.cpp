@@ -53,6 +53,7 @@ const typename MlpT<S>::Matrix& MlpT<S>::forward(const Matrix& x) {
     out.colwise() += layers_[k].b;
     if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
   }
+  if (inputSkip_ >= 0) activations_.back() += x.middleRows(inputSkip_, outputSize());
   return activations_.back();
 }
 
@@ -65,7 +66,15 @@ typename MlpT<S>::Matrix MlpT<S>::predict(const Matrix& x) const {
     if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
     a.swap(out);
   }
+  if (inputSkip_ >= 0) a += x.middleRows(inputSkip_, outputSize());
   return a;
+}
+
+template <typename S>
+void MlpT<S>::setInputSkip(int offset) {
+  if (offset != -1 && (offset < 0 || layers_.empty() || offset + outputSize() > inputSize()))
+    throw std::invalid_argument("the residual input does not fit the network's input");
+  inputSkip_ = offset;
 }
 
 template <typename S>

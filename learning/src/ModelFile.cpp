@@ -31,6 +31,7 @@ void saveModel(const Model& model, const std::string& file) {
   w.pod(static_cast<std::int32_t>(model.encoder.coarseRadius));
   w.pod(static_cast<std::int32_t>(model.encoder.coarseBlock));
   w.pod(static_cast<std::uint8_t>(model.encoder.canonicalFrame));
+  w.pod(static_cast<std::uint8_t>(model.encoder.windowPrior));
   w.network(model.network);
   w.pod(static_cast<std::uint32_t>(model.metadata.size()));
   for (const auto& [k, v] : model.metadata) {
@@ -64,6 +65,7 @@ Model loadModel(const std::string& file) {
   m.encoder.coarseRadius = r.pod<std::int32_t>("encoder");
   m.encoder.coarseBlock = r.pod<std::int32_t>("encoder");
   if (version >= 3) m.encoder.canonicalFrame = r.pod<std::uint8_t>("encoder") != 0;
+  if (version >= 4) m.encoder.windowPrior = r.pod<std::uint8_t>("encoder") != 0;
   try {
     m.encoder.validate();
   } catch (const std::invalid_argument& e) {
@@ -74,6 +76,7 @@ Model loadModel(const std::string& file) {
     r.fail("network input " + std::to_string(m.network.inputSize()) + " does not match the encoder's " +
            std::to_string(m.encoder.size()));
   if (m.network.outputSize() != kActions) r.fail("network must have 8 outputs");
+  m.network.setInputSkip(m.encoder.priorOffset());
   for (std::size_t k = 0; k < m.network.layers().size(); ++k) {
     const auto& l = m.network.layers()[k];
     if (!l.w.allFinite() || !l.b.allFinite())

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
+#include "ompl_dqn/learning/WindowSearch.h"
 
 namespace ompl_dqn::learning {
 
@@ -21,7 +24,8 @@ void EncoderConfig::validate() const {
 int EncoderConfig::size() const {
   const int side = 2 * radius + 1;
   const int coarse = 2 * coarseRadius + 1;
-  return side * side * (visitedChannel ? 2 : 1) + (coarseRadius > 0 ? coarse * coarse : 0) + 3;
+  return side * side * (visitedChannel ? 2 : 1) + (coarseRadius > 0 ? coarse * coarse : 0) + 3 +
+         (windowPrior ? kActions : 0);
 }
 
 ObservationEncoder::ObservationEncoder(const EncoderConfig& config) : config_(config) {
@@ -50,6 +54,25 @@ float coarseBlocked(const maps::OccupancyGrid& grid, maps::Cell agent, Offset o,
 int compare(float a, float b) { return a < b ? -1 : (a > b ? 1 : 0); }
 
 }  // namespace
+
+void ObservationEncoder::writePrior(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+                                    const std::vector<std::uint16_t>& visits, int frame, float* out) const {
+  // One search per thread and radius: the encoder itself stays const and shareable.
+  thread_local std::unique_ptr<WindowSearchScorer> search;
+  thread_local int radius = 0;
+  if (!search || radius != config_.radius) {
+    search = std::make_unique<WindowSearchScorer>(config_.radius, kPriorVisitedPenalty);
+    radius = config_.radius;
+  }
+  float world[kActions];
+  (*search)(grid, agent, goal, visits, world);
+  float best = -std::numeric_limits<float>::infinity();
+  for (float v : world) best = std::max(best, v);
+  for (int c = 0; c < kActions; ++c) {
+    const float v = world[worldAction(frame, c)];
+    out[c] = std::isfinite(v) ? std::max(v - best, -kPriorFloor) : -kPriorFloor;
+  }
+}
 
 int ObservationEncoder::compareViews(const maps::OccupancyGrid& grid, maps::Cell agent,
                                      const std::vector<std::uint16_t>& visits, int s, int t) const {
@@ -127,6 +150,7 @@ int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent
   tail[0] = d > 0 ? static_cast<float>(gx / d) : 0.0f;
   tail[1] = d > 0 ? static_cast<float>(gy / d) : 0.0f;
   tail[2] = static_cast<float>(std::min(1.0, d / config_.distanceScale));
+  if (config_.windowPrior) writePrior(grid, agent, goal, visits, s, tail + 3);
   return s;
 }
 

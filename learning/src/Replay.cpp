@@ -22,6 +22,7 @@ TransitionStore::TransitionStore(std::size_t capacity, int observationSize)
   discount_.resize(capacity);
   action_.resize(capacity);
   code_.resize(capacity);
+  optimal_.resize(capacity);
 }
 
 void TransitionStore::push(const TransitionView& t) {
@@ -31,12 +32,19 @@ void TransitionStore::push(const TransitionView& t) {
   discount_[next_] = t.discount;
   action_[next_] = static_cast<std::uint8_t>(t.action);
   code_[next_] = t.code;
+  optimal_[next_] = t.optimal;
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
 }
 
 TransitionView TransitionStore::at(std::size_t i) const {
-  return {obs_.data() + i * dim_, nextObs_.data() + i * dim_, action_[i], reward_[i], discount_[i], code_[i]};
+  return {obs_.data() + i * dim_,
+          nextObs_.data() + i * dim_,
+          action_[i],
+          reward_[i],
+          discount_[i],
+          code_[i],
+          optimal_[i]};
 }
 
 namespace {
@@ -70,6 +78,7 @@ void TransitionStore::write(std::ostream& out) const {
   putVec(out, discount_, size_);
   putVec(out, action_, size_);
   putVec(out, code_, size_);
+  putVec(out, optimal_, size_);
 }
 
 void TransitionStore::read(std::istream& in) {
@@ -89,6 +98,7 @@ void TransitionStore::read(std::istream& in) {
   getVec(in, discount_, size_);
   getVec(in, action_, size_);
   getVec(in, code_, size_);
+  getVec(in, optimal_, size_);
   // Every field is used as an index or a number by the updates: check them all.
   if (size_ < capacity_ && next_ != size_)
     throw std::runtime_error("replay buffer: next slot differs from its size");

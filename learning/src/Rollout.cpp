@@ -123,6 +123,10 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
   maps::Cell agent = start;
   float scores[kActions];
   int order[kActions];
+  const double budget = options.fallback && options.detourLimit > 0.0
+                            ? options.detourLimit * maps::octileDistance(start, goal)
+                            : std::numeric_limits<double>::infinity();
+  double length = 0.0;
   while (r.steps < maxSteps) {
     if (stop && stop()) {
       r.stopped = true;
@@ -156,6 +160,7 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
       break;
     }
     agent = moved(agent, chosen);
+    length += (chosen & 1) ? maps::kSqrt2 : 1.0;
     std::uint16_t& v = visits[grid.index(agent.x, agent.y)];
     if (v > 0) ++r.revisits;
     if (v < 65535) ++v;
@@ -164,6 +169,10 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
     if (agent == goal) {
       r.reached = true;
       return r;
+    }
+    if (length + maps::octileDistance(agent, goal) > budget * (1.0 + 1e-12)) {
+      r.detourStopped = true;
+      break;
     }
   }
   if (options.fallback && !r.stopped) {

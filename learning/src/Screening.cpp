@@ -1,12 +1,16 @@
 #include "ompl_dqn/learning/Screening.h"
 
+#include "ompl_dqn/learning/GridSymmetry.h"
+
 namespace ompl_dqn::learning {
 
-std::uint8_t screeningCode(const maps::OccupancyGrid& grid, maps::Cell cell) {
+std::uint8_t screeningCode(const maps::OccupancyGrid& grid, maps::Cell cell, int frame) {
   int code = 0;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
-      if (!grid.isFree(cell.x - 1 + c, cell.y - 1 + r)) code += kScreeningMatrix[r][c];
+    for (int c = 0; c < 3; ++c) {
+      const Offset o = invertSymmetry(frame, c - 1, r - 1);
+      if (!grid.isFree(cell.x + o.x, cell.y + o.y)) code += kScreeningMatrix[r][c];
+    }
   return static_cast<std::uint8_t>(code);
 }
 

@@ -10,6 +10,8 @@
 #include "PolyakAverage.h"
 #include "ompl_dqn/learning/Checkpoint.h"
 #include "ompl_dqn/learning/EpisodeSource.h"
+#include "ompl_dqn/learning/ExactCost.h"
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/NStepReturns.h"
 #include "ompl_dqn/learning/Screening.h"
 
@@ -42,6 +44,7 @@ struct Trainer::State {
   DqnAgent agent;
   std::unique_ptr<Replay> replay;
   TransitionStore store;
+  OptimalMoveLabels labels;
   EpisodeSource source;
   std::vector<maps::RandomWorld> evalWorlds;
   RunProgress progress;
@@ -52,7 +55,7 @@ struct Trainer::State {
       : config((c.validate(), c)),
         encoder(c.encoder),
         rng(c.seed),
-        agent(encoder.size(), c.agent, rng),
+        agent(encoder.size(), c.agent, rng, encoder.config().priorOffset()),
         replay(makeReplay(c.replay, c.screening)),
         store(c.bufferCapacity, encoder.size()),
         source(config, stop),
@@ -119,43 +122,49 @@ EpisodeLog Trainer::runEpisode(const EpisodeSetting& setting) {
   const maps::OccupancyGrid& grid = *setting.grid;
   GridMdp mdp(grid, setting.start, setting.goal, c.mdp);
   NStepReturns nstep(c.nStep, c.agent.gamma);
+  OptimalMoveLabels* labels = c.agent.marginWeight > 0.0 ? &s.labels : nullptr;
+  if (labels) labels->reset(grid, setting.goal);
   std::vector<float> obs(static_cast<std::size_t>(s.encoder.size())), next(obs.size());
-  std::vector<int> actions;
+  std::vector<int> actions;  // world actions, for hindsight
   UpdateTally tally;
   EpisodeLog row;
   row.episode = s.progress.episode + 1;
-  s.encoder.encode(mdp, obs.data());
+  // The state is encoded, acted on and stored in its frame (the identity without the canonical frame).
+  int frame = s.encoder.encode(mdp, obs.data());
   while (!mdp.done()) {
     bool allowed[kActions];
-    for (int m = 0; m < kActions; ++m) allowed[m] = !mdp.collides(m);
+    for (int m = 0; m < kActions; ++m) allowed[applySymmetryToAction(frame, m)] = !mdp.collides(m);
     const int a = s.agent.act(obs.data(), c.epsilon.value(s.progress.environmentSteps), c.epsilon.safeShare,
                               allowed, s.rng);
-    const std::uint8_t code = screeningCode(grid, mdp.agent());
-    const StepResult r = mdp.step(a);
-    actions.push_back(a);
-    s.encoder.encode(mdp, next.data());
-    nstep.add(s.store, obs.data(), a, r.reward, code, next.data(), r.terminal, mdp.done());
+    const std::uint8_t code = screeningCode(grid, mdp.agent(), frame);
+    const std::uint8_t optimal = labels ? labels->at(mdp.agent(), frame) : 0;
+    const StepResult r = mdp.step(worldAction(frame, a));
+    actions.push_back(worldAction(frame, a));
+    const int nextFrame = s.encoder.encode(mdp, next.data());
+    nstep.add(s.store, obs.data(), a, r.reward, code, optimal, next.data(), r.terminal, mdp.done());
     row.episodeReturn += r.reward;
     row.success = row.success || r.reachedGoal;
     ++s.progress.environmentSteps;
     std::swap(obs, next);
+    frame = nextFrame;
     if (s.store.size() < std::max(c.warmup, c.batchSize) || s.progress.environmentSteps % c.updateEvery != 0)
       continue;
     const SampleStats st = s.replay->sample(s.store, c.batchSize, s.rng, s.indices);
     tally.drawn += st.drawn;
     tally.dropped += st.dropped;
     const UpdateStats u = s.agent.update(s.store, s.indices);
-    if (!std::isfinite(u.loss))
-      throw std::runtime_error("training diverged: the TD loss became " + text(u.loss) + " in episode " +
-                               std::to_string(row.episode) + " (update " + std::to_string(s.agent.updates()) +
-                               "); the last checkpoint " + s.checkpointPath() + " is intact");
-    tally.lossSum += u.loss;
+    if (!std::isfinite(u.loss) || !std::isfinite(u.marginLoss))
+      throw std::runtime_error("training diverged: the loss became " + text(u.loss + u.marginLoss) +
+                               " in episode " + std::to_string(row.episode) + " (update " +
+                               std::to_string(s.agent.updates()) + "); the last checkpoint " +
+                               s.checkpointPath() + " is intact");
+    tally.lossSum += u.loss + u.marginLoss;
     ++tally.losses;
     if (c.weightAverage > 0.0)
       polyakStep(s.progress.averaged, s.agent.online(), static_cast<float>(c.weightAverage));
   }
   if (c.hindsight && !row.success && mdp.agent() != setting.start)
-    storeHindsight(grid, setting.start, mdp.agent(), actions, c.mdp, c.nStep, s.encoder, s.store);
+    storeHindsight(grid, setting.start, mdp.agent(), actions, c.mdp, c.nStep, s.encoder, s.store, labels);
   row.steps = mdp.steps();
   row.meanLoss = tally.losses ? tally.lossSum / tally.losses : std::numeric_limits<double>::quiet_NaN();
   row.epsilon = c.epsilon.value(s.progress.environmentSteps);

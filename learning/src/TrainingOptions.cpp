@@ -286,6 +286,15 @@ std::vector<TrainingOption> makeTable() {
                       "coarse view: (2K+1)^2 blocks around the agent (0: off)"));
   t.push_back(integer("coarse-block", "coarse_block", FIELD(encoder.coarseBlock), 1, 64, kEnvironment,
                       "cells a side of a coarse block"));
+  t.push_back(flag("canonical-frame", "canonical_frame", FIELD(encoder.canonicalFrame), kEnvironment,
+                   "encode every state rotated/reflected so that the goal lies in one octant (one policy, "
+                   "exactly equivariant under the grid's 8 symmetries)"));
+  t.back().paper = "off";
+  t.push_back(
+      flag("window-prior", "window_prior", FIELD(encoder.windowPrior), kEnvironment,
+           "the window control's move scores (Dijkstra inside the window, octile distance on) as 8 more "
+           "inputs that the network adds to its outputs: it learns a correction of the window search"));
+  t.back().paper = "off";
   {
     TrainingOption o = custom("hidden", kLearner,
                               "hidden layer sizes: 1 to " + std::to_string(kMaxHiddenLayers) +
@@ -327,6 +336,13 @@ std::vector<TrainingOption> makeTable() {
   t.push_back(real("advantage-learning", "advantage_learning", FIELD(agent.advantageLearning), 0, 1, false,
                    true, kLearner, "alpha of advantage learning, which widens action gaps (0: plain DQN)"));
   t.back().paper = "0";
+  t.push_back(real("margin-weight", "margin_weight", FIELD(agent.marginWeight), 0, 1000, false, false,
+                   kLearner,
+                   "lambda of the large-margin loss towards the grid's optimal moves (DQfD; every visited "
+                   "state labelled by a reverse Dijkstra from the goal, training only; 0: plain DQN)"));
+  t.back().paper = "0";
+  t.push_back(real("margin", "margin", FIELD(agent.margin), 0, 1000, true, false, kLearner,
+                   "how far an optimal move must score above every other (the margin loss's l)"));
   t.push_back(real("epsilon-start", "epsilon_start", FIELD(epsilon.start), 0, 1, false, false, kLearner,
                    "initial exploration"));
   t.push_back(real("epsilon-end", "epsilon_end", FIELD(epsilon.end), 0, 1, false, false, kLearner,

@@ -30,6 +30,8 @@ RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::str
                             "none,search");
   declareParam<double>("fallback_weight", this, &RolloutPlanner::setFallbackWeight,
                        &RolloutPlanner::getFallbackWeight, "1.:0.1:10.");
+  declareParam<double>("detour_limit", this, &RolloutPlanner::setDetourLimit, &RolloutPlanner::getDetourLimit,
+                       "0.:0.1:100.");
   declareParam<double>("cell_size", this, &RolloutPlanner::setCellSize, &RolloutPlanner::getCellSize,
                        "0.:0.01:100.");
 }
@@ -49,6 +51,12 @@ void RolloutPlanner::setFallbackWeight(double weight) {
   if (!(weight >= 1.0) || !std::isfinite(weight))
     throw ompl::Exception(getName(), "fallback_weight must be >= 1 (1: optimal)");
   options_.fallbackWeight = weight;
+}
+
+void RolloutPlanner::setDetourLimit(double limit) {
+  if (!std::isfinite(limit) || !(limit == 0.0 || limit >= 1.0))
+    throw ompl::Exception(getName(), "detour_limit must be 0 (none) or >= 1");
+  options_.detourLimit = limit;
 }
 
 void RolloutPlanner::setCellSize(double size) {

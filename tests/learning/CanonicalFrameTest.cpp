@@ -36,12 +36,15 @@ maps::OccupancyGrid transformed(int s, const maps::OccupancyGrid& g) {
 // Paths of the safeguarded rollout of a fixed-seed untrained network on 8 transforms of one query; true when
 // each is the transformed path of the identity's, cell for cell.
 bool equivariant(const maps::RandomWorld& w, maps::Cell start, maps::Cell goal, bool canonical,
-                 int* pathLength = nullptr) {
+                 int* pathLength = nullptr, bool windowPrior = false) {
   EncoderConfig config;
   config.canonicalFrame = canonical;
+  config.windowPrior = windowPrior;
   const ObservationEncoder encoder(config);
   std::mt19937_64 rng(7);
-  const DqnAgent agent(Mlp({encoder.size(), 32, 32, kActions}, rng), AgentConfig{});
+  Mlp net({encoder.size(), 32, 32, kActions}, rng);
+  net.setInputSkip(config.priorOffset());
+  const DqnAgent agent(net, AgentConfig{});
   RolloutOptions options = plannerSafeguards();
   if (canonical)
     options.tieFrame = [&](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
@@ -122,6 +125,7 @@ TEST(CanonicalFrame, SafeguardedNetworkRolloutIsEquivariantUnderAllEightSymmetri
     for (const auto& [start, goal] : {std::pair{w.start, w.goal}, std::pair{a, b}}) {
       int length = 0;
       EXPECT_TRUE(equivariant(w, start, goal, true, &length)) << "world " << k;
+      EXPECT_TRUE(equivariant(w, start, goal, true, nullptr, true)) << "world " << k << ", window prior";
       steps += length;
       notEquivariantWithout += !equivariant(w, start, goal, false);
       ++queries;
@@ -140,12 +144,12 @@ TEST(CanonicalFrame, RecordedInTheModelFileAndVersionTwoFilesLoadWithoutIt) {
   m.network = Mlp({m.encoder.size(), 8, kActions}, rng);
   saveModel(m, dir.file("v3.model"));
   EXPECT_TRUE(loadModel(dir.file("v3.model")).encoder.canonicalFrame);
-  // The same model as a version 2 file: no canonical-frame byte after the encoder's 21 bytes.
+  // The same model as a version 2 file: no canonical-frame and window-prior bytes after the encoder's 21.
   m.encoder.canonicalFrame = false;
   saveModel(m, dir.file("v3off.model"));
   std::ifstream in(dir.file("v3off.model"), std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  bytes.erase(20 + 21, 1);
+  bytes.erase(20 + 21, 2);
   const std::uint32_t version = 2;
   const std::uint64_t length = bytes.size();
   std::memcpy(&bytes[8], &version, 4);
@@ -161,7 +165,7 @@ TEST(CanonicalFrame, RecordedInTheModelFileAndVersionTwoFilesLoadWithoutIt) {
   const std::uint32_t one = 1;
   std::memcpy(&bytes[8], &one, 4);
   expectErrorNaming<ModelFileError>([&] { loadModel(dir.write("v1.model", bytes)); },
-                                    {"v1.model", "version 1", "2 to 3"});
+                                    {"v1.model", "version 1", "2 to 4"});
 }
 
 TEST(CanonicalFrame, AnEvenCoarseBlockIsRefused) {
@@ -172,4 +176,47 @@ TEST(CanonicalFrame, AnEvenCoarseBlockIsRefused) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c.coarseBlock = 5;
   EXPECT_NO_THROW(c.validate());
+}
+
+#include "ompl_dqn/learning/ExactCost.h"
+#include "ompl_dqn/learning/Screening.h"
+
+TEST(GridSymmetry, WorldActionInvertsTheActionMapAndSetsFollowTheirActions) {
+  for (int s = 0; s < kSymmetries; ++s)
+    for (int a = 0; a < kActions; ++a) {
+      EXPECT_EQ(worldAction(s, applySymmetryToAction(s, a)), a);
+      EXPECT_EQ(applySymmetryToAction(s, worldAction(s, a)), a);
+      EXPECT_EQ(applySymmetryToActions(s, static_cast<std::uint8_t>(1u << a)),
+                1u << applySymmetryToAction(s, a));
+    }
+  EXPECT_EQ(applySymmetryToActions(5, 0), 0u);
+  EXPECT_EQ(applySymmetryToActions(3, 0xff), 0xffu);
+  // Symmetry 1 negates x: N (0) stays, NE (1) becomes NW (7), E (2) becomes W (6).
+  EXPECT_EQ(applySymmetryToActions(1, 0b111), (1u << 0) | (1u << 7) | (1u << 6));
+}
+
+TEST(CanonicalFrame, LabelsAndScreeningCodesInAStatesFrameAreTheTransformedMapsOwn) {
+  // On the map transformed by T, the world label and code at T(cell) equal the ones at cell seen in frame
+  // T: what the trainer stores for a state encoded in frame T is what the transformed map shows.
+  maps::RandomWorldOptions o = maps::complexWorld();
+  o.solvableOnly = true;
+  maps::Rng rng(11);
+  const maps::RandomWorld w = maps::generateRandomWorld(o, rng);
+  const int n = w.grid.width();
+  OptimalMoveLabels base;
+  base.reset(w.grid, w.goal);
+  int labelled = 0;
+  for (int s = 0; s < kSymmetries; ++s) {
+    const maps::OccupancyGrid g = transformed(s, w.grid);
+    OptimalMoveLabels t;
+    t.reset(g, transformed(s, w.goal, n));
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const maps::Cell c{x, y}, tc = transformed(s, c, n);
+        EXPECT_EQ(base.at(c, s), t.at(tc, 0)) << "symmetry " << s << " cell " << x << "," << y;
+        EXPECT_EQ(screeningCode(w.grid, c, s), screeningCode(g, tc)) << "symmetry " << s;
+        labelled += base.at(c, 0) != 0;
+      }
+  }
+  EXPECT_GT(labelled, 8 * 200);  // most free cells carry a label
 }

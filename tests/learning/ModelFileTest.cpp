@@ -115,10 +115,10 @@ TEST(ModelFile, AHugeLayerClaimIsRefusedBeforeItIsAllocated) {
   TempDir dir;
   saveModel(sample(), dir.file("m.model"));
   const std::string good = bytesOf(dir.file("m.model"));
-  // Encoder (21 bytes), then the layer count and the first layer's rows and columns.
+  // Encoder (23 bytes), then the layer count and the first layer's rows and columns.
   std::string payload = good.substr(20, good.size() - 24);
   const std::uint32_t side = 65536;
-  std::memcpy(&payload[25], &side, 4);
-  std::memcpy(&payload[29], &side, 4);
+  std::memcpy(&payload[27], &side, 4);
+  std::memcpy(&payload[31], &side, 4);
   expectRejected(dir.write("huge.model", framed(good, payload)), "truncated while reading weights");
 }

@@ -202,3 +202,62 @@ TEST(DqnAgent, GreedyActionIsTheArgmaxOfTheBatchForward) {
     for (int a = 0; a < 8; ++a) EXPECT_NEAR(single[a], q(a, j), 1e-5);
   }
 }
+
+TEST(LargeMarginLoss, HandComputedValuesAndGradients) {
+  // Three columns, margin 0.8, weight 2: (a) one optimal action 0 scoring below action 1, (b) two optimal
+  // actions {0, 1} with 1 ahead of every other by more than the margin, (c) no label.
+  MatD q = MatD::Zero(8, 3);
+  q(0, 0) = 1.0, q(1, 0) = 2.0, q(2, 0) = 0.5;
+  q(0, 1) = 1.0, q(1, 1) = 2.0, q(2, 1) = 0.5;
+  q(3, 2) = 9.0;
+  const std::vector<std::uint8_t> optimal{0b1, 0b11, 0};
+  MatD g = MatD::Zero(8, 3);
+  // (a) max_a q + l = q(1) + 0.8 = 2.8; minus q(0) = 1: 1.8. (b) max is q(1) + 0 = 2 (q(2) + 0.8 = 1.3), the
+  // expert q(1) = 2: 0. (c) 0. Mean over the 3 columns: 0.6.
+  EXPECT_DOUBLE_EQ(largeMarginLoss<double>(q, optimal, 0.8, 2.0, g), 1.8 / 3);
+  EXPECT_DOUBLE_EQ(g(1, 0), 2.0 / 3);
+  EXPECT_DOUBLE_EQ(g(0, 0), -2.0 / 3);
+  EXPECT_EQ((g.col(1).array() != 0).count(), 0);  // satisfied: the max and the expert are one action
+  EXPECT_EQ((g.col(2).array() != 0).count(), 0);  // unlabelled
+  // It adds to the TD gradient already there.
+  MatD h = MatD::Constant(8, 3, 1.0);
+  largeMarginLoss<double>(q, optimal, 0.8, 2.0, h);
+  EXPECT_DOUBLE_EQ(h(1, 0), 1.0 + 2.0 / 3);
+  // Where it is differentiable it matches central differences (weight 1).
+  MatD q2 = MatD::Random(8, 4);
+  const std::vector<std::uint8_t> sets{0b10010, 0b1, 0b10000000, 0b1100};
+  MatD grad = MatD::Zero(8, 4), unused = MatD::Zero(8, 4);
+  largeMarginLoss<double>(q2, sets, 0.3, 1.0, grad);
+  for (Eigen::Index i = 0; i < q2.size(); ++i) {
+    const double keep = q2.data()[i], e = 1e-7;
+    q2.data()[i] = keep + e;
+    const double up = largeMarginLoss<double>(q2, sets, 0.3, 1.0, unused);
+    q2.data()[i] = keep - e;
+    const double down = largeMarginLoss<double>(q2, sets, 0.3, 1.0, unused);
+    q2.data()[i] = keep;
+    EXPECT_NEAR((up - down) / (2 * e), grad.data()[i], 1e-6);
+  }
+}
+
+TEST(DqnAgent, TheMarginLossMovesTheGreedyActionToTheLabel) {
+  // One labelled transition, repeated: with only the margin loss acting (reward 0, terminal, so the TD
+  // target is 0 for the taken action), the greedy action becomes the labelled one.
+  std::mt19937_64 rng(3);
+  AgentConfig c;
+  c.hidden = {16};
+  c.marginWeight = 1.0;
+  DqnAgent agent(4, c, rng);
+  TransitionStore store(8, 4);
+  const float obs[4] = {0.5f, -1.0f, 0.25f, 1.0f};
+  for (int i = 0; i < 8; ++i) store.push({obs, obs, 2, 0.0f, 0.0f, 0, 1u << 6});
+  const std::vector<std::size_t> batch{0, 1, 2, 3, 4, 5, 6, 7};
+  UpdateStats u;
+  for (int k = 0; k < 300; ++k) u = agent.update(store, batch);
+  EXPECT_EQ(agent.greedyAction(obs), 6);
+  EXPECT_LT(u.marginLoss, 1e-3);
+  float q[kActions];
+  agent.qValues(obs, q);
+  for (int a = 0; a < kActions; ++a) {
+    if (a != 6) EXPECT_GE(q[6] - q[a], 0.8f - 1e-3f) << "action " << a;
+  }
+}

@@ -31,6 +31,24 @@ double validLength(const maps::OccupancyGrid& g, const std::vector<maps::Cell>& 
   return length;
 }
 
+// 32 x 32 random worlds at 20 % obstacles.
+maps::RandomWorldOptions randomObstacles32() {
+  maps::RandomWorldOptions wo;
+  wo.width = wo.height = 32;
+  wo.obstacles = 205;
+  return wo;
+}
+
+// Two distinct free cells drawn uniformly.
+std::pair<maps::Cell, maps::Cell> freePair(const maps::OccupancyGrid& grid, maps::Rng& rng) {
+  maps::Cell a{0, 0}, b{0, 0};
+  do {
+    a = grid.cellOf(maps::uniformBelow(rng, grid.size()));
+    b = grid.cellOf(maps::uniformBelow(rng, grid.size()));
+  } while (!grid.isFree(a) || !grid.isFree(b) || a == b);
+  return {a, b};
+}
+
 }  // namespace
 
 TEST(Rollout, PlainGreedyWalksStraightToAnOpenGoal) {
@@ -145,20 +163,14 @@ TEST(Rollout, FallbackFollowsACorridorExactly) {
 TEST(Rollout, FallbackSolvesEveryConnectedPairOfARandomBatchWithinItsBound) {
   // 200 random 32 x 32 maps at 20 % obstacles, a random free pair each; the grid decides connectivity.
   maps::Rng rng(10);
-  maps::RandomWorldOptions wo;
-  wo.width = wo.height = 32;
-  wo.obstacles = 205;
+  const maps::RandomWorldOptions wo = randomObstacles32();
   RolloutOptions o;
   o.fallback = true;
   o.maxSteps = 1;
   int connected = 0;
   for (int i = 0; i < 200; ++i) {
     const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
-    maps::Cell a{0, 0}, b{0, 0};
-    do {
-      a = w.grid.cellOf(maps::uniformBelow(rng, w.grid.size()));
-      b = w.grid.cellOf(maps::uniformBelow(rng, w.grid.size()));
-    } while (!w.grid.isFree(a) || !w.grid.isFree(b) || a == b);
+    const auto [a, b] = freePair(w.grid, rng);
     const maps::SearchResult truth = maps::dijkstra(w.grid, a, b);
     const RolloutResult r = rollout(w.grid, a, b, greedyDistanceScores, o);
     ASSERT_EQ(r.reached, truth.solved()) << "world " << i;
@@ -167,6 +179,35 @@ TEST(Rollout, FallbackSolvesEveryConnectedPairOfARandomBatchWithinItsBound) {
     EXPECT_LE(validLength(w.grid, r.path), o.fallbackWeight * truth.length + 1e-9) << "world " << i;
   }
   EXPECT_GT(connected, 150);
+}
+
+TEST(Rollout, TheDetourLimitBoundsEveryPathOfTheCompleteMode) {
+  // GridGreedy with the planner's safeguards wanders on 32 x 32 maps at 20 % obstacles. With the detour
+  // limit (1.5, the default) the complete mode's every path is at most 1.5 x optimal, the rollout's or the
+  // fallback's; without it some reached rollouts are longer.
+  maps::Rng rng(12);
+  const maps::RandomWorldOptions wo = randomObstacles32();
+  RolloutOptions limited;
+  limited.fallback = true;
+  RolloutOptions unlimited = limited;
+  unlimited.detourLimit = 0.0;
+  int longer = 0, stoppedByLimit = 0;
+  for (int i = 0; i < 300; ++i) {
+    const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
+    const auto [a, b] = freePair(w.grid, rng);
+    const maps::SearchResult truth = maps::dijkstra(w.grid, a, b);
+    if (!truth.solved()) continue;
+    const RolloutResult r = rollout(w.grid, a, b, greedyDistanceScores, limited);
+    ASSERT_TRUE(r.reached) << "world " << i;
+    EXPECT_LE(validLength(w.grid, r.path), 1.5 * truth.length + 1e-9) << "world " << i;
+    stoppedByLimit += r.detourStopped;
+    const RolloutResult u = rollout(w.grid, a, b, greedyDistanceScores, unlimited);
+    ASSERT_TRUE(u.reached);
+    EXPECT_FALSE(u.detourStopped);
+    longer += validLength(w.grid, u.path) > 1.5 * truth.length + 1e-9;
+  }
+  EXPECT_GT(stoppedByLimit, 5);
+  EXPECT_GT(longer, 5);
 }
 
 TEST(Rollout, StopsWhenAsked) {

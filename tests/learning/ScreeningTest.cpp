@@ -115,7 +115,7 @@ TEST(NStepReturns, ReturnsAndDiscountsByHand) {
   learning::NStepReturns n2(2, 0.5);
   const float o[5] = {0, 1, 2, 3, 4};
   const double r[4] = {1, 2, 4, 8};
-  for (int k = 0; k < 4; ++k) n2.add(store, &o[k], k, r[k], 0, &o[k + 1], false, k == 3);  // truncated
+  for (int k = 0; k < 4; ++k) n2.add(store, &o[k], k, r[k], 0, 0, &o[k + 1], false, k == 3);  // truncated
   ASSERT_EQ(store.size(), 4u);
   EXPECT_FLOAT_EQ(store.at(0).reward, 1 + 0.5f * 2);  // s0 -> s2
   EXPECT_FLOAT_EQ(store.at(0).discount, 0.25f);
@@ -126,7 +126,7 @@ TEST(NStepReturns, ReturnsAndDiscountsByHand) {
   // The same episode ending in a terminal state: nothing bootstraps from s4.
   learning::TransitionStore t(10, 1);
   learning::NStepReturns again(2, 0.5);
-  for (int k = 0; k < 4; ++k) again.add(t, &o[k], k, r[k], 0, &o[k + 1], k == 3, k == 3);
+  for (int k = 0; k < 4; ++k) again.add(t, &o[k], k, r[k], 0, 0, &o[k + 1], k == 3, k == 3);
   EXPECT_FLOAT_EQ(t.at(2).discount, 0.0f);
   EXPECT_FLOAT_EQ(t.at(3).discount, 0.0f);
   EXPECT_FLOAT_EQ(t.at(1).discount, 0.25f);  // s1 -> s3 is not terminal

@@ -177,9 +177,12 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_FALSE(p.agent.doubleDqn);
   EXPECT_FALSE(p.hindsight);
   EXPECT_EQ(p.nStep, 1);
+  EXPECT_EQ(p.agent.marginWeight, 0.0);
+  EXPECT_FALSE(p.encoder.canonicalFrame);
+  EXPECT_FALSE(p.encoder.windowPrior);
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 11);
+  EXPECT_EQ(paperOptions, 14);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
@@ -196,7 +199,7 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("distance_scale"), "32");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 50u);
+  EXPECT_EQ(d.size(), 54u);
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {

@@ -3,6 +3,7 @@
 /// \brief The DQN learner: online and target networks, Adam, TD loss, epsilon-greedy (Mnih et al., 2015),
 /// with Double DQN (van Hasselt et al., 2016) as an option.
 
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -32,6 +33,11 @@ struct AgentConfig {
   /// is lowered by alpha (max_b Q_target(s, b) - Q_target(s, a)). It keeps the optimal policy and widens the
   /// gaps between actions, which reward (1) makes a few hundredths wide far from the goal (0: plain DQN).
   double advantageLearning{0.0};
+  /// \brief Weight lambda of the large-margin loss towards the exact-cost labels (DQfD, Hester et al., 2018:
+  /// J = J_TD + lambda J_E), on every labelled transition of the batch (0: off, plain DQN).
+  double marginWeight{0.0};
+  /// \brief The margin l of J_E: how far above every non-optimal action an optimal one must score.
+  double margin{0.8};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
 };
@@ -103,9 +109,38 @@ S tdLoss(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q, const std::v
   return loss / S(n);
 }
 
+/// \brief DQfD's large-margin loss with several expert actions, averaged over the batch, and its gradient
+/// with respect to q added into \p gradQ (times \p weight). For a column j whose label optimal_j (bit a: a
+/// is optimal) is not 0: J_E = max_a [q(a, j) + margin * (a not optimal)] - max_{a optimal} q(a, j) >= 0, 0
+/// exactly when some optimal action leads every other by at least the margin. Unlabelled columns add 0.
+template <typename S>
+S largeMarginLoss(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q,
+                  const std::vector<std::uint8_t>& optimal, S margin, S weight,
+                  Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& gradQ) {
+  const Eigen::Index n = q.cols();
+  S loss = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const std::uint8_t set = optimal[static_cast<std::size_t>(j)];
+    if (set == 0) continue;
+    Eigen::Index top = 0, expert = -1;
+    S topValue = 0;
+    for (Eigen::Index a = 0; a < q.rows(); ++a) {
+      const bool isOptimal = (set >> a) & 1u;
+      const S v = q(a, j) + (isOptimal ? S(0) : margin);
+      if (a == 0 || v > topValue) top = a, topValue = v;
+      if (isOptimal && (expert < 0 || q(a, j) > q(expert, j))) expert = a;
+    }
+    loss += topValue - q(expert, j);
+    gradQ(top, j) += weight / S(n);
+    gradQ(expert, j) -= weight / S(n);
+  }
+  return loss / S(n);
+}
+
 /// \brief What one update did.
 struct UpdateStats {
   double loss{0.0};          ///< Mean TD loss of the batch.
+  double marginLoss{0.0};    ///< Mean large-margin loss J_E of the batch (0 without marginWeight).
   double gradientNorm{0.0};  ///< Before clipping.
   std::size_t batch{0};      ///< Samples in the batch.
 };
@@ -113,8 +148,10 @@ struct UpdateStats {
 /// \brief Online and target networks with their optimiser.
 class DqnAgent {
  public:
-  /// \brief A fresh agent for observations of \p observationSize, weights from \p rng.
-  DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng);
+  /// \brief A fresh agent for observations of \p observationSize, weights from \p rng; with \p inputSkip
+  /// >= 0 its networks add the 8 inputs from there on to their outputs (Mlp::setInputSkip: the encoder's
+  /// window prior, ObservationEncoder::priorOffset()).
+  DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng, int inputSkip = -1);
   /// \brief An agent around trained weights (target = online).
   DqnAgent(Mlp online, const AgentConfig& config);
 
@@ -157,6 +194,7 @@ class DqnAgent {
   Gradients grads_;
   Matrix s_, s2_, gradQ_;
   std::vector<int> actions_;
+  std::vector<std::uint8_t> optimal_;
   mutable Matrix single_;
   mutable Matrix h_[2];
 };

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ompl_dqn/learning/GridMdp.h"
+#include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
 
 namespace ompl_dqn::learning {
@@ -22,5 +23,22 @@ void moveCosts(const maps::OccupancyGrid& grid, const std::vector<double>& costT
 /// cost-to-go within \p tolerance (cells). 0 when the cell is the goal, blocked, or cannot reach the goal.
 std::uint8_t optimalMoves(const maps::OccupancyGrid& grid, const std::vector<double>& costToGo,
                           maps::Cell cell, double tolerance = 1e-9);
+
+/// \brief The exact-cost labels of one training episode: the optimal moves from every cell towards its
+/// goal (one reverse Dijkstra per goal), in the frame each state is encoded in. The labeller keeps its
+/// search's storage between goals, so a run allocates once per map size.
+class OptimalMoveLabels {
+ public:
+  /// \brief Labels towards \p goal on \p grid (which must outlive the labels' use).
+  void reset(const maps::OccupancyGrid& grid, maps::Cell goal);
+  /// \brief optimalMoves() at \p cell, as symmetry \p frame (GridSymmetry.h) makes the set: the label of a
+  /// state encoded in that frame.
+  std::uint8_t at(maps::Cell cell, int frame) const;
+
+ private:
+  const maps::OccupancyGrid* grid_{nullptr};
+  maps::GridSearch search_;
+  std::vector<double> costToGo_;
+};
 
 }  // namespace ompl_dqn::learning

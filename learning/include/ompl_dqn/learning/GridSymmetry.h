@@ -45,6 +45,7 @@ constexpr int actionOf(int dx, int dy) {
 namespace detail {
 struct ActionTable {
   int to[kSymmetries][kActions];
+  int from[kSymmetries][kActions];
 };
 constexpr ActionTable actionTable() {
   ActionTable t{};
@@ -52,6 +53,7 @@ constexpr ActionTable actionTable() {
     for (int a = 0; a < kActions; ++a) {
       const Offset o = applySymmetry(s, maps::kMoveDx[a], maps::kMoveDy[a]);
       t.to[s][a] = actionOf(o.x, o.y);
+      t.from[s][t.to[s][a]] = a;
     }
   return t;
 }
@@ -60,6 +62,19 @@ inline constexpr ActionTable kActionTable = actionTable();
 
 /// \brief The action that symmetry \p s makes of action \p a.
 constexpr int applySymmetryToAction(int s, int a) { return detail::kActionTable.to[s][a]; }
+
+/// \brief The world action that symmetry \p s makes the canonical action \p a of: the inverse of
+/// applySymmetryToAction(s, .).
+constexpr int worldAction(int s, int a) { return detail::kActionTable.from[s][a]; }
+
+/// \brief A set of actions (bit a for action a) as symmetry \p s makes it: bit applySymmetryToAction(s, a)
+/// for each bit a of \p set.
+constexpr std::uint8_t applySymmetryToActions(int s, std::uint8_t set) {
+  std::uint8_t out = 0;
+  for (int a = 0; a < kActions; ++a)
+    if ((set >> a) & 1u) out = static_cast<std::uint8_t>(out | (1u << applySymmetryToAction(s, a)));
+  return out;
+}
 
 /// \brief The symmetries that take the offset (dx, dy) into the canonical octant dx >= dy >= 0, as a bit set
 /// (bit s for symmetry s).

@@ -39,7 +39,9 @@ class MlpT {
   MlpT<T> cast() const {
     std::vector<DenseLayerT<T>> l;
     for (const auto& x : layers_) l.push_back({x.w.template cast<T>(), x.b.template cast<T>()});
-    return MlpT<T>(std::move(l));
+    MlpT<T> out(std::move(l));
+    out.setInputSkip(inputSkip_);
+    return out;
   }
 
   /// \brief Layer sizes, input first.
@@ -48,6 +50,13 @@ class MlpT {
   int inputSize() const { return static_cast<int>(layers_.front().w.cols()); }
   /// \brief Output size.
   int outputSize() const { return static_cast<int>(layers_.back().w.rows()); }
+  /// \brief A residual input: the outputSize() inputs from index \p offset on are added to the outputs
+  /// (outputs = layers(x) + x[offset, offset + out)), a prior the layers learn a correction of; -1: none.
+  /// Not a parameter: the gradients are the layers'. Throws std::invalid_argument when the range does not
+  /// fit the input.
+  void setInputSkip(int offset);
+  /// \brief The residual input's first index (-1: none).
+  int inputSkip() const { return inputSkip_; }
   /// \brief The layers.
   const std::vector<DenseLayer>& layers() const { return layers_; }
   /// \brief Mutable layers (for the optimiser and for loading).
@@ -66,6 +75,7 @@ class MlpT {
 
  private:
   std::vector<DenseLayer> layers_;
+  int inputSkip_{-1};
   std::vector<Matrix>
       activations_;  // activations_[0] = input, [k] = output of layer k-1 (after ReLU if hidden)
   Matrix delta_, next_;

@@ -26,7 +26,7 @@ struct Model {
 };
 
 /// \brief Current format version.
-inline constexpr std::uint32_t kModelVersion = 3;  // 2: coarse view; 3: canonical frame
+inline constexpr std::uint32_t kModelVersion = 4;  // 2: coarse view; 3: canonical frame; 4: window prior
 /// \brief Oldest version read (version 2 files load with canonicalFrame = false).
 inline constexpr std::uint32_t kOldestModelVersion = 2;
 

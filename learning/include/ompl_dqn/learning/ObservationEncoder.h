@@ -9,6 +9,11 @@
 
 namespace ompl_dqn::learning {
 
+/// \brief The window prior's visited-cell penalty, cells per visit (GridWindow's strongest setting).
+inline constexpr double kPriorVisitedPenalty = 0.5;
+/// \brief The window prior's lowest value, cells.
+inline constexpr float kPriorFloor = 8.0f;
+
 /// \brief What the encoder puts in an observation. Stored inside the model file.
 struct EncoderConfig {
   /// \brief Window radius R: a (2R+1) x (2R+1) egocentric window of occupancy (out of bounds = obstacle).
@@ -29,16 +34,26 @@ struct EncoderConfig {
   /// encoding order) is lexicographically smaller is taken, so that the policy is exactly equivariant
   /// (ObservationEncoder::frame). Needs an odd coarseBlock when the coarse view is on.
   bool canonicalFrame{false};
+  /// \brief The window prior: 8 more values, one per action (in the frame), the scores of the window control
+  /// GridWindow (WindowSearch.h: Dijkstra inside the same window, octile distance on to the goal, visited
+  /// cells penalised by kPriorVisitedPenalty) relative to the best move, in cells (0 for the best, at least
+  /// -kPriorFloor, -kPriorFloor for a move that collides or leads nowhere). The network adds them to its
+  /// outputs (Mlp::setInputSkip), so that it learns a correction of the window search from the rest of its
+  /// view: what the window alone allows is where it starts.
+  bool windowPrior{false};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
-  /// \brief Length of the observation vector: windows, the coarse view, then goal dx/d, dy/d and
-  /// min(d / distanceScale, 1).
+  /// \brief Length of the observation vector: windows, the coarse view, goal dx/d, dy/d and
+  /// min(d / distanceScale, 1), then the window prior's 8 values.
   int size() const;
+  /// \brief Index of the window prior's first value in the observation (-1 without it).
+  int priorOffset() const { return windowPrior ? size() - kActions : -1; }
   /// \brief Same fields.
   friend bool operator==(const EncoderConfig& a, const EncoderConfig& b) {
     return a.radius == b.radius && a.visitedChannel == b.visitedChannel &&
            a.distanceScale == b.distanceScale && a.coarseRadius == b.coarseRadius &&
-           a.coarseBlock == b.coarseBlock && a.canonicalFrame == b.canonicalFrame;
+           a.coarseBlock == b.coarseBlock && a.canonicalFrame == b.canonicalFrame &&
+           a.windowPrior == b.windowPrior;
   }
 };
 
@@ -71,6 +86,9 @@ class ObservationEncoder {
   // -1, 0, 1 as the view in symmetry s's frame is lexicographically below, equal to, above t's.
   int compareViews(const maps::OccupancyGrid& grid, maps::Cell agent,
                    const std::vector<std::uint16_t>& visits, int s, int t) const;
+  // The window prior of the state, in \p frame, into out[0, 8).
+  void writePrior(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+                  const std::vector<std::uint16_t>& visits, int frame, float* out) const;
   EncoderConfig config_;
   int size_;
 };

@@ -19,6 +19,9 @@ struct TransitionView {
   float reward{0.0f};                     ///< r (the n-step discounted sum with n-step returns).
   float discount{0.0f};                   ///< gamma^n for a bootstrapping target, 0 when s' is terminal.
   std::uint8_t code{0};                   ///< The screening code of s.
+  /// \brief Exact-cost label of s: bit a set for each optimal action (in the frame s is encoded in), from
+  /// the grid's reverse Dijkstra; 0 for no label (the margin loss skips the transition).
+  std::uint8_t optimal{0};
 };
 
 /// \brief Fixed-capacity ring buffer of transitions, structure of arrays.
@@ -40,6 +43,8 @@ class TransitionStore {
   std::uint8_t code(std::size_t i) const { return code_[i]; }
   /// \brief Action of transition \p i.
   int action(std::size_t i) const { return action_[i]; }
+  /// \brief Exact-cost label of transition \p i (TransitionView::optimal).
+  std::uint8_t optimal(std::size_t i) const { return optimal_[i]; }
   /// \brief Writes the buffer (for checkpoints).
   void write(std::ostream& out) const;
   /// \brief Reads what write() wrote; throws std::runtime_error on a mismatch.
@@ -49,7 +54,7 @@ class TransitionStore {
   std::size_t capacity_, size_{0}, next_{0};
   int dim_;
   std::vector<float> obs_, nextObs_, reward_, discount_;
-  std::vector<std::uint8_t> action_, code_;
+  std::vector<std::uint8_t> action_, code_, optimal_;
 };
 
 /// \brief What one batch draw did.

@@ -31,6 +31,11 @@ struct RolloutOptions {
   bool fallback{false};
   /// \brief The fallback's weight w >= 1 (1: an optimal path).
   double fallbackWeight{1.5};
+  /// \brief With the fallback: the rollout gives up, and the fallback searches, as soon as its length so
+  /// far plus the octile distance left exceeds detourLimit times the octile distance from start to goal (a
+  /// lower bound of the optimum), so that any path the complete mode returns is at most max(detourLimit,
+  /// fallbackWeight) times optimal (0: no limit, the rollout runs to maxSteps; else >= 1).
+  double detourLimit{1.5};
   /// \brief Where scores tie, the order of the moves: without a frame, lower world action first; with one,
   /// lower action of the scorer's frame first (asked only when a tie occurs), so that the safeguards' choices
   /// are as equivariant as the scores.
@@ -48,6 +53,7 @@ struct RolloutResult {
   int maskedMoves{0};         ///< Steps where the best-scoring move was masked because it collides.
   int revisits{0};            ///< Steps into an already visited cell.
   bool fallbackUsed{false};   ///< The fallback search ran.
+  bool detourStopped{false};  ///< The rollout stopped at the detour limit (then the fallback ran).
   std::size_t expansions{0};  ///< Cells the fallback expanded (each asks the scorer once).
   maps::Cell closest;         ///< The visited cell nearest the goal (Euclidean).
 };

@@ -23,7 +23,10 @@ namespace ompl_dqn::plugin {
 /// cell and the rollout is repeated).
 /// Parameters: `max_steps` (0: 4 (W + H)), `mask_invalid`, `avoid_revisits`, `fallback` ("none" or "search":
 /// when the rollout fails, weighted A* from the start with equal f ordered by the policy's scores, complete
-/// on the grid, at most `fallback_weight` (default 1.5, >= 1) times optimal), `cell_size` (metres, for
+/// on the grid, at most `fallback_weight` (default 1.5, >= 1) times optimal), `detour_limit` (with the
+/// fallback, the rollout hands over to it once its length plus the octile distance left exceeds this times
+/// the start-goal octile distance, so every path is at most max(detour_limit, fallback_weight) times
+/// optimal; default 1.5, 0: none), `cell_size` (metres, for
 /// problems without a grid checker; the bounds may span at most kMaxLazyCells of them, else solve() returns
 /// ABORT with an error naming cell_size). With every safeguard off it is the plain greedy policy. Statuses:
 /// INVALID_START / INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that
@@ -67,6 +70,11 @@ class RolloutPlanner : public ompl::base::Planner {
   void setFallbackWeight(double weight);
   /// \brief The fallback's length bound.
   double getFallbackWeight() const { return options_.fallbackWeight; }
+  /// \brief The rollout's length limit in the complete mode (0: none, else >= 1); throws ompl::Exception
+  /// otherwise.
+  void setDetourLimit(double limit);
+  /// \brief The rollout's length limit in the complete mode.
+  double getDetourLimit() const { return options_.detourLimit; }
   /// \brief Cell side in metres for problems without a grid checker; throws ompl::Exception unless > 0.
   void setCellSize(double size);
   /// \brief Cell side for problems without a grid checker.

@@ -1,0 +1,178 @@
+// ompl_dqn_targets: a model against the controls on the learned planner's targets (issue 11's T1, T2, T4),
+// outside the test suite because it reports figures. Test maps come from seed 2025 (never a training or a
+// validation seed):
+// - T1: N solvable paper worlds per kind (20 x 20, 75 and 40 obstacles), corner query: plain greedy and with
+//   the planner's safeguards (no fallback).
+// - T2/T4: N maps per generated family at each side, one query each over free space (drawQuery, at least
+//   side / 4 apart): success with safeguards, its spread over the 8 octants of the goal's direction, and with
+//   the fallback (weighted A*, w 1.5) the median and 95th-percentile length / optimal.
+// Run: build/bench/ompl_dqn_targets --model FILE [--maps N] [--sides 32,64]
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ModelFile.h"
+#include "ompl_dqn/learning/WindowSearch.h"
+#include "ompl_dqn/maps/MapFamilies.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+
+using namespace ompl_dqn;
+using namespace ompl_dqn::learning;
+
+namespace {
+
+constexpr std::uint64_t kTestSeed = 2025;
+
+struct Policy {
+  std::string name;
+  ActionScorer score;
+  FrameFn frame;
+};
+
+RolloutOptions with(RolloutOptions o, const Policy& p) {
+  o.tieFrame = p.frame;
+  return o;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
+}
+
+// The octant (0 east, counter-clockwise in the map's x right / y up frame) of the direction from a to b.
+int octant(maps::Cell a, maps::Cell b) {
+  const double angle = std::atan2(double(b.y - a.y), double(b.x - a.x));
+  const int k = static_cast<int>(std::floor((angle + M_PI) / (M_PI / 4)));
+  return (std::clamp(k, 0, 7) + 4) % 8;
+}
+
+std::vector<maps::RandomWorld> familyQueries(maps::MapFamily family, int side, int count) {
+  maps::Rng rng(kTestSeed + static_cast<std::uint64_t>(side) * 131 + static_cast<std::uint64_t>(family));
+  maps::MapFamilyOptions o;
+  o.width = o.height = side;
+  std::vector<maps::RandomWorld> worlds;
+  for (int i = 0; i < count; ++i) {
+    maps::RandomWorld w;
+    w.grid = maps::generateMapFamily(family, o, rng);
+    const maps::Query q = maps::drawQuery(w.grid, rng, side / 4.0);
+    w.start = q.start;
+    w.goal = q.goal;
+    worlds.push_back(std::move(w));
+  }
+  return worlds;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int count = 1000;
+  std::vector<std::string> models;
+  std::vector<int> sides{32, 64};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--maps" && i + 1 < argc) {
+      count = std::atoi(argv[++i]);
+    } else if (a == "--model" && i + 1 < argc) {
+      models.push_back(argv[++i]);
+    } else if (a == "--sides" && i + 1 < argc) {
+      sides.clear();
+      for (const char* p = argv[++i]; *p;) {
+        sides.push_back(std::atoi(p));
+        while (*p && *p != ',') ++p;
+        if (*p == ',') ++p;
+      }
+    } else {
+      std::fprintf(stderr, "usage: ompl_dqn_targets [--model FILE]... [--maps N] [--sides 32,64]\n");
+      return 2;
+    }
+  }
+  if (count < 1 || count > 100000) {
+    std::fprintf(stderr, "ompl_dqn_targets: --maps must be in [1, 100000]\n");
+    return 2;
+  }
+  for (int s : sides)
+    if (s < maps::kMinFamilySide || s > 256) {
+      std::fprintf(stderr, "ompl_dqn_targets: --sides must be in [%d, 256]\n", maps::kMinFamilySide);
+      return 2;
+    }
+  std::vector<Model> loaded;
+  std::vector<ObservationEncoder> encoders;
+  std::vector<DqnAgent> agents;
+  try {
+    for (const std::string& f : models) loaded.push_back(loadModel(f));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ompl_dqn_targets: %s\n", e.what());
+    return 1;
+  }
+  encoders.reserve(loaded.size());
+  agents.reserve(loaded.size());
+  std::vector<Policy> policies{{"GridGreedy", greedyDistanceScores, {}},
+                               {"GridWindow", WindowSearchScorer(4, 0.0), {}},
+                               {"GridWindow penalty 0.5", WindowSearchScorer(4, 0.5), {}}};
+  for (std::size_t k = 0; k < loaded.size(); ++k) {
+    encoders.emplace_back(loaded[k].encoder);
+    agents.emplace_back(loaded[k].network, AgentConfig{});
+    const ObservationEncoder* e = &encoders.back();
+    FrameFn frame;
+    if (e->config().canonicalFrame)
+      frame = [e](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
+                  const std::vector<std::uint16_t>& v) { return e->frame(g, a, t, v); };
+    policies.push_back({models[k], networkScorer(agents.back(), encoders.back()), frame});
+  }
+
+  std::printf("## T1: paper protocol, %d solvable worlds per kind, corner query (seed %llu)\n\n", count,
+              static_cast<unsigned long long>(kTestSeed));
+  std::printf("| worlds | policy | plain greedy | with safeguards | safeguards: median length |\n");
+  std::printf("|---|---|---|---|---|\n");
+  for (const auto& [kind, obstacles] : {std::pair{"complex", 75}, std::pair{"simple", 40}}) {
+    const std::vector<maps::RandomWorld> worlds = protocolMaps(obstacles, count, kTestSeed);
+    for (const Policy& p : policies) {
+      const PolicyOutcome plain = evaluatePolicy(worlds, p.score, with(plainGreedy(), p));
+      const PolicyOutcome safe = evaluatePolicy(worlds, p.score, with(plannerSafeguards(), p));
+      std::printf("| %s | %s | %.1f %% | %.1f %% | %.3f |\n", kind, p.name.c_str(),
+                  100.0 * plain.successRate(), 100.0 * safe.successRate(), safe.medianLengthRatio());
+    }
+  }
+
+  std::printf("\n## T2, T4: generated families, %d maps each, one query over free space (seed %llu)\n\n",
+              count, static_cast<unsigned long long>(kTestSeed));
+  std::printf(
+      "| family | side | policy | with safeguards | octant min-max | fallback median ratio | fallback p95 "
+      "ratio |\n|---|---|---|---|---|---|---|\n");
+  for (int side : sides)
+    for (maps::MapFamily family : maps::allMapFamilies()) {
+      const std::vector<maps::RandomWorld> worlds = familyQueries(family, side, count);
+      for (const Policy& p : policies) {
+        int reached[8] = {0}, total[8] = {0}, successes = 0;
+        for (const maps::RandomWorld& w : worlds) {
+          const int o = octant(w.start, w.goal);
+          const bool ok = rollout(w.grid, w.start, w.goal, p.score, with(plannerSafeguards(), p)).reached;
+          reached[o] += ok;
+          ++total[o];
+          successes += ok;
+        }
+        double lo = 1.0, hi = 0.0;
+        for (int o = 0; o < 8; ++o)
+          if (total[o] > 0) {
+            const double r = static_cast<double>(reached[o]) / total[o];
+            lo = std::min(lo, r), hi = std::max(hi, r);
+          }
+        RolloutOptions fb = with(plannerSafeguards(), p);
+        fb.fallback = true;
+        const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
+        std::printf("| %s | %d | %s | %.1f %% | %.1f-%.1f %% | %.3f | %.3f |\n",
+                    maps::mapFamilyName(family).c_str(), side, p.name.c_str(),
+                    100.0 * successes / static_cast<double>(worlds.size()), 100.0 * lo, 100.0 * hi,
+                    complete.medianLengthRatio(), percentile(complete.lengthRatios, 0.95));
+        std::fflush(stdout);
+      }
+    }
+  return 0;
+}
