@@ -9,6 +9,7 @@ ompl_dqn_library(learning
   src/ExperimentSchedule.cpp
   src/GridMdp.cpp
   src/Hindsight.cpp
+  src/MapMixture.cpp
   src/Mlp.cpp
   src/ModelFile.cpp
   src/NStepReturns.cpp

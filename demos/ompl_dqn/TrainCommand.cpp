@@ -138,6 +138,7 @@ int trainCommand(const std::vector<std::string>& args) {
     return 130;
   }
   learning::Trainer& trainer = *made;
+  std::cerr << trainer.mapsSummary() << "\n";
   if (resume) trainer.resume();
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;

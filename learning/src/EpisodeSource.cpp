@@ -22,27 +22,79 @@ maps::RandomWorld trainingWorld(const TrainingMaps& m, maps::Rng& rng) {
   return maps::generateRandomWorld(o, rng);
 }
 
+// The pool's own engine, from the run's seed.
+maps::Rng poolEngine(std::uint64_t seed) { return maps::Rng(seed * 0x9E3779B97F4A7C15ull + 17); }
+
+// \p grid written as DIR/NAME_IIIII.bt and read back through the OctoMap projection.
+maps::OccupancyGrid writtenAndReadBack(const maps::OccupancyGrid& grid, const std::string& dir,
+                                       const std::string& name, int i) {
+  std::ostringstream file;
+  file << name << '_' << std::setw(5) << std::setfill('0') << i << ".bt";
+  const std::string path = (std::filesystem::path(dir) / file.str()).string();
+  maps::writeOctoMap(grid, path);
+  maps::OctoMapProjection band;
+  band.zmin = 0.0;
+  band.zmax = 1.0;
+  return maps::readOctoMap(path, band);
+}
+
 }  // namespace
 
 EpisodeSource::EpisodeSource(const TrainerConfig& config, const std::atomic<bool>* stop) : config_(config) {
   const TrainingMaps& m = config.maps;
-  if (m.pool > 0) {
-    const std::filesystem::path dir = config.output + ".maps";
-    std::filesystem::create_directories(dir);
-    maps::Rng poolRng(config.seed * 0x9E3779B97F4A7C15ull + 17);
-    maps::OctoMapProjection band;
-    band.zmin = 0.0;
-    band.zmax = 1.0;
-    for (int i = 0; i < m.pool && !(stop && stop->load()); ++i) {
-      const maps::RandomWorld w = trainingWorld(m, poolRng);
-      std::ostringstream name;
-      name << "world_" << std::setw(5) << std::setfill('0') << i << ".bt";
-      const std::string file = (dir / name.str()).string();
-      maps::writeOctoMap(w.grid, file);
-      pool_.push_back(maps::readOctoMap(file, band));
-    }
-  }
   for (const std::string& f : m.octomapFiles) real_.push_back(maps::readOctoMap(f, m.projection));
+  if (m.general()) mixture_ = std::make_unique<MapMixture>(m);
+  const std::string dir = config.output + ".maps";
+  if (mixture_) {
+    makeGeneralPool(dir, stop);
+  } else if (m.pool > 0) {
+    std::filesystem::create_directories(dir);
+    maps::Rng poolRng = poolEngine(config.seed);
+    for (int i = 0; i < m.pool && !(stop && stop->load()); ++i)
+      pool_.push_back(writtenAndReadBack(trainingWorld(m, poolRng).grid, dir, "world", i));
+  }
+}
+
+void EpisodeSource::makeGeneralPool(const std::string& dir, const std::atomic<bool>* stop) {
+  std::filesystem::create_directories(dir);
+  maps::Rng poolRng = poolEngine(config_.seed);
+  for (int i = 0; i < config_.maps.familyPool && !(stop && stop->load()); ++i) {
+    const MixtureMap drawn = mixture_->drawGenerated(poolRng);
+    pool_.push_back(writtenAndReadBack(*drawn.grid, dir, drawn.family, i));
+    poolFamilies_.push_back(drawn.family);
+  }
+}
+
+std::string EpisodeSource::summary() const {
+  std::ostringstream s;
+  const TrainingMaps& m = config_.maps;
+  if (mixture_) {
+    s << "training maps: general set, " << pool_.size() << " generated maps of sides 16.." << m.maxSide
+      << " written as .bt under " << config_.output << ".maps and read back (";
+    const std::vector<std::string> families = mixture_->families();
+    bool first = true;
+    for (const std::string& f : families) {
+      if (f == "user") continue;
+      s << (first ? "" : ", ") << f << ' ' << std::count(poolFamilies_.begin(), poolFamilies_.end(), f);
+      first = false;
+    }
+    s << (mixture_->hasGeb079() ? ")" : "; geb079 not installed)");
+    for (const MixtureMap& u : mixture_->userMaps())
+      s << "; user file " << u.file << ": " << u.grid->width() << " x " << u.grid->height() << " cells, "
+        << u.grid->count(maps::CellState::Free) << " free";
+    if (!mixture_->userMaps().empty()) s << " (share " << m.userShare << ")";
+  } else {
+    s << "training maps: paper random worlds " << m.width << " x " << m.height << ", " << m.minObstacles
+      << ".." << m.maxObstacles << " obstacles, ";
+    if (pool_.empty())
+      s << "a fresh one each episode";
+    else
+      s << pool_.size() << " written as .bt under " << config_.output << ".maps and read back";
+  }
+  for (std::size_t i = 0; i < real_.size(); ++i)
+    s << "; OctoMap file " << m.octomapFiles[i] << ": " << real_[i].width() << " x " << real_[i].height()
+      << " cells (share " << m.octomapShare << ")";
+  return s.str();
 }
 
 std::optional<EpisodeSetting> EpisodeSource::next(int episode, maps::Rng& rng) {
@@ -55,6 +107,8 @@ std::optional<EpisodeSetting> EpisodeSource::next(int episode, maps::Rng& rng) {
 const maps::OccupancyGrid& EpisodeSource::drawMap(maps::Rng& rng) {
   if (!real_.empty() && maps::uniform01(rng) < config_.maps.octomapShare)
     return real_[maps::uniformBelow(rng, real_.size())];
+  if (mixture_ && !mixture_->userMaps().empty() && maps::uniform01(rng) < config_.maps.userShare)
+    return *mixture_->userMaps()[maps::uniformBelow(rng, mixture_->userMaps().size())].grid;
   if (!pool_.empty()) return pool_[maps::uniformBelow(rng, pool_.size())];
   fresh_ = trainingWorld(config_.maps, rng);
   return fresh_.grid;

@@ -1,5 +1,11 @@
 #include "ompl_dqn/learning/Evaluation.h"
 
+#include <algorithm>
+#include <limits>
+
+#include "ompl_dqn/learning/GridSymmetry.h"
+#include "ompl_dqn/maps/MapFamilies.h"
+
 namespace ompl_dqn::learning {
 
 std::vector<maps::RandomWorld> evaluationWorlds(int count, std::uint64_t seed, int obstacles,
@@ -15,26 +21,85 @@ std::vector<maps::RandomWorld> evaluationWorlds(int count, std::uint64_t seed, i
   return worlds;
 }
 
+std::vector<ValidationQuery> validationQueries(const MapMixture& mixture, int count, std::uint64_t seed,
+                                               const std::atomic<bool>* stop) {
+  std::vector<ValidationQuery> queries;
+  maps::Rng rng(seed);
+  for (int i = 0; i < count && !(stop && stop->load()); ++i) {
+    MixtureMap m = mixture.draw(rng);
+    const maps::Query q = maps::drawQuery(*m.grid, rng, 1.0);
+    queries.push_back({std::move(m.grid), q.start, q.goal, std::move(m.family)});
+  }
+  return queries;
+}
+
+int greedyWorldAction(const DqnAgent& agent, const ObservationEncoder& encoder,
+                      const maps::OccupancyGrid& grid, maps::Cell agentCell, maps::Cell goal,
+                      const std::vector<std::uint16_t>& visits, float* observation) {
+  const int frame = encoder.encode(grid, agentCell, goal, visits, observation);
+  const int canonical = agent.greedyAction(observation);
+  for (int a = 0; a < kActions; ++a)
+    if (applySymmetryToAction(frame, a) == canonical) return a;
+  return canonical;  // unreachable: every symmetry permutes the actions
+}
+
+namespace {
+
+// The last step of a greedy rollout from start to goal on grid.
+StepResult greedyRollout(const DqnAgent& agent, const ObservationEncoder& encoder,
+                         const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
+                         const MdpConfig& mdp, std::vector<float>& obs) {
+  GridMdp m(grid, start, goal, mdp);
+  StepResult r;
+  while (!m.done())
+    r = m.step(greedyWorldAction(agent, encoder, m.grid(), m.agent(), m.goal(), m.visits(), obs.data()));
+  return r;
+}
+
+void tally(Evaluation& e, const StepResult& r) {
+  e.success += r.reachedGoal;
+  e.collision += r.collided;
+  e.truncated += r.truncated;
+}
+
+void normalise(Evaluation& e, std::size_t n) {
+  const double d = static_cast<double>(n);
+  e.success /= d;
+  e.collision /= d;
+  e.truncated /= d;
+}
+
+}  // namespace
+
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
                           const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp) {
   Evaluation e;
   if (worlds.empty()) return e;
   std::vector<float> obs(static_cast<std::size_t>(encoder.size()));
-  for (const maps::RandomWorld& w : worlds) {
-    GridMdp m(w.grid, w.start, w.goal, mdp);
-    StepResult r;
-    while (!m.done()) {
-      encoder.encode(m, obs.data());
-      r = m.step(agent.greedyAction(obs.data()));
-    }
-    e.success += r.reachedGoal;
-    e.collision += r.collided;
-    e.truncated += r.truncated;
+  for (const maps::RandomWorld& w : worlds)
+    tally(e, greedyRollout(agent, encoder, w.grid, w.start, w.goal, mdp, obs));
+  normalise(e, worlds.size());
+  return e;
+}
+
+Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
+                          const std::vector<ValidationQuery>& queries,
+                          const std::vector<std::string>& families, const MdpConfig& mdp) {
+  Evaluation e;
+  std::vector<double> reached(families.size(), 0.0), asked(families.size(), 0.0);
+  std::vector<float> obs(static_cast<std::size_t>(encoder.size()));
+  for (const ValidationQuery& q : queries) {
+    const StepResult r = greedyRollout(agent, encoder, *q.grid, q.start, q.goal, mdp, obs);
+    tally(e, r);
+    const auto f = std::find(families.begin(), families.end(), q.family) - families.begin();
+    if (static_cast<std::size_t>(f) == families.size()) continue;
+    asked[f] += 1.0;
+    reached[f] += r.reachedGoal;
   }
-  const double n = static_cast<double>(worlds.size());
-  e.success /= n;
-  e.collision /= n;
-  e.truncated /= n;
+  for (std::size_t f = 0; f < families.size(); ++f)
+    e.familySuccess.push_back(asked[f] > 0 ? reached[f] / asked[f]
+                                           : std::numeric_limits<double>::quiet_NaN());
+  if (!queries.empty()) normalise(e, queries.size());
   return e;
 }
 

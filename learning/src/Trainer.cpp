@@ -43,7 +43,9 @@ struct Trainer::State {
   std::unique_ptr<Replay> replay;
   TransitionStore store;
   EpisodeSource source;
-  std::vector<maps::RandomWorld> evalWorlds;
+  std::vector<maps::RandomWorld> evalWorlds;  // paper map set
+  std::vector<ValidationQuery> validation;    // general map set: drawn from the training mixture
+  FamilyColumns families;                     // the validation's success per family, by episode
   RunProgress progress;
   Clock::time_point started{Clock::now()};
   std::vector<std::size_t> indices;
@@ -56,7 +58,11 @@ struct Trainer::State {
         replay(makeReplay(c.replay, c.screening)),
         store(c.bufferCapacity, encoder.size()),
         source(config, stop),
-        evalWorlds(evaluationWorlds(c.evalMaps, c.evalSeed, c.evalObstacles, stop)) {
+        evalWorlds(c.maps.general() ? std::vector<maps::RandomWorld>{}
+                                    : evaluationWorlds(c.evalMaps, c.evalSeed, c.evalObstacles, stop)),
+        validation(source.mixture() ? validationQueries(*source.mixture(), c.evalMaps, c.evalSeed, stop)
+                                    : std::vector<ValidationQuery>{}) {
+    if (source.mixture()) families.families = source.mixture()->families();
     if (stop && stop->load())
       throw TrainingStopped("stopped while the training and evaluation maps were made");
     progress.best = agent.online();
@@ -77,6 +83,7 @@ Trainer::~Trainer() = default;
 
 const std::vector<EpisodeLog>& Trainer::log() const { return s_->progress.log; }
 const DqnAgent& Trainer::agent() const { return s_->agent; }
+std::string Trainer::mapsSummary() const { return s_->source.summary(); }
 long Trainer::environmentSteps() const { return s_->progress.environmentSteps; }
 
 Evaluation Trainer::evaluate(const DqnAgent& agent, const ObservationEncoder& encoder,
@@ -88,7 +95,7 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
   State& s = *s_;
   const TrainerConfig& c = s.config;
   RunProgress& p = s.progress;
-  if (p.episode == 0) writeCsv(s.csvPath(), p.log);
+  if (p.episode == 0) writeCsv(s.csvPath(), p.log, s.families);
   while (p.episode < c.episodes) {
     if (stop && stop->load()) return writeCheckpoint();
     // Step 2: a map, a start and a goal.
@@ -169,7 +176,10 @@ void Trainer::evaluate(EpisodeLog& row) {
   RunProgress& p = s.progress;
   const DqnAgent averagedAgent(c.weightAverage > 0.0 ? p.averaged : s.agent.online(), c.agent);
   const DqnAgent& judged = c.weightAverage > 0.0 ? averagedAgent : s.agent;
-  const Evaluation e = evaluateGreedy(judged, s.encoder, s.evalWorlds, c.mdp);
+  const Evaluation e = c.maps.general()
+                           ? evaluateGreedy(judged, s.encoder, s.validation, s.families.families, c.mdp)
+                           : evaluateGreedy(judged, s.encoder, s.evalWorlds, c.mdp);
+  if (!e.familySuccess.empty()) s.families.byEpisode[p.episode] = e.familySuccess;
   row.evalSuccess = e.success;
   row.evalCollision = e.collision;
   if (row.evalSuccess > p.bestEvaluation) {
@@ -186,14 +196,14 @@ void Trainer::writeCheckpoint() {
   p.wallTime = s.wallTime();
   saveCheckpoint(s.checkpointPath(), checkpointFingerprint(s.config), s.agent, s.rng, s.store, p);
   p.wallTime = wallOffset;
-  writeCsv(s.csvPath(), p.log);
+  writeCsv(s.csvPath(), p.log, s.families);
 }
 
 void Trainer::resume() {
   State& s = *s_;
   loadCheckpoint(s.checkpointPath(), checkpointFingerprint(s.config), s.agent, s.rng, s.store, s.progress);
   s.started = Clock::now();
-  writeCsv(s.csvPath(), s.progress.log);
+  writeCsv(s.csvPath(), s.progress.log, s.families);
 }
 
 Model makeModel(const DqnAgent& agent, const TrainerConfig& config, const std::vector<EpisodeLog>& log) {

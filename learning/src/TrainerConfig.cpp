@@ -35,6 +35,12 @@ void TrainingMaps::validate() const {
     throw std::invalid_argument("octomap share must be in [0, 1]");
   if (octomapShare > 0.0 && octomapFiles.empty())
     throw std::invalid_argument("octomap share > 0 needs at least one OctoMap training file");
+  if (mapSet != "paper" && mapSet != "general")
+    throw std::invalid_argument("--map-set must be paper or general");
+  if (!(userShare >= 0.0 && userShare <= 1.0)) throw std::invalid_argument("--maps-share must be in [0, 1]");
+  if (userShare > 0.0 && userFiles.empty())
+    throw std::invalid_argument("--maps-share > 0 needs at least one --maps file");
+  if (!userFiles.empty() && !general()) throw std::invalid_argument("--maps needs --map-set general");
   projection.validate();
 }
 
@@ -70,7 +76,10 @@ void TrainerConfig::validate() const {
                                 ") differs from the learner's (" + num(agent.gamma) +
                                 "); set both with setGamma");
   maps.validate();
-  if (maps.octomapFiles.empty() && minPairDistance > std::hypot(maps.width - 1, maps.height - 1))
+  if (maps.general() && fixedCorners)
+    throw std::invalid_argument("--map-set general draws pairs over free space: --pairs must be free");
+  if (!maps.general() && maps.octomapFiles.empty() &&
+      minPairDistance > std::hypot(maps.width - 1, maps.height - 1))
     throw std::invalid_argument(
         "--min-pair-distance " + num(minPairDistance) + " exceeds the training worlds' diagonal " +
         num(std::hypot(maps.width - 1, maps.height - 1)) + ": no pair would be drawn");

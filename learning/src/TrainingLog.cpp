@@ -10,7 +10,7 @@ namespace ompl_dqn::learning {
 
 namespace {
 
-std::string csvRow(const EpisodeLog& r) {
+std::string csvRow(const EpisodeLog& r, const FamilyColumns& columns) {
   std::ostringstream s;
   s << r.episode << ',' << r.steps << ',' << r.episodeReturn << ',' << (r.success ? 1 : 0) << ',';
   if (std::isfinite(r.meanLoss)) s << r.meanLoss;
@@ -19,22 +19,30 @@ std::string csvRow(const EpisodeLog& r) {
   if (r.evalSuccess >= 0) s << std::setprecision(4) << r.evalSuccess;
   s << ',';
   if (r.evalCollision >= 0) s << std::setprecision(4) << r.evalCollision;
+  const auto scores = columns.byEpisode.find(r.episode);
+  for (std::size_t f = 0; f < columns.families.size(); ++f) {
+    s << ',';
+    if (scores != columns.byEpisode.end() && f < scores->second.size() && std::isfinite(scores->second[f]))
+      s << std::setprecision(4) << scores->second[f];
+  }
   s << '\n';
   return s.str();
 }
 
 }  // namespace
 
-std::string csvText(const std::vector<EpisodeLog>& rows) {
+std::string csvText(const std::vector<EpisodeLog>& rows, const FamilyColumns& columns) {
   std::string csv =
       "episode,steps,return,success,mean_loss,epsilon,screened_fraction,wall_time,eval_success,eval_"
-      "collision\n";
-  for (const EpisodeLog& r : rows) csv += csvRow(r);
+      "collision";
+  for (const std::string& f : columns.families) csv += ",eval_" + f;
+  csv += '\n';
+  for (const EpisodeLog& r : rows) csv += csvRow(r, columns);
   return csv;
 }
 
-void writeCsv(const std::string& file, const std::vector<EpisodeLog>& rows) {
-  const std::string csv = csvText(rows);
+void writeCsv(const std::string& file, const std::vector<EpisodeLog>& rows, const FamilyColumns& columns) {
+  const std::string csv = csvText(rows, columns);
   maps::writeFileAtomically(file, [&](std::ostream& out) { out << csv; });
 }
 

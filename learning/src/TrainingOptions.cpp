@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "ompl_dqn/learning/ModelFile.h"
+#include "ompl_dqn/maps/MapFamilies.h"
+#include "ompl_dqn/maps/MapFile.h"
 
 namespace ompl_dqn::learning {
 
@@ -179,6 +181,27 @@ TrainingOption choice(const char* name, const char* key, const char* group, cons
   return o;
 }
 
+// A repeatable file option: each value is appended to the list \p files gives; the first one sets the share
+// \p share gives to 0.5 when it is still 0. Its metadata is (key, the files joined by commas).
+template <typename Files, typename Share>
+TrainingOption fileList(const char* name, const char* key, Files files, Share share,
+                        const std::string& help) {
+  TrainingOption o = custom(name, kEnvironment, help);
+  o.repeatable = true;
+  o.show = [](const TrainerConfig&) { return std::string(); };
+  o.set = [=](TrainerConfig& c, const std::string& v) {
+    if (v.empty()) refuse(name, "a file name", v);
+    if (files(c).empty() && share(c) == 0.0) share(c) = 0.5;
+    files(c).push_back(v);
+  };
+  o.describe = [=](const TrainerConfig& c) {
+    std::string joined;
+    for (const auto& f : files(c)) joined += (joined.empty() ? "" : ",") + f;
+    return Pairs{{key, joined}};
+  };
+  return o;
+}
+
 std::string pairsWord(const TrainerConfig& c) {
   return c.fixedCorners ? (c.cornerOrientations == 4 ? "corners" : "paper") : "free";
 }
@@ -252,6 +275,22 @@ std::vector<TrainingOption> makeTable() {
   t.push_back(flag("hindsight", "hindsight", FIELD(hindsight), kLearner,
                    "relabel failed episodes with their final cell"));
   t.back().paper = "off";
+  t.push_back(choice(
+      "map-set", "", kEnvironment,
+      "training maps: paper (random worlds, see --size) or general (generated families at sides up to "
+      "--max-size and geb079's crops, written as .bt and read back, with the --maps files; pairs over free "
+      "space, validation drawn from the same mixture)",
+      {"paper", "general"}, [](const TrainerConfig& c) { return c.maps.mapSet; },
+      [](TrainerConfig& c, const std::string& v) {
+        c.maps.mapSet = v;
+        if (c.maps.general()) c.fixedCorners = false;
+      },
+      [](const TrainerConfig& c) {
+        if (!c.maps.general()) return Pairs{};
+        return Pairs{{"map_set", c.maps.mapSet},
+                     {"max_side", std::to_string(c.maps.maxSide)},
+                     {"family_pool", std::to_string(c.maps.familyPool)}};
+      }));
   t.push_back(choice(
       "pairs", "", kEnvironment,
       "training start/goal pairs: paper (top-left to bottom-right), corners (one of the four diagonals each "
@@ -385,29 +424,35 @@ std::vector<TrainingOption> makeTable() {
   }
   t.push_back(integer("pool", "pool", FIELD(maps.pool), 0, 100000, kEnvironment,
                       "training worlds written as .bt (0: fresh each episode)"));
+  t.push_back(fileList("octomap", "octomap_files", FIELD(maps.octomapFiles), FIELD(maps.octomapShare),
+                       "real OctoMap training map (repeatable; the share defaults to 0.5 then)"));
+  t.push_back(real("octomap-share", "octomap_share", FIELD(maps.octomapShare), 0, 1, false, false,
+                   kEnvironment, "fraction of episodes on the real maps"));
+  t.push_back(integer("max-size", "", FIELD(maps.maxSide), maps::kMinFamilySide, kMaxGeneralSide,
+                      kEnvironment, "--map-set general: generated map sides are drawn in [16, max-size]"));
+  t.push_back(integer("family-pool", "", FIELD(maps.familyPool), 1, kMaxFamilyPool, kEnvironment,
+                      "--map-set general: generated training maps written as .bt"));
   {
-    TrainingOption o = custom("octomap", kEnvironment,
-                              "real OctoMap training map (repeatable; the share defaults to 0.5 then)");
-    o.repeatable = true;
-    o.show = [](const TrainerConfig&) { return std::string(); };
-    o.set = [](TrainerConfig& c, const std::string& v) {
-      if (v.empty()) refuse("octomap", "a file name", v);
-      if (c.maps.octomapFiles.empty() && c.maps.octomapShare == 0.0) c.maps.octomapShare = 0.5;
-      c.maps.octomapFiles.push_back(v);
-    };
-    o.describe = [](const TrainerConfig& c) {
-      std::string files;
-      for (const auto& f : c.maps.octomapFiles) files += (files.empty() ? "" : ",") + f;
-      return Pairs{{"octomap_files", files}};
+    TrainingOption o = fileList("maps", "user_maps", FIELD(maps.userFiles), FIELD(maps.userShare),
+                                std::string("--map-set general: the user's training maps (repeatable; ") +
+                                    maps::supportedMapExtensions() + "; the share defaults to 0.5 then)");
+    const auto files = o.describe;
+    o.describe = [files](const TrainerConfig& c) {
+      if (c.maps.userFiles.empty()) return Pairs{};
+      Pairs out = files(c);
+      out.emplace_back("user_share", full(c.maps.userShare));
+      return out;
     };
     t.push_back(o);
   }
-  t.push_back(real("octomap-share", "octomap_share", FIELD(maps.octomapShare), 0, 1, false, false,
-                   kEnvironment, "fraction of episodes on the real maps"));
+  t.push_back(real("maps-share", "", FIELD(maps.userShare), 0, 1, false, false, kEnvironment,
+                   "fraction of episodes on the --maps files"));
   t.push_back(integer("eval-every", "eval_every", FIELD(evalEvery), 0, kEpisodes, kRun,
                       "episodes between greedy evaluations (0: none)"));
-  t.push_back(integer("eval-maps", "eval_maps", FIELD(evalMaps), 0, 10000, kRun,
-                      "unseen solvable paper maps of the evaluation"));
+  t.push_back(integer(
+      "eval-maps", "eval_maps", FIELD(evalMaps), 0, 10000, kRun,
+      "evaluation queries: unseen solvable paper maps, or with --map-set general queries drawn from the "
+      "training mixture"));
   t.push_back(
       integer("eval-seed", "eval_seed", FIELD(evalSeed), 0, kU64, kRun, "seed of the evaluation maps"));
   t.push_back(integer("eval-obstacles", "eval_obstacles", FIELD(evalObstacles), 0, 398, kRun,

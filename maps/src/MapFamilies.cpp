@@ -204,18 +204,6 @@ OccupancyGrid offices(const MapFamilyOptions& o, Rng& rng) {
   return grid;
 }
 
-bool hasTwoConnectedFreeCells(const OccupancyGrid& grid) {
-  const std::vector<int> label = freeComponents(grid);
-  std::vector<char> seen;
-  for (int l : label)
-    if (l >= 0) {
-      if (static_cast<std::size_t>(l) >= seen.size()) seen.resize(l + 1, 0);
-      if (seen[l]) return true;
-      seen[l] = 1;
-    }
-  return false;
-}
-
 }  // namespace
 
 const std::vector<MapFamily>& allMapFamilies() { return kFamilies; }
@@ -328,6 +316,18 @@ Query drawQuery(const OccupancyGrid& grid, Rng& rng, double minDistance) {
   std::ostringstream s;
   s << "drawQuery: no start of 64 drawn has a connected free goal at least " << minDistance << " cells away";
   throw InvalidArgument(s.str());
+}
+
+bool hasTwoConnectedFreeCells(const OccupancyGrid& grid) {
+  const std::vector<int> label = freeComponents(grid);
+  std::vector<char> seen;
+  for (int l : label)
+    if (l >= 0) {
+      if (static_cast<std::size_t>(l) >= seen.size()) seen.resize(l + 1, 0);
+      if (seen[l]) return true;
+      seen[l] = 1;
+    }
+  return false;
 }
 
 }  // namespace ompl_dqn::maps

@@ -5,9 +5,12 @@
 /// space within the curriculum's distance).
 
 #include <atomic>
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/TrainerConfig.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
@@ -27,21 +30,30 @@ struct EpisodeSetting {
 /// \brief Draws the map and the start-goal pair of each training episode from the run's engine.
 class EpisodeSource {
  public:
-  /// \brief Prepares the maps of \p config: the pool is generated from its own engine, written as OctoMap
-  /// .bt files beside the output and read back through the projection path that real maps take; the real
-  /// maps are read. Stops early (with fewer pool maps) when \p stop becomes true.
+  /// \brief Prepares the maps of \p config: the pool (random worlds, or with the general map set the
+  /// mixture's generated maps) is generated from its own engine, written as OctoMap .bt files beside the
+  /// output and read back through the projection path that real maps take; the real maps and the user's
+  /// maps are read (and checked) first, so a bad file stops the run before anything is written. Stops early
+  /// (with fewer pool maps) when \p stop becomes true.
   explicit EpisodeSource(const TrainerConfig& config, const std::atomic<bool>* stop = nullptr);
   /// \brief The setting of episode \p episode (0-based), drawn from \p rng; nothing when the drawn map has
   /// no two connected free cells within the distance limits.
   std::optional<EpisodeSetting> next(int episode, maps::Rng& rng);
+  /// \brief The general map set's mixture (nullptr with the paper's map set).
+  const MapMixture* mixture() const { return mixture_.get(); }
+  /// \brief What was read, for the log: maps per family of the pool and the user's files with their sizes.
+  std::string summary() const;
 
  private:
   const maps::OccupancyGrid& drawMap(maps::Rng& rng);
   bool drawPair(const maps::OccupancyGrid& grid, int episode, maps::Rng& rng, maps::Cell& start,
                 maps::Cell& goal);
+  void makeGeneralPool(const std::string& dir, const std::atomic<bool>* stop);
 
   const TrainerConfig& config_;
+  std::unique_ptr<MapMixture> mixture_;
   std::vector<maps::OccupancyGrid> pool_, real_;
+  std::vector<std::string> poolFamilies_;  // family of each pool map (general map set)
   maps::RandomWorld fresh_;
   maps::GridSearch search_;
 };

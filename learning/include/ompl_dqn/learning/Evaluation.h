@@ -1,13 +1,17 @@
 #pragma once
 /// \file Evaluation.h
-/// \brief Greedy evaluation during training: rollouts of the current network on unseen solvable paper maps.
+/// \brief Greedy evaluation during training: rollouts of the current network on unseen solvable paper maps,
+/// or (general map set) on validation queries drawn from the training mixture with the evaluation seed.
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "ompl_dqn/learning/DqnAgent.h"
 #include "ompl_dqn/learning/GridMdp.h"
+#include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
@@ -18,6 +22,16 @@ struct Evaluation {
   double success{0.0};    ///< Fraction that reached the goal.
   double collision{0.0};  ///< Fraction that ended in a collision.
   double truncated{0.0};  ///< Fraction that ran out of steps (loops).
+  /// \brief Success per family, in the order of the families asked for (NaN: no query of the family).
+  std::vector<double> familySuccess;
+};
+
+/// \brief A validation query: a map of the mixture, a start and a goal connected to it.
+struct ValidationQuery {
+  std::shared_ptr<const maps::OccupancyGrid> grid;  ///< The map.
+  maps::Cell start;                                 ///< Start (free).
+  maps::Cell goal;                                  ///< Goal (free, connected to start).
+  std::string family;                               ///< The map's family.
 };
 
 /// \brief \p count unseen solvable paper maps from their own \p seed (never used for training maps): half
@@ -26,8 +40,26 @@ struct Evaluation {
 std::vector<maps::RandomWorld> evaluationWorlds(int count, std::uint64_t seed, int obstacles,
                                                 const std::atomic<bool>* stop = nullptr);
 
+/// \brief \p count queries drawn from \p mixture with their own \p seed (never a training seed): each a map
+/// (MapMixture::draw) and a pair over its free space, any direction, short to across (maps::drawQuery).
+/// Returns what was made so far when \p stop becomes true.
+std::vector<ValidationQuery> validationQueries(const MapMixture& mixture, int count, std::uint64_t seed,
+                                               const std::atomic<bool>* stop = nullptr);
+
+/// \brief The move the greedy network takes from \p agent towards \p goal, in the world's frame: the
+/// observation is encoded (into \p observation, ObservationEncoder::size() floats) in the encoder's frame s,
+/// and the world action is the one that applySymmetryToAction(s, .) maps to the network's argmax.
+int greedyWorldAction(const DqnAgent& agent, const ObservationEncoder& encoder,
+                      const maps::OccupancyGrid& grid, maps::Cell agentCell, maps::Cell goal,
+                      const std::vector<std::uint16_t>& visits, float* observation);
+
 /// \brief Greedy rollouts (no safeguards) of \p agent on the paper's protocol over \p worlds.
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
                           const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp);
+
+/// \brief Greedy rollouts (no safeguards) of \p agent on \p queries; familySuccess follows \p families.
+Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
+                          const std::vector<ValidationQuery>& queries,
+                          const std::vector<std::string>& families, const MdpConfig& mdp);
 
 }  // namespace ompl_dqn::learning

@@ -54,6 +54,8 @@ class Trainer {
   const std::vector<EpisodeLog>& log() const;
   /// \brief The agent.
   const DqnAgent& agent() const;
+  /// \brief What the training maps are and what was read (families and their counts, the user's files).
+  std::string mapsSummary() const;
   /// \brief Environment steps and updates done so far.
   long environmentSteps() const;
 

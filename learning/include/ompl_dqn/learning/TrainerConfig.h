@@ -27,6 +27,15 @@ struct TrainingMaps {
   std::vector<std::string> octomapFiles;  ///< Real .bt/.ot maps (e.g. geb079.bt), random start/goal pairs.
   maps::OctoMapProjection projection;     ///< How the real maps are projected.
   double octomapShare{0.0};               ///< Fraction of episodes on the real maps (when given).
+  /// \brief "paper": the random worlds above; "general": the mixture of MapMixture.h (generated families,
+  /// geb079's crops and the user's files), pairs over free space.
+  std::string mapSet{"paper"};
+  int maxSide{64};      ///< general: sides of generated maps are drawn in [16, maxSide].
+  int familyPool{300};  ///< general: generated maps (families and geb079 crops) written as .bt.
+  std::vector<std::string> userFiles;  ///< general: the user's maps (any format maps::loadMap reads).
+  double userShare{0.0};               ///< general: fraction of episodes on the user's maps (when given).
+  /// \brief True for the general map set.
+  bool general() const { return mapSet == "general"; }
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
 };

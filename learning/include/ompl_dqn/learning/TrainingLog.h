@@ -2,6 +2,7 @@
 /// \file TrainingLog.h
 /// \brief The training log: one row per episode, and its CSV file OUTPUT.csv.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,11 +23,18 @@ struct EpisodeLog {
   double evalCollision{-1.0};  ///< Fraction of evaluation rollouts that collided (-1: not evaluated).
 };
 
-/// \brief The CSV text of \p rows, header first.
-std::string csvText(const std::vector<EpisodeLog>& rows);
+/// \brief The validation's success per family (general map set): one CSV column eval_<family> each.
+struct FamilyColumns {
+  std::vector<std::string> families;             ///< Family names, in column order.
+  std::map<int, std::vector<double>> byEpisode;  ///< Episode -> success per family (NaN: no query).
+};
+
+/// \brief The CSV text of \p rows, header first; after eval_collision one column per family of \p columns.
+std::string csvText(const std::vector<EpisodeLog>& rows, const FamilyColumns& columns = {});
 
 /// \brief Writes \p rows to the CSV file \p file atomically (the trainer does at every checkpoint and at
 /// the end, so a reader sees the rows of the last checkpoint, never those of a deleted file).
-void writeCsv(const std::string& file, const std::vector<EpisodeLog>& rows);
+void writeCsv(const std::string& file, const std::vector<EpisodeLog>& rows,
+              const FamilyColumns& columns = {});
 
 }  // namespace ompl_dqn::learning

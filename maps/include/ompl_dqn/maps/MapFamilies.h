@@ -70,6 +70,9 @@ struct Query {
 /// corner cutting, two free cells are connected exactly when they share a label.
 std::vector<int> freeComponents(const OccupancyGrid& grid);
 
+/// \brief True when \p grid has two free cells connected to each other (a start-goal pair exists).
+bool hasTwoConnectedFreeCells(const OccupancyGrid& grid);
+
 /// \brief Draws a start uniformly over the free cells and a goal uniformly over the free cells of its
 /// component whose octile distance from it is at least \p minDistance (so any direction, and from short
 /// to across the map as \p minDistance allows). Tries 64 starts; throws InvalidArgument when \p minDistance
