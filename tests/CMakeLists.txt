@@ -31,6 +31,7 @@ ompl_dqn_test(test_learning
   learning/ExactCostTest.cpp
   learning/ExperimentTest.cpp
   learning/GridMdpTest.cpp
+  learning/MapMixtureTest.cpp
   learning/ModelFileTest.cpp
   learning/NetworkTest.cpp
   learning/RolloutTest.cpp

@@ -22,9 +22,6 @@ maps::RandomWorld trainingWorld(const TrainingMaps& m, maps::Rng& rng) {
   return maps::generateRandomWorld(o, rng);
 }
 
-// The pool's own engine, from the run's seed.
-maps::Rng poolEngine(std::uint64_t seed) { return maps::Rng(seed * 0x9E3779B97F4A7C15ull + 17); }
-
 // \p grid written as DIR/NAME_IIIII.bt and read back through the OctoMap projection.
 maps::OccupancyGrid writtenAndReadBack(const maps::OccupancyGrid& grid, const std::string& dir,
                                        const std::string& name, int i) {
@@ -39,6 +36,8 @@ maps::OccupancyGrid writtenAndReadBack(const maps::OccupancyGrid& grid, const st
 }
 
 }  // namespace
+
+maps::Rng poolEngine(std::uint64_t seed) { return maps::Rng(seed * 0x9E3779B97F4A7C15ull + 17); }
 
 EpisodeSource::EpisodeSource(const TrainerConfig& config, const std::atomic<bool>* stop) : config_(config) {
   const TrainingMaps& m = config.maps;

@@ -27,6 +27,9 @@ struct EpisodeSetting {
   maps::Cell goal;                           ///< Goal cell (free, reachable from start).
 };
 
+/// \brief The engine the pool of the run with seed \p seed is generated from (its own, not the run's).
+maps::Rng poolEngine(std::uint64_t seed);
+
 /// \brief Draws the map and the start-goal pair of each training episode from the run's engine.
 class EpisodeSource {
  public:
