@@ -138,8 +138,8 @@ int trainCommand(const std::vector<std::string>& args) {
     return 130;
   }
   learning::Trainer& trainer = *made;
-  std::cerr << trainer.mapsSummary() << "\n";
   if (resume) trainer.resume();
+  std::cerr << trainer.mapsSummary() << "\n";
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const int every = tty ? 1 : std::max(1, c.episodes / 20);

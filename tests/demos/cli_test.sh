@@ -104,6 +104,33 @@ rows=$(($(wc -l <"$tmp/m.model.csv") - 1))
 expect 1 "resuming with other options" -- "$bin" train --episodes 40 "${tiny[@]}" --lr 0.01 --output "$tmp/m.model" --resume
 expect_err_line "m.model.ckpt"
 
+# --- train --map-set general and its --maps files (issue 11): a bad file is one line naming it, exit 1,
+# before anything is written; a single user file trains; the log names what was read.
+general=(--map-set general --max-size 24 --family-pool 6 --eval-every 10 --eval-maps 6 --warmup 50 --buffer 500
+  --batch 16 --hidden 16,16 --checkpoint-every 0)
+printf 'type octile\nheight 3\nwidth 3\nmap\n@@@\n@.@\n@@@\n' >"$tmp/walled.map"
+printf 'not an octree' >"$tmp/corrupt.bt"
+for f in "$tmp/missing_user.yaml" "$tmp/corrupt.bt" "$tmp/walled.map"; do
+  name=$(basename "$f")
+  expect 1 "train --maps $name" -- "$bin" train --episodes 5 "${general[@]}" --maps "$f" --output "$tmp/bad_$name.model"
+  expect_err_line "$name"
+  for o in "" .csv .ckpt .png .maps; do
+    [ ! -e "$tmp/bad_$name.model$o" ] || { echo "FAIL: train --maps $name wrote $o"; fails=$((fails + 1)); }
+  done
+done
+train_refuses "--maps needs --map-set general" --maps "$tmp/walled.map"
+train_refuses "--pairs must be free" --map-set general --pairs corners
+train_refuses "--max-size must be an integer in \[16, 128\], got '129'" --map-set general --max-size 129
+printf 'type octile\nheight 8\nwidth 10\nmap\n..........\n..@@@.....\n..........\n......@...\n..........\n..........\n...@......\n..........\n' \
+  >"$tmp/user.map"
+expect 0 "train --map-set general with one user file" -- "$bin" train --episodes 20 "${general[@]}" \
+  --maps "$tmp/user.map" --output "$tmp/g.model"
+grep -q "user file $tmp/user.map: 10 x 8 cells" "$tmp/err" || { echo "FAIL: the log does not name the user file"; cat "$tmp/err"; fails=$((fails + 1)); }
+grep -q "training maps: general set, 6 generated maps" "$tmp/err" || { echo "FAIL: the log does not count the families"; fails=$((fails + 1)); }
+head -1 "$tmp/g.model.csv" | grep -q ",eval_random,eval_rooms,eval_mazes,eval_corridors,eval_offices," ||
+  { echo "FAIL: no per-family columns"; head -1 "$tmp/g.model.csv"; fails=$((fails + 1)); }
+ls "$tmp/g.model.maps/"*.bt >/dev/null 2>&1 || { echo "FAIL: the general pool was not written as .bt"; fails=$((fails + 1)); }
+
 expect 0 "plan with the trained model" -- "$bin" plan --model "$tmp/m.model" --random 40 --seed 3 --fallback search \
   --compare --png "$tmp/plan.png"
 [ -s "$tmp/plan.png" ] || { echo "FAIL: plan wrote no picture"; fails=$((fails + 1)); }
