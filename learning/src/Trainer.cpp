@@ -202,6 +202,7 @@ void Trainer::writeCheckpoint() {
 void Trainer::resume() {
   State& s = *s_;
   loadCheckpoint(s.checkpointPath(), checkpointFingerprint(s.config), s.agent, s.rng, s.store, s.progress);
+  readFamilyColumns(s.csvPath(), s.progress.episode, s.families);
   s.started = Clock::now();
   writeCsv(s.csvPath(), s.progress.log, s.families);
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -229,4 +230,36 @@ TEST(MapMixture, ShortGeneralRunLogsEveryFamilyInTheUnitIntervalAndASingleUserFi
   const Model m = loadModel(c.output);
   EXPECT_EQ(m.metadata.at("map_set"), "general");
   EXPECT_EQ(m.metadata.at("user_maps"), c.maps.userFiles[0]);
+}
+
+TEST(MapMixture, AResumedGeneralRunKeepsTheEarlierFamilyColumns) {
+  TempDir dir;
+  const auto evalColumns = [](const std::string& csv) {
+    std::vector<std::string> out;
+    for (const std::string& line : csvLines(csv)) {
+      const std::vector<std::string> f = split(line);
+      std::string tail;
+      for (std::size_t k = 8; k < f.size(); ++k) tail += f[k] + ",";
+      out.push_back(tail);
+    }
+    return out;
+  };
+  TrainerConfig whole = general(dir, "whole.model");
+  Trainer(whole).run();
+  const TrainerConfig parts = general(dir, "parts.model");
+  {
+    Trainer first(parts);
+    std::atomic<bool> stop{false};
+    first.run(&stop, [&](const EpisodeLog& row, const TrainerConfig&) {
+      if (row.episode == 25) stop = true;  // after the evaluation of episode 20
+    });
+  }
+  Trainer resumed(parts);
+  resumed.resume();
+  resumed.run();
+  const std::vector<std::string> a = evalColumns(whole.output + ".csv"),
+                                 b = evalColumns(parts.output + ".csv");
+  ASSERT_EQ(a.size(), 41u);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a[20].find("0."), std::string::npos) << a[20];  // episode 20 was evaluated
 }

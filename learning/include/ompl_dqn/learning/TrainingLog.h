@@ -32,6 +32,11 @@ struct FamilyColumns {
 /// \brief The CSV text of \p rows, header first; after eval_collision one column per family of \p columns.
 std::string csvText(const std::vector<EpisodeLog>& rows, const FamilyColumns& columns = {});
 
+/// \brief The eval_<family> values of \p columns' families that the CSV file \p file (an earlier writeCsv of
+/// the run) holds for episodes up to \p lastEpisode, read into columns.byEpisode: the checkpoint keeps the
+/// rows, not these, so a resumed run's log keeps them from here. A missing file or column leaves them unset.
+void readFamilyColumns(const std::string& file, int lastEpisode, FamilyColumns& columns);
+
 /// \brief Writes \p rows to the CSV file \p file atomically (the trainer does at every checkpoint and at
 /// the end, so a reader sees the rows of the last checkpoint, never those of a deleted file).
 void writeCsv(const std::string& file, const std::vector<EpisodeLog>& rows,
