@@ -65,7 +65,8 @@ po::options_description trainOptions() {
       if (o.isSwitch)
         section.add_options()(o.name.c_str(), po::bool_switch(), help.c_str());
       else if (o.repeatable)
-        section.add_options()(o.name.c_str(), po::value<std::vector<std::string>>(), help.c_str());
+        section.add_options()(o.name.c_str(), po::value<std::vector<std::string>>()->multitoken(),
+                              help.c_str());
       else if (o.name == "output")
         section.add_options()(o.name.c_str(), po::value<std::string>()->required(), help.c_str());
       else

@@ -129,6 +129,10 @@ grep -q "user file $tmp/user.map: 10 x 8 cells" "$tmp/err" || { echo "FAIL: the 
 grep -q "training maps: general set, 6 generated maps" "$tmp/err" || { echo "FAIL: the log does not count the families"; fails=$((fails + 1)); }
 head -1 "$tmp/g.model.csv" | grep -q ",eval_random,eval_rooms,eval_mazes,eval_corridors,eval_offices," ||
   { echo "FAIL: no per-family columns"; head -1 "$tmp/g.model.csv"; fails=$((fails + 1)); }
+cp "$tmp/user.map" "$tmp/user2.map"
+expect 0 "train --maps with two files in one option" -- "$bin" train --episodes 3 "${general[@]}" \
+  --maps "$tmp/user.map" "$tmp/user2.map" --output "$tmp/g2.model"
+grep -q "user file $tmp/user2.map" "$tmp/err" || { echo "FAIL: the second --maps token was not read"; fails=$((fails + 1)); }
 ls "$tmp/g.model.maps/"*.bt >/dev/null 2>&1 || { echo "FAIL: the general pool was not written as .bt"; fails=$((fails + 1)); }
 
 expect 0 "plan with the trained model" -- "$bin" plan --model "$tmp/m.model" --random 40 --seed 3 --fallback search \
