@@ -65,7 +65,8 @@ po::options_description trainOptions() {
       if (o.isSwitch)
         section.add_options()(o.name.c_str(), po::bool_switch(), help.c_str());
       else if (o.repeatable)
-        section.add_options()(o.name.c_str(), po::value<std::vector<std::string>>(), help.c_str());
+        section.add_options()(o.name.c_str(), po::value<std::vector<std::string>>()->multitoken(),
+                              help.c_str());
       else if (o.name == "output")
         section.add_options()(o.name.c_str(), po::value<std::string>()->required(), help.c_str());
       else
@@ -139,6 +140,7 @@ int trainCommand(const std::vector<std::string>& args) {
   }
   learning::Trainer& trainer = *made;
   if (resume) trainer.resume();
+  std::cerr << trainer.mapsSummary() << "\n";
 
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   const int every = tty ? 1 : std::max(1, c.episodes / 20);
