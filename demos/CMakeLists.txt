@@ -7,9 +7,16 @@ add_executable(ompl_dqn
   ompl_dqn/PlanCommand.cpp
   ompl_dqn/ReproduceCommand.cpp
   ompl_dqn/InspectCommand.cpp
+  ompl_dqn/DefaultModel.cpp
   ompl_dqn/OutputFiles.cpp
   ompl_dqn/Figures.cpp)
 target_link_libraries(ompl_dqn PRIVATE ompl_dqn::plugin ompl_dqn::learning Boost::program_options PkgConfig::CAIRO ompl_dqn_warnings)
+# Where DefaultModel.cpp looks for the shipped model (installed by the top-level CMakeLists.txt).
+target_compile_definitions(ompl_dqn PRIVATE
+  OMPL_DQN_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
+  OMPL_DQN_INSTALL_FULL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}"
+  OMPL_DQN_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  OMPL_DQN_SOURCE_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
 install(TARGETS ompl_dqn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Short programs that show drop-in use; tests/cmake_export builds them against the installed package too.

@@ -47,8 +47,10 @@ ompl_dqn_test(test_plugin
   plugin/CanonicalPlannerTest.cpp
   plugin/GridBenchmarkTest.cpp
   plugin/RolloutPlannersTest.cpp
-  plugin/RunProgramTest.cpp)
+  plugin/RunProgramTest.cpp
+  plugin/ShippedModelTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
+target_compile_definitions(test_plugin PRIVATE OMPL_DQN_SOURCE_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
 
 # The fuzz targets' seed corpus and past findings, replayed without libFuzzer (tests/fuzz/ReplayMain.cpp).
 foreach(target octomap ros_map movingai ompl_grid_text pnm model checkpoint)

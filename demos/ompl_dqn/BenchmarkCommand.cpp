@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "Cli.h"
+#include "DefaultModel.h"
 #include "Figures.h"
 #include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/Errors.h"
@@ -35,7 +36,8 @@ constexpr long long kMaxWorlds = 100000;
 constexpr long long kMaxWorldSide = 2000;
 constexpr long long kMaxWorldCells = 100000000;  // all random worlds together
 constexpr long long kMaxRunsPerQuery = 100000;
-constexpr double kMaxRuns = 1e8;  // planners x queries x runs
+constexpr double kMaxRuns = 1e8;            // planners x queries x runs
+constexpr const char* kDefaultDqn = "DQN";  // the planner name of the default model
 
 // Random start/goal pairs on free cells, connected, at least minDistance cells apart (optimal length).
 std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::OccupancyGrid>& grid,
@@ -220,8 +222,11 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   run.add_options()(
       "config", po::value<std::string>(),
       "experiment file in OMPL.app's INI form ([problem], [benchmark], [planner]; '#' comments); the "
-      "command line overrides its settings")("planners", po::value<std::string>()->default_value(plannerList),
-                                             "comma-separated planners")(
+      "command line overrides its settings")(
+      "planners", po::value<std::string>()->default_value(plannerList),
+      "comma-separated planners; DQN (default safeguards) and DQN_plain (none) are the shipped "
+      "default model ($OMPL_DQN_MODEL, else models/default.model) unless "
+      "--model DQN=FILE names another")(
       "model", po::value<std::vector<std::string>>(),
       "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable; "
       "with --config, replaces the model of the experiment's planner NAME");
@@ -354,6 +359,15 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       config.planners.push_back(name);
       config.planners.push_back(name + "_plain");
     }
+  // DQN and DQN_plain without a model of their own: the shipped default model.
+  const bool defaultDqn = std::any_of(
+      config.planners.begin(), config.planners.end(),
+      [](const std::string& p) { return p == kDefaultDqn || p == std::string(kDefaultDqn) + "_plain"; });
+  if (defaultDqn && !config.models.count(kDefaultDqn)) {
+    config.models[kDefaultDqn] = defaultModelFile();
+    std::cerr << "benchmark: " << kDefaultDqn << " is the default model " << config.models[kDefaultDqn]
+              << "\n";
+  }
   config.runsPerQuery = static_cast<unsigned>(vm["runs"].as<long long>());
   config.timeLimit = vm["time"].as<double>();
   config.memoryLimit = vm["memory"].as<double>();

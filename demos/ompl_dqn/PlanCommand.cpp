@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "Cli.h"
+#include "DefaultModel.h"
 #include "Figures.h"
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/GridSearch.h"
@@ -42,8 +43,10 @@ std::string lengthRatio(double length, double optimal, bool exact) {
 
 int planCommand(const std::vector<std::string>& args) {
   po::options_description o("Options");
-  o.add_options()("model", po::value<std::string>(), "model file from ompl_dqn train (for the DQN planner)")(
-      "map", po::value<std::string>(), "map file (.bt .ot .yaml .map .txt .pgm .ppm .png)");
+  o.add_options()("model", po::value<std::string>(),
+                  "model file from ompl_dqn train for the DQN planner (default: $OMPL_DQN_MODEL, else the "
+                  "shipped models/default.model)")("map", po::value<std::string>(),
+                                                   "map file (.bt .ot .yaml .map .txt .pgm .ppm .png)");
   addRanged<long long>(o, "random", 0, kMaxWorldSide * kMaxWorldSide, std::nullopt,
                        "instead of --map: a random SIZE x SIZE world with this many obstacle cells");
   addRanged<long long>(o, "size", 2, kMaxWorldSide, 20, "side of the random world");
@@ -59,15 +62,14 @@ int planCommand(const std::vector<std::string>& args) {
       "compare", po::bool_switch(), "draw the optimal (GridAStar) path too");
   o.add(projectionOptions());
   po::variables_map vm;
-  if (!parse(
-          "plan",
-          "--model FILE (--map FILE | --random N --seed S) [--start X,Y --goal X,Y] [--png FILE] [--compare]",
-          o, {}, args, vm))
+  if (!parse("plan",
+             "[--model FILE] (--map FILE | --random N --seed S) [--start X,Y --goal X,Y] [--png FILE] "
+             "[--compare]",
+             o, {}, args, vm))
     return 0;
   if (vm.count("map") == vm.count("random")) throw UsageError("give exactly one of --map FILE or --random N");
   if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
   const std::string plannerName = vm["planner"].as<std::string>();
-  if (plannerName == "DQN" && !vm.count("model")) throw UsageError("the DQN planner needs --model FILE");
   const std::vector<std::string> known = plugin::plannerNames();
   if (plannerName != "DQN" && std::find(known.begin(), known.end(), plannerName) == known.end()) {
     std::string list = "DQN";
@@ -123,10 +125,14 @@ int planCommand(const std::vector<std::string>& args) {
 
   auto ss = plugin::makeGridSetup(grid, *start, *goal);
   const auto si = ss->getSpaceInformation();
-  ompl::base::PlannerPtr planner =
-      plannerName == "DQN"
-          ? plugin::makeDqnPlanner("DQN", vm["model"].as<std::string>(), vm["plain"].as<bool>(), si)
-          : plugin::makePlanner(plannerName, si);
+  ompl::base::PlannerPtr planner;
+  if (plannerName == "DQN") {
+    const std::string model = vm.count("model") ? vm["model"].as<std::string>() : defaultModelFile();
+    std::cout << "model: " << model << "\n";
+    planner = plugin::makeDqnPlanner("DQN", model, vm["plain"].as<bool>(), si);
+  } else {
+    planner = plugin::makePlanner(plannerName, si);
+  }
   if (planner->params().hasParam("fallback")) planner->params().setParam("fallback", fallback);
   ss->setPlanner(planner);
   ss->setup();

@@ -19,3 +19,15 @@ run("the SimpleSetup example" "${WORK_DIR}/build/plan_with_dqn" "${WORK_DIR}/tin
 run("the Benchmark example" "${WORK_DIR}/build/benchmark_dqn" "${WORK_DIR}/tiny.model" "${WORK_DIR}/room.map" 0 0 7 5
     "${WORK_DIR}/example.log")
 run("reading the example's log" ompl_benchmark_statistics "${WORK_DIR}/example.log" -d "${WORK_DIR}/example.db")
+# The shipped default model is installed, and the installed tool finds it beside itself without --model.
+set(installed_model "${WORK_DIR}/prefix/share/ompl_dqn/models/default.model")
+if(NOT EXISTS "${installed_model}")
+  message(FATAL_ERROR "the default model was not installed to ${installed_model}")
+endif()
+run("inspecting the installed default model" "${WORK_DIR}/prefix/bin/ompl_dqn" inspect "${installed_model}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=OMPL_DQN_MODEL "${WORK_DIR}/prefix/bin/ompl_dqn" plan
+                        --random 40 --seed 3 --fallback search
+                RESULT_VARIABLE rc OUTPUT_VARIABLE said)
+if(NOT rc EQUAL 0 OR NOT said MATCHES "model: ${installed_model}\n")
+  message(FATAL_ERROR "the installed ompl_dqn plan did not use the installed default model (exit ${rc}):\n${said}")
+endif()

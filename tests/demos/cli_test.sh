@@ -107,7 +107,36 @@ expect_err_line "m.model.ckpt"
 expect 0 "plan with the trained model" -- "$bin" plan --model "$tmp/m.model" --random 40 --seed 3 --fallback search \
   --compare --png "$tmp/plan.png"
 [ -s "$tmp/plan.png" ] || { echo "FAIL: plan wrote no picture"; fails=$((fails + 1)); }
-expect 2 "plan without --model" -- "$bin" plan --random 40
+# The shipped default model: plan and benchmark use it when no model is given (DefaultModel.h's lookup order).
+source_model=$(cd "$(dirname "$0")/../.." && pwd)/models/default.model
+expect 0 "plan_without_model_uses_the_source_tree_default" -- "$bin" plan --random 40 --seed 3
+grep -qx "model: $source_model" "$tmp/out" || { echo "FAIL: plan did not use $source_model"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "inspect_shipped_default_model" -- "$bin" inspect "$source_model"
+grep -q "^  window_radius: " "$tmp/out" || { echo "FAIL: inspect shows no metadata"; cat "$tmp/out"; fails=$((fails + 1)); }
+mkdir -p "$tmp/moved/bin"
+cp "$bin" "$tmp/moved/bin/ompl_dqn"  # outside its build tree: the source tree's copy no longer counts
+expect 1 "default_model_missing_names_where_it_looked" -- "$tmp/moved/bin/ompl_dqn" plan --random 40
+expect_err_line "no default model: looked in $tmp/moved/share/ompl_dqn/models/default.model, "
+grep -q "OMPL_DQN_MODEL is unset); make one with scripts/make_default_model.sh" "$tmp/err" ||
+  { echo "FAIL: the missing default does not say how to make one"; fails=$((fails + 1)); }
+expect 1 "default_model_missing_environment_file_named" -- env OMPL_DQN_MODEL="$tmp/none.model" "$bin" plan --random 40
+expect_err_line "looked in OMPL_DQN_MODEL=$tmp/none.model (no such file)"
+mkdir -p "$tmp/moved/share/ompl_dqn/models"
+cp "$source_model" "$tmp/moved/share/ompl_dqn/models/default.model"
+expect 0 "default_model_installed_beside_the_program" -- "$tmp/moved/bin/ompl_dqn" plan --random 40 --seed 3
+grep -qx "model: $tmp/moved/share/ompl_dqn/models/default.model" "$tmp/out" ||
+  { echo "FAIL: the installed copy was not used"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "default_model_environment_beats_installed" -- env OMPL_DQN_MODEL="$tmp/m.model" \
+  "$tmp/moved/bin/ompl_dqn" plan --random 40 --seed 3 --fallback search
+grep -qx "model: $tmp/m.model" "$tmp/out" || { echo "FAIL: OMPL_DQN_MODEL was not used"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "benchmark_DQN_without_model_uses_the_default" -- env OMPL_DQN_MODEL="$tmp/m.model" "$bin" benchmark \
+  --random 40 --maps 2 --planners DQN,DQN_plain,GridGreedy --time 0.2 --output "$tmp/bdef"
+grep -q "DQN is the default model $tmp/m.model" "$tmp/err" || { echo "FAIL: benchmark names no default model"; cat "$tmp/err"; fails=$((fails + 1)); }
+grep -q "| DQN | 2 |" "$tmp/bdef.md" && grep -q "| DQN_plain | 2 |" "$tmp/bdef.md" ||
+  { echo "FAIL: no DQN/DQN_plain rows"; cat "$tmp/bdef.md"; fails=$((fails + 1)); }
+expect 1 "benchmark_DQN_with_a_missing_default" -- env OMPL_DQN_MODEL="$tmp/none.model" "$bin" benchmark \
+  --random 40 --maps 2 --planners DQN --time 0.2 --output "$tmp/bdef"
+expect_err_line "no default model"
 expect 1 "plan with a corrupt model" -- "$bin" plan --model "$tmp/bad.map" --random 40
 expect 0 "benchmark with a model" -- "$bin" benchmark --random 40 --maps 3 --planners GridGreedy \
   --model tiny="$tmp/m.model" --time 0.2 --output "$tmp/bm"

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Makes the shipped default model, models/default.model, that `ompl_dqn plan` and `ompl_dqn benchmark` use when
+# no model is given (and that CMake installs to share/ompl_dqn/models/default.model). Trains with the defaults of
+# `ompl_dqn train`; extra arguments are passed on to it (e.g. --episodes 300 for a quick placeholder).
+# Writes models/default.model and, beside it, its training log and figure (models/default.model.csv, .png);
+# the checkpoint is removed. BIN=PATH selects the ompl_dqn program (default: build/demos/ompl_dqn).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=${BIN:-$root/build/demos/ompl_dqn}
+if [ ! -x "$bin" ]; then
+  echo "make_default_model: $bin is not built (bash scripts/build.sh)" >&2
+  exit 1
+fi
+"$bin" train --output "$root/models/default.model" "$@"
+rm -f "$root/models/default.model.ckpt"
+"$bin" inspect "$root/models/default.model"

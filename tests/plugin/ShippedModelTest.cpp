@@ -1,0 +1,64 @@
+// The shipped default model (models/default.model, scripts/make_default_model.sh): it loads, its recorded
+// training options agree with what the loaded encoder and network are, and DQNPlanner plans with it.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ompl_dqn/learning/ModelFile.h"
+#include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/RandomWorld.h"
+#include "ompl_dqn/plugin/DQNPlanner.h"
+#include "ompl_dqn/plugin/GridSetup.h"
+
+using namespace ompl_dqn;
+
+namespace {
+
+const std::string kShipped = OMPL_DQN_SOURCE_MODEL;
+
+std::string recorded(const learning::Model& m, const std::string& key) {
+  const auto it = m.metadata.find(key);
+  return it == m.metadata.end() ? std::string("(not recorded)") : it->second;
+}
+
+}  // namespace
+
+TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
+  const learning::Model m = learning::loadModel(kShipped);
+  const learning::EncoderConfig& e = m.encoder;
+  EXPECT_EQ(recorded(m, "window_radius"), std::to_string(e.radius));
+  EXPECT_EQ(recorded(m, "visited_channel"), e.visitedChannel ? "1" : "0");
+  EXPECT_EQ(recorded(m, "coarse_radius"), std::to_string(e.coarseRadius));
+  EXPECT_EQ(recorded(m, "coarse_block"), std::to_string(e.coarseBlock));
+  EXPECT_DOUBLE_EQ(std::stod(recorded(m, "distance_scale")), e.distanceScale);
+  // Older trainers did not record the canonical frame as an option; where it is recorded it must agree.
+  if (m.metadata.count("canonical_frame")) {
+    EXPECT_EQ(recorded(m, "canonical_frame"), e.canonicalFrame ? "1" : "0");
+  }
+  // The network: the encoder's inputs, the recorded hidden layers, the 8 moves.
+  const std::vector<int> sizes = m.network.sizes();
+  ASSERT_GE(sizes.size(), 2u);
+  EXPECT_EQ(sizes.front(), learning::ObservationEncoder(e).size());
+  EXPECT_EQ(sizes.back(), 8);
+  std::string hidden;
+  for (std::size_t i = 1; i + 1 < sizes.size(); ++i)
+    hidden += (hidden.empty() ? "" : ",") + std::to_string(sizes[i]);
+  EXPECT_EQ(recorded(m, "hidden"), hidden);
+}
+
+TEST(ShippedModel, PlansEverySolvablePaperWorldWithTheSearchFallback) {
+  maps::Rng rng(7);
+  for (int i = 0; i < 20; ++i) {
+    maps::RandomWorldOptions o = maps::complexWorld();
+    o.solvableOnly = true;
+    const maps::RandomWorld w = maps::generateRandomWorld(o, rng);
+    auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
+    auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
+    planner->setModel(kShipped);
+    planner->setFallback("search");
+    ss->setPlanner(planner);
+    ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "world " << i;
+    EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
+  }
+}
