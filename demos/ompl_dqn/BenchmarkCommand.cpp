@@ -19,6 +19,7 @@
 #include "ompl_dqn/maps/AtomicFile.h"
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/MapFamilies.h"
 #include "ompl_dqn/maps/MapFile.h"
 #include "ompl_dqn/maps/MovingAI.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -64,6 +65,46 @@ std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::Occ
   return out;
 }
 
+// The families of --family A,B,...: each named once, each a MapFamilies.h name.
+std::vector<maps::MapFamily> parseFamilies(const std::string& text) {
+  std::string names;
+  for (maps::MapFamily f : maps::allMapFamilies())
+    names += (names.empty() ? "" : ", ") + maps::mapFamilyName(f);
+  std::vector<maps::MapFamily> out;
+  for (const std::string& name : splitCommaList(text)) {
+    const auto& all = maps::allMapFamilies();
+    const auto it = std::find_if(all.begin(), all.end(),
+                                 [&](maps::MapFamily f) { return maps::mapFamilyName(f) == name; });
+    if (it == all.end())
+      throw UsageError("--family: unknown family " + maps::quoteExcerpt(name, 40) + " (families: " + names +
+                       ")");
+    if (std::find(out.begin(), out.end(), *it) != out.end())
+      throw UsageError("--family: " + name + " is given twice");
+    out.push_back(*it);
+  }
+  if (out.empty()) throw UsageError("--family needs at least one of " + names);
+  return out;
+}
+
+// K maps of each family, one query each drawn over the map's free space (any direction, at least minDistance
+// apart). Each family draws from its own engine, seeded by the seed and the family, so that a family's maps
+// do not depend on which other families are listed.
+std::vector<plugin::GridQuery> familyQueries(const std::vector<maps::MapFamily>& families,
+                                             const maps::MapFamilyOptions& options, std::size_t k,
+                                             double minDistance, std::uint64_t seed) {
+  std::vector<plugin::GridQuery> out;
+  for (maps::MapFamily f : families) {
+    maps::Rng rng(seed + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(f) + 1));
+    const std::string name = maps::mapFamilyName(f);
+    for (std::size_t i = 0; i < k; ++i) {
+      auto grid = std::make_shared<const maps::OccupancyGrid>(maps::generateMapFamily(f, options, rng));
+      const maps::Query q = maps::drawQuery(*grid, rng, minDistance);
+      out.push_back({grid, q.start, q.goal, name + " " + std::to_string(i), name});
+    }
+  }
+  return out;
+}
+
 // The keys of an experiment file's [problem] and [benchmark] sections and the options they set.
 const std::map<std::string, std::string>& experimentKeys() {
   static const std::map<std::string, std::string> keys{{"problem.map", "map"},
@@ -75,6 +116,8 @@ const std::map<std::string, std::string>& experimentKeys() {
                                                        {"problem.inflate", "inflate"},
                                                        {"problem.unknown_free", "unknown-free"},
                                                        {"problem.random", "random"},
+                                                       {"problem.family", "family"},
+                                                       {"problem.density", "density"},
                                                        {"problem.maps", "maps"},
                                                        {"problem.size", "size"},
                                                        {"problem.seed", "seed"},
@@ -199,7 +242,7 @@ void checkOutputPrefix(const std::string& prefix) {
 int benchmarkCommand(const std::vector<std::string>& args) {
   std::string plannerList;
   for (const auto& p : plugin::plannerNames()) plannerList += (plannerList.empty() ? "" : ",") + p;
-  po::options_description maps("Map set (either --map or --random)");
+  po::options_description maps("Map set (one of --map, --random or --family)");
   maps.add_options()("map", po::value<std::string>(), "a map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
       "scen", po::value<std::string>(), "MovingAI .scen: take start and goal from its lines");
   addRanged<long long>(maps, "scenarios", 0, 1000000, 0, "use at most this many .scen lines (0: all)");
@@ -211,8 +254,14 @@ int benchmarkCommand(const std::vector<std::string>& args) {
                     "random pairs are at least this many cells apart (default: side / 4)");
   addRanged<long long>(maps, "random", 0, kMaxWorldSide * kMaxWorldSide, std::nullopt,
                        "random worlds with this many obstacle cells (paper: 75 complex, 40 simple)");
-  addRanged<long long>(maps, "maps", 1, kMaxWorlds, 20, "number of random worlds");
-  addRanged<long long>(maps, "size", 2, kMaxWorldSide, 20, "random worlds are SIZE x SIZE cells");
+  maps.add_options()(
+      "family", po::value<std::string>(),
+      "generated map families A,B,... (random, rooms, mazes, corridors, offices): --maps maps of "
+      "each, SIZE x SIZE cells, one query each over free space, at least --min-distance apart");
+  addRanged<double>(maps, "density", 0.05, 0.35, 0.2, "--family random: fraction of obstacle cells");
+  addRanged<long long>(maps, "maps", 1, kMaxWorlds, 20, "number of random worlds (of each family)");
+  addRanged<long long>(maps, "size", 2, kMaxWorldSide, 20,
+                       "random worlds are SIZE x SIZE cells (families: 16 to 1024)");
   maps.add_options()("allow-unsolvable", po::bool_switch(),
                      "keep random worlds whose start cannot reach the goal");
   addRanged<long long>(maps, "seed", 0, std::numeric_limits<long long>::max(), 1,
@@ -250,18 +299,22 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     fromFile.options = experiment->settings;
     po::store(fromFile, given);
   };
-  if (!parse("benchmark",
-             "(--map FILE [--scen FILE] | --random N --maps K [--size W --seed S]) --planners A,B,... "
-             "[--model NAME=FILE]... --runs R --time T --output PREFIX [--shard i/n]",
-             maps, {}, args, vm, readConfig))
+  if (!parse(
+          "benchmark",
+          "(--map FILE [--scen FILE] | --random N --maps K [--size W --seed S] | --family A,B,... --maps K "
+          "[--size W --density D --seed S]) --planners A,B,... "
+          "[--model NAME=FILE]... --runs R --time T --output PREFIX [--shard i/n]",
+          maps, {}, args, vm, readConfig))
     return 0;
 
   const std::string prefix = vm["output"].as<std::string>();
   checkOutputPrefix(prefix);
   plugin::requireBenchmarkStatistics(prefix + ".db");
 
-  const bool haveMap = vm.count("map") > 0, haveRandom = vm.count("random") > 0;
-  if (haveMap == haveRandom) throw UsageError("give exactly one of --map FILE or --random N");
+  const bool haveMap = vm.count("map") > 0, haveRandom = vm.count("random") > 0,
+             haveFamily = vm.count("family") > 0;
+  if (haveMap + haveRandom + haveFamily != 1)
+    throw UsageError("give exactly one of --map FILE, --random N or --family A,B,...");
   if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
   if (vm.count("scen") && !haveMap) throw UsageError("--scen needs --map");
   std::optional<std::pair<maps::Cell, maps::Cell>> endpoints;
@@ -272,7 +325,31 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   maps::Rng rng(seed);
   std::vector<plugin::GridQuery> queries;
   std::string title;
-  if (haveRandom) {
+  if (haveFamily) {
+    const std::vector<maps::MapFamily> families = parseFamilies(vm["family"].as<std::string>());
+    maps::MapFamilyOptions o;
+    o.width = o.height = static_cast<int>(vm["size"].as<long long>());
+    o.density = vm["density"].as<double>();
+    try {
+      o.validate();
+    } catch (const maps::InvalidArgument& e) {
+      throw UsageError(std::string("--family/--size/--density: ") + e.what());
+    }
+    const std::size_t k = static_cast<std::size_t>(vm["maps"].as<long long>());
+    if (static_cast<double>(k) * families.size() * o.width * o.height > kMaxWorldCells)
+      throw UsageError("--maps x families x --size x --size must be at most " +
+                       std::to_string(kMaxWorldCells) + " cells");
+    const double minDistance = vm.count("min-distance") ? vm["min-distance"].as<double>() : o.width / 4.0;
+    try {
+      queries = familyQueries(families, o, k, minDistance, seed);
+    } catch (const maps::InvalidArgument& e) {
+      throw UsageError(std::string("--min-distance: ") + e.what());
+    }
+    std::string names;
+    for (maps::MapFamily f : families) names += (names.empty() ? "" : ", ") + maps::mapFamilyName(f);
+    title = std::to_string(k) + " maps of each family (" + names + "), " + std::to_string(o.width) + "x" +
+            std::to_string(o.height) + ", seed " + std::to_string(seed);
+  } else if (haveRandom) {
     maps::RandomWorldOptions o;
     o.width = o.height = static_cast<int>(vm["size"].as<long long>());
     if (vm["random"].as<long long>() > static_cast<long long>(o.width) * o.height - 2)
@@ -409,8 +486,14 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   }
   plugin::writeBenchmarkDatabase(prefix + ".log", prefix + ".db");
 
+  // Per family (when the queries have one) and per octant of the goal direction.
+  std::string tables;
+  if (const auto groups = plugin::summarizeGroups(result.runs, queries, config.planners); !groups.empty())
+    tables += "\n" + plugin::groupMarkdown("Per family", groups);
+  tables += "\n" + plugin::directionMarkdown("Direction balance: success per octant of the goal direction",
+                                             plugin::directionBalance(result.runs, queries, config.planners));
   std::ostringstream md;
-  md << plugin::summaryMarkdown(title, result.summaries) << "\nMade by: `ompl_dqn benchmark";
+  md << plugin::summaryMarkdown(title, result.summaries) << tables << "\nMade by: `ompl_dqn benchmark";
   for (const auto& a : args) md << ' ' << a;
   md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string() << "_summary.png)\n![paths]("
      << std::filesystem::path(prefix).filename().string() << "_paths.png)\n";
@@ -423,8 +506,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   r.title = title + " - " + queries[0].label + ", first run of each planner";
   maps::renderPng(*queries[0].grid, prefix + "_paths.png", r);
 
-  std::cout << plugin::summaryMarkdown(title, result.summaries) << "\nwrote " << prefix << ".log, " << prefix
-            << ".db, " << prefix << ".md, " << prefix << "_summary.png, " << prefix << "_paths.png\n";
+  std::cout << plugin::summaryMarkdown(title, result.summaries) << tables << "\nwrote " << prefix << ".log, "
+            << prefix << ".db, " << prefix << ".md, " << prefix << "_summary.png, " << prefix
+            << "_paths.png\n";
   return 0;
 }
 

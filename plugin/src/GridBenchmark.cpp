@@ -14,6 +14,7 @@
 #include <cstring>
 #include <iomanip>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -93,6 +94,26 @@ double real(const ot::Benchmark::RunProperties& run, const std::string& key, dou
   } catch (const std::exception&) {
     return fallback;
   }
+}
+
+// The 95th percentile by nearest rank: the ceil(0.95 n)-th smallest value.
+double percentile95(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + (rank - 1), v.end());
+  return v[rank - 1];
+}
+
+// A number with \p digits decimals, "–" when it is not finite.
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "–";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string percent(std::size_t part, std::size_t whole) {
+  return whole ? fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 1) + " %" : "–";
 }
 
 double median(std::vector<double> v) {
@@ -201,6 +222,8 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
       r.length = real(run, "solution length REAL", std::numeric_limits<double>::quiet_NaN());
       r.optimal = optimal[std::min(r.query, optimal.size() - 1)];
       r.success = exact && r.strictlyCorrect && std::isfinite(r.optimal);
+      r.expansions = real(run, "expansions INTEGER", std::numeric_limits<double>::quiet_NaN());
+      r.fallbackUsed = flag(run, "fallback used BOOLEAN");
       result.runs.push_back(r);
     }
   result.summaries = summarize(result.runs, config.planners);
@@ -213,11 +236,13 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
   for (const std::string& name : planners) {
     PlannerSummary s;
     s.planner = name;
-    std::vector<double> times, lengths, ratios;
+    std::vector<double> times, lengths, ratios, expansions;
     for (const RunRecord& r : runs) {
       if (r.planner != name) continue;
       ++s.runs;
       times.push_back(r.time);
+      if (std::isfinite(r.expansions)) expansions.push_back(r.expansions);
+      s.fallbackRuns += r.fallbackUsed;
       const bool exact = r.solved && std::isfinite(r.length);
       if (exact && !r.strictlyCorrect) ++s.incorrectPaths;
       if (exact && !std::isfinite(r.optimal)) ++s.falseSolutions;
@@ -229,6 +254,10 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
     s.medianTime = median(times);
     s.medianLength = median(lengths);
     s.medianRatio = median(ratios);
+    s.p95Ratio = percentile95(ratios);
+    s.meanExpansions = expansions.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                          : std::accumulate(expansions.begin(), expansions.end(), 0.0) /
+                                                static_cast<double>(expansions.size());
     out.push_back(s);
   }
   return out;
@@ -237,29 +266,156 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
 std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries) {
   std::ostringstream md;
   md << "### " << title << "\n\n"
-     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | incorrect "
-        "paths | "
-        "solutions of unsolvable queries |\n"
-     << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  const auto num = [](double v, int digits) {
-    if (!std::isfinite(v)) return std::string("–");
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(digits) << v;
-    return s.str();
-  };
+     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | 95th pct | "
+        "incorrect paths | solutions of unsolvable queries |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const PlannerSummary& s : summaries)
-    md << "| " << s.planner << " | " << s.runs << " | "
-       << num(s.runs ? 100.0 * s.successes / s.runs : std::nan(""), 1) << " % | "
-       << num(1e3 * s.medianTime, 3) << " | " << num(s.medianLength, 2) << " | " << num(s.medianRatio, 3)
-       << " | " << s.incorrectPaths << " | " << s.falseSolutions << " |\n";
+    md << "| " << s.planner << " | " << s.runs << " | " << percent(s.successes, s.runs) << " | "
+       << fixed(1e3 * s.medianTime, 3) << " | " << fixed(s.medianLength, 2) << " | "
+       << fixed(s.medianRatio, 3) << " | " << fixed(s.p95Ratio, 3) << " | " << s.incorrectPaths << " | "
+       << s.falseSolutions << " |\n";
   md << "\nSuccess: an exact solution, accepted by OMPL's `correct solution strict` check, of a query the "
-        "grid "
-        "proves solvable. Length / optimal: median over successes of the solution length over the "
-        "grid-optimal "
-        "(8-connected, no corner cutting) length. Incorrect paths: exact solutions OMPL's strict check "
-        "rejects. "
-        "Solutions of unsolvable queries: paths reported where the grid proves none exists (slips through "
-        "pinches).\n";
+        "grid proves solvable. Length / optimal: median over successes of the solution length over the "
+        "grid-optimal (8-connected, no corner cutting) length; 95th pct: its 95th percentile (nearest rank). "
+        "Incorrect paths: exact solutions OMPL's strict check rejects. Solutions of unsolvable queries: "
+        "paths "
+        "reported where the grid proves none exists (slips through pinches).\n";
+  return md.str();
+}
+
+std::vector<GroupSummary> summarizeGroups(const std::vector<RunRecord>& runs,
+                                          const std::vector<GridQuery>& queries,
+                                          const std::vector<std::string>& planners) {
+  std::vector<GroupSummary> groups;
+  for (const GridQuery& q : queries) {
+    if (q.group.empty()) continue;
+    const auto it =
+        std::find_if(groups.begin(), groups.end(), [&](const GroupSummary& g) { return g.group == q.group; });
+    if (it == groups.end())
+      groups.push_back({q.group, 1, {}});
+    else
+      ++it->queries;
+  }
+  for (GroupSummary& g : groups) {
+    std::vector<RunRecord> mine;
+    for (const RunRecord& r : runs)
+      if (r.query < queries.size() && queries[r.query].group == g.group) mine.push_back(r);
+    g.summaries = summarize(mine, planners);
+  }
+  return groups;
+}
+
+std::string groupMarkdown(const std::string& title, const std::vector<GroupSummary>& groups,
+                          const std::string& reference) {
+  std::ostringstream md;
+  md << "### " << title << "\n\n"
+     << "| set | queries | planner | success | length / optimal | 95th pct | fallback runs | mean expansions "
+        "| "
+     << reference << " expansions |\n"
+     << "|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const GroupSummary& g : groups) {
+    const auto ref = std::find_if(g.summaries.begin(), g.summaries.end(),
+                                  [&](const PlannerSummary& s) { return s.planner == reference; });
+    const double refExpansions = ref == g.summaries.end() ? std::nan("") : ref->meanExpansions;
+    for (const PlannerSummary& s : g.summaries)
+      md << "| " << g.group << " | " << g.queries << " | " << s.planner << " | "
+         << percent(s.successes, s.runs) << " | " << fixed(s.medianRatio, 3) << " | " << fixed(s.p95Ratio, 3)
+         << " | " << s.fallbackRuns << " | " << fixed(s.meanExpansions, 1) << " | " << fixed(refExpansions, 1)
+         << " |\n";
+  }
+  md << "\nPer set of queries (map family): success, median and 95th-percentile (nearest rank) length over "
+        "the "
+        "grid optimum over successes; fallback runs: runs whose search fallback ran; mean expansions: cells "
+        "expanded per run (the fallback's search for rollout planners, 0 when it did not run; the search for "
+        "GridAStar and GridDijkstra), beside "
+     << reference << "'s on the same queries; – where a planner records none.\n";
+  return md.str();
+}
+
+const std::array<std::string, 8>& octantNames() {
+  static const std::array<std::string, 8> names{"E", "NE", "N", "NW", "W", "SW", "S", "SE"};
+  return names;
+}
+
+int directionOctant(const maps::Cell& start, const maps::Cell& goal) {
+  if (start == goal) return -1;
+  const double angle =
+      std::atan2(static_cast<double>(goal.y - start.y), static_cast<double>(goal.x - start.x));
+  const long k = std::lround(angle / (M_PI / 4.0));
+  return static_cast<int>(((k % 8) + 8) % 8);
+}
+
+std::array<double, 8> DirectionBalance::rate() const {
+  std::array<double, 8> r{};
+  for (std::size_t o = 0; o < 8; ++o)
+    r[o] = runs[o] ? 100.0 * static_cast<double>(success[o]) / static_cast<double>(runs[o]) : std::nan("");
+  return r;
+}
+
+namespace {
+// The rates of the octants with runs.
+std::vector<double> finiteRates(const DirectionBalance& b) {
+  std::vector<double> r;
+  for (double v : b.rate())
+    if (std::isfinite(v)) r.push_back(v);
+  return r;
+}
+}  // namespace
+
+double DirectionBalance::spread() const {
+  const std::vector<double> r = finiteRates(*this);
+  return r.empty() ? std::nan("")
+                   : *std::max_element(r.begin(), r.end()) - *std::min_element(r.begin(), r.end());
+}
+
+double DirectionBalance::maxDeviation() const {
+  const std::vector<double> r = finiteRates(*this);
+  if (r.empty()) return std::nan("");
+  const double mean = std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size());
+  double worst = 0.0;
+  for (double v : r) worst = std::max(worst, std::abs(v - mean));
+  return worst;
+}
+
+std::vector<DirectionBalance> directionBalance(const std::vector<RunRecord>& runs,
+                                               const std::vector<GridQuery>& queries,
+                                               const std::vector<std::string>& planners) {
+  std::vector<DirectionBalance> out;
+  for (const std::string& name : planners) {
+    DirectionBalance b;
+    b.planner = name;
+    for (const RunRecord& r : runs) {
+      if (r.planner != name || r.query >= queries.size()) continue;
+      const int o = directionOctant(queries[r.query].start, queries[r.query].goal);
+      if (o < 0) continue;
+      ++b.runs[static_cast<std::size_t>(o)];
+      b.success[static_cast<std::size_t>(o)] += r.success;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::string directionMarkdown(const std::string& title, const std::vector<DirectionBalance>& balances) {
+  std::ostringstream md;
+  md << "### " << title << "\n\n| planner |";
+  for (const std::string& n : octantNames()) md << " " << n << " |";
+  md << " spread (max - min) | max \\|octant - mean\\| |\n|---|";
+  for (std::size_t o = 0; o < 8; ++o) md << "---:|";
+  md << "---:|---:|\n";
+  if (!balances.empty()) {
+    md << "| runs |";
+    for (std::size_t n : balances.front().runs) md << " " << n << " |";
+    md << " | |\n";
+  }
+  for (const DirectionBalance& b : balances) {
+    md << "| " << b.planner << " |";
+    for (std::size_t o = 0; o < 8; ++o) md << " " << percent(b.success[o], b.runs[o]) << " |";
+    md << " " << fixed(b.spread(), 1) << " | " << fixed(b.maxDeviation(), 1) << " |\n";
+  }
+  md << "\nSuccess per octant of the goal direction (goal - start; 45-degree sectors centred on the compass "
+        "directions, +x east, +y north in the map's frame); spread and deviation in percentage points over "
+        "the octants with runs, the mean being the unweighted mean of their rates.\n";
   return md.str();
 }
 

@@ -44,6 +44,26 @@ expect 2 "benchmark without a map set" -- "$bin" benchmark --output "$tmp/b"
 expect 2 "benchmark with a bad shard" -- "$bin" benchmark --random 40 --maps 2 --shard 3/2 --output "$tmp/b"
 expect 2 "benchmark with an unknown planner" -- "$bin" benchmark --random 40 --maps 2 --planners Foo --output "$tmp/b"
 expect 2 "benchmark with a bad start" -- "$bin" benchmark --map "$tmp/bad.map" --start 1 --goal 2,2 --output "$tmp/b"
+# --family: generated map families, a third map-set source (issue 11): per-family and per-octant tables.
+expect 0 "benchmark_family_writes_family_and_octant_tables" -- "$bin" benchmark --family random,mazes --maps 3 \
+  --size 16 --seed 4 --planners GridGreedy,GridAStar --time 0.2 --output "$tmp/fam"
+for want in "### Per family" "| random | 3 | GridGreedy |" "| mazes | 3 | GridAStar | 100.0 % | 1.000 | 1.000 |" \
+  "| planner | E | NE | N | NW | W | SW | S | SE | spread (max - min) |" "| GridAStar | " "| GridAStar | 6 | 100.0 % |"; do
+  grep -qF -- "$want" "$tmp/fam.md" || { echo "FAIL: fam.md lacks '$want'"; cat "$tmp/fam.md"; fails=$((fails + 1)); }
+done
+# A family's maps do not depend on the other families listed: the mazes rows are the same alone.
+expect 0 "benchmark_family_maps_independent_of_the_list" -- "$bin" benchmark --family mazes --maps 3 --size 16 \
+  --seed 4 --planners GridGreedy,GridAStar --time 0.2 --output "$tmp/fam1"
+[ "$(grep -c '^| mazes ' "$tmp/fam1.md")" = 2 ] && [ "$(grep '^| mazes ' "$tmp/fam.md")" = "$(grep '^| mazes ' "$tmp/fam1.md")" ] ||
+  { echo "FAIL: the mazes differ with the family list"; fails=$((fails + 1)); }
+expect 2 "benchmark_family_unknown_name_lists_the_families" -- "$bin" benchmark --family random,forest --output "$tmp/b"
+expect_err_line "--family: unknown family 'forest' (families: random, rooms, mazes, corridors, offices)"
+expect 2 "benchmark_family_with_random_is_a_usage_error" -- "$bin" benchmark --family random --random 40 --output "$tmp/b"
+expect_err_line "give exactly one of --map FILE, --random N or --family A,B,..."
+expect 2 "benchmark_family_size_bounded" -- "$bin" benchmark --family rooms --size 8 --output "$tmp/b"
+expect_err_line "--family/--size/--density:"
+expect 2 "benchmark_family_density_bounded" -- "$bin" benchmark --family random --density 0.6 --output "$tmp/b"
+expect_err_line "--density must be"
 
 expect 2 "train without --output" -- "$bin" train
 expect 2 "train with a negative learning rate" -- "$bin" train --output "$tmp/x.model" --lr -1

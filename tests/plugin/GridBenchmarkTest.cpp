@@ -3,6 +3,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <sqlite3.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "../maps/TempDir.h"
@@ -56,6 +57,15 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   }
   EXPECT_NEAR(r.summaries[1].medianRatio, 1.0, 1e-6);  // GridAStar is optimal
   EXPECT_NEAR(r.summaries[2].medianRatio, 1.0, 1e-6);
+  EXPECT_NEAR(r.summaries[1].p95Ratio, 1.0, 1e-5);  // lengths pass through the log with 6 significant digits
+  // The searches' expansions come through the log's PlannerData properties; RRTConnect records none.
+  EXPECT_TRUE(std::isnan(r.summaries[0].meanExpansions));
+  EXPECT_GT(r.summaries[1].meanExpansions, 0.0);
+  for (const auto& run : r.runs) {
+    if (run.planner == "GridAStar") {
+      EXPECT_GE(run.expansions, 1.0);
+    }
+  }
   // Every query was visited: two runs each, per planner.
   for (std::size_t q = 0; q < 3; ++q) {
     int n = 0;
@@ -113,4 +123,87 @@ TEST(GridBenchmark, AStopRequestEndsTheBenchmarkBetweenRuns) {
   EXPECT_THROW(plugin::runGridBenchmark(c), plugin::BenchmarkStopped);
   EXPECT_EQ(polls, 3);                               // polled before each run, stopped before the third
   EXPECT_EQ(ompl::msg::getOutputHandler(), before);  // OMPL's output is restored
+}
+
+TEST(GridBenchmark, DirectionOctantsAreTheCompassSectors) {
+  const maps::Cell o{10, 10};
+  const std::vector<std::pair<maps::Cell, int>> cases{
+      {{15, 10}, 0}, {{15, 15}, 1}, {{10, 15}, 2}, {{5, 15}, 3},  {{5, 10}, 4},  {{5, 5}, 5},
+      {{10, 5}, 6},  {{15, 5}, 7},  {{15, 12}, 0}, {{15, 13}, 1}, {{12, 15}, 2}, {{8, 5}, 6}};
+  for (const auto& [goal, octant] : cases)
+    EXPECT_EQ(plugin::directionOctant(o, goal), octant) << goal.x << "," << goal.y;
+  EXPECT_EQ(plugin::directionOctant(o, o), -1);
+  EXPECT_EQ(plugin::octantNames()[0], "E");
+  EXPECT_EQ(plugin::octantNames()[2], "N");
+  EXPECT_EQ(plugin::octantNames()[7], "SE");
+}
+
+TEST(GridBenchmark, DirectionBalanceCountsSuccessPerOctantWithSpreadAndDeviation) {
+  auto grid = std::make_shared<maps::OccupancyGrid>(9, 9);
+  const std::vector<plugin::GridQuery> queries{
+      {grid, {4, 4}, {8, 4}, "east"}, {grid, {4, 4}, {4, 8}, "north"}, {grid, {4, 4}, {4, 4}, "here"}};
+  std::vector<plugin::RunRecord> runs;
+  const auto add = [&](std::size_t q, bool ok) {
+    plugin::RunRecord r;
+    r.planner = "P";
+    r.query = q;
+    r.success = ok;
+    runs.push_back(r);
+  };
+  add(0, true);
+  add(0, false);
+  add(0, true);
+  add(0, false);  // east: 2 of 4
+  add(1, true);   // north: 1 of 1
+  add(2, true);   // start == goal: no octant
+  const auto b = plugin::directionBalance(runs, queries, {"P"});
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0].runs[0], 4u);
+  EXPECT_EQ(b[0].success[0], 2u);
+  EXPECT_EQ(b[0].runs[2], 1u);
+  EXPECT_EQ(b[0].runs[1] + b[0].runs[3] + b[0].runs[4] + b[0].runs[5] + b[0].runs[6] + b[0].runs[7], 0u);
+  EXPECT_DOUBLE_EQ(b[0].rate()[0], 50.0);
+  EXPECT_TRUE(std::isnan(b[0].rate()[1]));
+  EXPECT_DOUBLE_EQ(b[0].spread(), 50.0);        // 100 - 50
+  EXPECT_DOUBLE_EQ(b[0].maxDeviation(), 25.0);  // mean 75
+  const std::string md = plugin::directionMarkdown("T", b);
+  EXPECT_NE(md.find("| P | 50.0 % | – | 100.0 % | – | – | – | – | – | 50.0 | 25.0 |"), std::string::npos)
+      << md;
+}
+
+TEST(GridBenchmark, GroupSummariesSplitRunsByFamilyWithPercentileAndReferenceExpansions) {
+  auto grid = std::make_shared<maps::OccupancyGrid>(9, 9);
+  std::vector<plugin::GridQuery> queries;
+  for (int i = 0; i < 20; ++i) queries.push_back({grid, {0, 0}, {8, 8}, "a", "alpha"});
+  queries.push_back({grid, {0, 0}, {8, 8}, "b", "beta"});
+  std::vector<plugin::RunRecord> runs;
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    plugin::RunRecord r;
+    r.planner = "P";
+    r.query = q;
+    r.solved = r.strictlyCorrect = r.success = true;
+    r.optimal = 10.0;
+    r.length = 10.0 + static_cast<double>(q);  // ratios 1.0, 1.1, ..., 2.9 on alpha; 3.0 on beta
+    r.expansions = 0.0;
+    r.fallbackUsed = q == 3;
+    runs.push_back(r);
+    r.planner = "GridAStar";
+    r.length = 10.0;
+    r.expansions = 7.0;
+    r.fallbackUsed = false;
+    runs.push_back(r);
+  }
+  const auto groups = plugin::summarizeGroups(runs, queries, {"P", "GridAStar"});
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].group, "alpha");
+  EXPECT_EQ(groups[0].queries, 20u);
+  EXPECT_EQ(groups[0].summaries[0].runs, 20u);
+  EXPECT_NEAR(groups[0].summaries[0].medianRatio, 1.95, 1e-12);  // (1.9 + 2.0) / 2
+  EXPECT_NEAR(groups[0].summaries[0].p95Ratio, 2.8, 1e-12);      // the 19th of 20 (nearest rank)
+  EXPECT_EQ(groups[0].summaries[0].fallbackRuns, 1u);
+  EXPECT_DOUBLE_EQ(groups[0].summaries[1].meanExpansions, 7.0);
+  EXPECT_EQ(groups[1].group, "beta");
+  EXPECT_NEAR(groups[1].summaries[0].medianRatio, 3.0, 1e-12);
+  const std::string md = plugin::groupMarkdown("T", groups);
+  EXPECT_NE(md.find("| beta | 1 | P | 100.0 % | 3.000 | 3.000 | 0 | 0.0 | 7.0 |"), std::string::npos) << md;
 }

@@ -3,6 +3,7 @@
 /// \brief One ompl::tools::Benchmark experiment over a set of grid queries, with a summary against the
 /// grid optimum.
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -22,6 +23,8 @@ struct GridQuery {
   maps::Cell start;   ///< Start cell.
   maps::Cell goal;    ///< Goal cell.
   std::string label;  ///< Shown in logs, e.g. "world 3" or "scen line 12".
+  std::string
+      group{};  ///< The set the query belongs to, e.g. its map family, for per-group tables ("": none).
 };
 
 /// \brief What to run.
@@ -72,6 +75,10 @@ struct RunRecord {
   double time{0.0};             ///< Seconds.
   double length{0.0};           ///< Solution length in metres (when solved).
   double optimal{0.0};          ///< Grid-optimal length in metres (infinity when unsolvable).
+  /// \brief Cells the planner expanded ("expansions INTEGER" of its PlannerData: GridAStar's search, a
+  /// rollout planner's fallback search); NaN when it records none.
+  double expansions{0.0};
+  bool fallbackUsed{false};  ///< A rollout planner's fallback search ran ("fallback used BOOLEAN").
 };
 
 /// \brief Per-planner summary.
@@ -84,6 +91,9 @@ struct PlannerSummary {
   double medianTime{0.0};         ///< Median time over all runs, seconds.
   double medianLength{0.0};       ///< Median length over successes, metres (NaN when none).
   double medianRatio{0.0};        ///< Median length / optimum over successes (NaN when none).
+  double p95Ratio{0.0};           ///< 95th percentile (nearest rank) of length / optimum over successes.
+  double meanExpansions{0.0};     ///< Mean RunRecord::expansions over all runs (NaN when none recorded).
+  std::size_t fallbackRuns{0};    ///< Runs whose fallback search ran.
 };
 
 /// \brief Called after each run with the planner's solution path (world points; empty when unsolved).
@@ -107,6 +117,55 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
 
 /// \brief A Markdown table of \p summaries with a heading line \p title.
 std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries);
+
+/// \brief The summaries of one group of queries (GridQuery::group).
+struct GroupSummary {
+  std::string group;                      ///< The group's name.
+  std::size_t queries{0};                 ///< Its queries.
+  std::vector<PlannerSummary> summaries;  ///< One per planner, in the order given.
+};
+
+/// \brief Summaries of \p runs per group of \p queries (the queries the runs index), groups in the order of
+/// their first query; queries without a group are left out.
+std::vector<GroupSummary> summarizeGroups(const std::vector<RunRecord>& runs,
+                                          const std::vector<GridQuery>& queries,
+                                          const std::vector<std::string>& planners);
+
+/// \brief A Markdown table, a row per group and planner: success, median and 95th-percentile length ratio to
+/// the optimum, fallback runs, mean expansions, and beside them \p reference's mean expansions on the same
+/// group (when \p reference is one of the planners).
+std::string groupMarkdown(const std::string& title, const std::vector<GroupSummary>& groups,
+                          const std::string& reference = "GridAStar");
+
+/// \brief The 8 compass octants, counter-clockwise from east in the map's world frame (+x east, +y north):
+/// E, NE, N, NW, W, SW, S, SE.
+const std::array<std::string, 8>& octantNames();
+
+/// \brief The octant of the direction \p goal - \p start: the 45-degree sector centred on one of the compass
+/// directions of octantNames() (integer offsets never lie on a sector border); -1 when start == goal.
+int directionOctant(const maps::Cell& start, const maps::Cell& goal);
+
+/// \brief One planner's success per octant of the goal direction (T4 of issue 11).
+struct DirectionBalance {
+  std::string planner;                   ///< Planner name.
+  std::array<std::size_t, 8> runs{};     ///< Runs per octant.
+  std::array<std::size_t, 8> success{};  ///< Successful runs per octant.
+  /// \brief Success rate (%) of each octant with runs (NaN for octants without).
+  std::array<double, 8> rate() const;
+  /// \brief max - min of rate() over the octants with runs, percentage points.
+  double spread() const;
+  /// \brief max |rate - mean| over the octants with runs, where mean is the unweighted mean of their rates.
+  double maxDeviation() const;
+};
+
+/// \brief The direction balance of every planner over \p runs of \p queries.
+std::vector<DirectionBalance> directionBalance(const std::vector<RunRecord>& runs,
+                                               const std::vector<GridQuery>& queries,
+                                               const std::vector<std::string>& planners);
+
+/// \brief A Markdown table, a row per planner: success per octant, spread and largest deviation from the
+/// mean.
+std::string directionMarkdown(const std::string& title, const std::vector<DirectionBalance>& balances);
 
 /// \brief Turns the benchmark log \p log into the SQLite database \p db with OMPL's ompl_benchmark_statistics
 /// (Debian's ompl-demos), run without a shell; the database goes to a temporary file renamed into place.
