@@ -138,11 +138,13 @@ const std::map<std::string, std::string>& experimentKeys() {
 // file parser as OMPL.app reads it: [problem], [benchmark] and [planner] sections, '#' comments. The first
 // two set the equivalent options (settings, stored after the command line so that it overrides them); each
 // [planner] line NAME=key:value,key:value adds a planner named NAME, of the type its name gives (rrtconnect,
-// gridastar, ..., case-insensitive) or a DQNPlanner when NAME starts with "dqn" (its model: model:FILE).
+// gridastar, ..., case-insensitive) or a DQNPlanner when NAME starts with "dqn" (its model: model:FILE;
+// without it, the shipped default model).
 struct Experiment {
   std::vector<po::option> settings;
   std::vector<std::string> planners;
-  std::map<std::string, std::string> types, models;
+  std::map<std::string, std::string> types;
+  std::map<std::string, std::string> models;  // "": the default model
   std::map<std::string, std::map<std::string, std::string>> parameters;
 };
 
@@ -163,9 +165,8 @@ void addExperimentPlanner(const std::string& file, const std::string& name, cons
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
   const std::string lower = lowerCase(name);
   if (lower.rfind("dqn", 0) == 0) {
-    if (!params.count("model")) throw maps::FormatError(file, "planner '" + name + "' needs model:FILE");
-    const std::filesystem::path model(params["model"]);
-    x.models[name] = model.is_relative() ? (base / model).string() : model.string();
+    const std::filesystem::path model(params.count("model") ? params["model"] : "");
+    x.models[name] = model.empty() || model.is_absolute() ? model.string() : (base / model).string();
     params.erase("model");
   } else {
     for (const auto& n : plugin::plannerNames())
@@ -436,15 +437,17 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       config.planners.push_back(name);
       config.planners.push_back(name + "_plain");
     }
-  // DQN and DQN_plain without a model of their own: the shipped default model.
+  // DQN and DQN_plain without a model of their own, and experiment-file dqn planners without model:FILE: the
+  // shipped default model.
   const bool defaultDqn = std::any_of(
       config.planners.begin(), config.planners.end(),
       [](const std::string& p) { return p == kDefaultDqn || p == std::string(kDefaultDqn) + "_plain"; });
-  if (defaultDqn && !config.models.count(kDefaultDqn)) {
-    config.models[kDefaultDqn] = defaultModelFile();
-    std::cerr << "benchmark: " << kDefaultDqn << " is the default model " << config.models[kDefaultDqn]
-              << "\n";
-  }
+  if (defaultDqn && !config.models.count(kDefaultDqn)) config.models[kDefaultDqn] = "";
+  for (auto& [name, file] : config.models)
+    if (file.empty()) {
+      file = defaultModelFile();
+      std::cerr << "benchmark: " << name << " is the default model " << file << "\n";
+    }
   config.runsPerQuery = static_cast<unsigned>(vm["runs"].as<long long>());
   config.timeLimit = vm["time"].as<double>();
   config.memoryLimit = vm["memory"].as<double>();

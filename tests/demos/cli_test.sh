@@ -154,6 +154,14 @@ expect 0 "benchmark_DQN_without_model_uses_the_default" -- env OMPL_DQN_MODEL="$
 grep -q "DQN is the default model $tmp/m.model" "$tmp/err" || { echo "FAIL: benchmark names no default model"; cat "$tmp/err"; fails=$((fails + 1)); }
 grep -q "| DQN | 2 |" "$tmp/bdef.md" && grep -q "| DQN_plain | 2 |" "$tmp/bdef.md" ||
   { echo "FAIL: no DQN/DQN_plain rows"; cat "$tmp/bdef.md"; fails=$((fails + 1)); }
+expect 0 "benchmark_config_dqn_without_model_is_the_default" -- env OMPL_DQN_MODEL="$tmp/m.model" "$bin" benchmark \
+  --config "$(dirname "$source_model")/../demos/experiments/default_model.ini" --family offices --size 16 --maps 2 \
+  --time 0.2 --output "$tmp/bini"
+for p in dqn dqn_plain dqn_fallback gridwindow; do
+  grep -q "| $p | 2 |" "$tmp/bini.md" || { echo "FAIL: no $p row"; cat "$tmp/bini.md"; fails=$((fails + 1)); }
+done
+grep -q "| offices | 2 | dqn_fallback | 100.0 % |" "$tmp/bini.md" ||
+  { echo "FAIL: the fallback did not solve every offices query"; cat "$tmp/bini.md"; fails=$((fails + 1)); }
 expect 1 "benchmark_DQN_with_a_missing_default" -- env OMPL_DQN_MODEL="$tmp/none.model" "$bin" benchmark \
   --random 40 --maps 2 --planners DQN --time 0.2 --output "$tmp/bdef"
 expect_err_line "no default model"
