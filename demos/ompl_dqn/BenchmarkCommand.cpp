@@ -491,8 +491,14 @@ int benchmarkCommand(const std::vector<std::string>& args) {
 
   // Per family (when the queries have one) and per octant of the goal direction.
   std::string tables;
-  if (const auto groups = plugin::summarizeGroups(result.runs, queries, config.planners); !groups.empty())
-    tables += "\n" + plugin::groupMarkdown("Per family", groups);
+  if (const auto groups = plugin::summarizeGroups(result.runs, queries, config.planners); !groups.empty()) {
+    std::string reference =
+        "GridAStar";  // the expansions beside which the others' are shown, by its name here
+    for (const std::string& p : config.planners)
+      if (const auto t = config.types.find(p); t != config.types.end() && t->second == "GridAStar")
+        reference = p;
+    tables += "\n" + plugin::groupMarkdown("Per family", groups, reference);
+  }
   tables += "\n" + plugin::directionMarkdown("Direction balance: success per octant of the goal direction",
                                              plugin::directionBalance(result.runs, queries, config.planners));
   std::ostringstream md;
