@@ -1,16 +1,27 @@
 #!/usr/bin/env bash
 # The main job, end to end: install Debian's packages, build, project OctoMap's real scan geb079.bt to a 2D
-# grid, and benchmark RRT, RRTConnect, PRM, RRT*, GridDijkstra and GridAStar on it and on the paper's random
-# worlds, then train a DQN with similarity-screened replay. Prints the tables; writes logs, databases, models and
-# figures to out/ (OUT=DIR to change) and copies the summaries and figures to results/.
+# grid, benchmark the classical planners on it and on the paper's random worlds, then benchmark the shipped
+# default model (models/default.model; no training needed) against the controls GridGreedy, GridWindow,
+# GridAStar and RRTConnect on geb079, the paper worlds and every generated map family at 32 x 32.
+# Prints the tables; writes logs, databases and figures to out/ (OUT=DIR to change) and copies the summaries
+# and figures to results/ (RESULTS=DIR to change). The sizes of the default model's benchmark can be lowered for
+# a quick look: GEB_PAIRS (100), PAPER_MAPS (1000 of each kind), FAMILY_MAPS (1000 of each family). About
+# 15 minutes on 2 cores with the defaults.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${OUT:-$root/out}
+results=${RESULTS:-$root/results}
+geb_pairs=${GEB_PAIRS:-100}
+paper_maps=${PAPER_MAPS:-1000}
+family_maps=${FAMILY_MAPS:-1000}
+families=(random rooms mazes corridors offices)
 jobs=$(nproc)
 
 bash "$root/scripts/install_deps.sh"
 bash "$root/scripts/build.sh"
 bin=$root/build/demos/ompl_dqn
+model=${OMPL_DQN_MODEL:-$root/models/default.model}
+export OMPL_DQN_MODEL=$model  # the model every dqn planner of default_model.ini uses
 
 geb=$(dpkg -L liboctomap-dev 2>/dev/null | grep '/geb079\.bt$' || true)
 if [ -z "$geb" ] || [ ! -f "$geb" ]; then
@@ -18,20 +29,24 @@ if [ -z "$geb" ] || [ ! -f "$geb" ]; then
        "(apt-get install liboctomap-dev); images that drop /usr/share/doc lose it" >&2
   exit 1
 fi
+if [ ! -f "$model" ]; then
+  echo "run_main: the default model $model is missing: make it with scripts/make_default_model.sh" >&2
+  exit 1
+fi
 mkdir -p "$out"
-band=(--zmin 0.2 --zmax 1.5)  # the robot's body: from 20 cm above the floor (z = 0) to 1.5 m
+band=(--zmin 0.08 --zmax 1.04)  # the robot's body: from 8 cm above the floor (z = 0) to 1.04 m (issue 11, T3)
 
-echo "== 1. Project $geb (z band [0.2, 1.5) m) to a 2D grid"
+echo "== 1. Project $geb (z band [0.08, 1.04) m) to a 2D grid"
 "$bin" convert "$geb" "$out/geb079.yaml" "${band[@]}"
 "$bin" convert "$geb" "$out/geb079.png" "${band[@]}"
 
-echo "== 2. Benchmark on geb079: 20 random connected start/goal pairs"
+echo "== 2. The classical planners on geb079: 20 random connected start/goal pairs"
 "$bin" benchmark --map "$geb" "${band[@]}" --pairs 20 --seed 1 --time 1.0 --output "$out/geb079"
 
-echo "== 3. Benchmark on 100 solvable complex paper worlds (20 x 20, 75 obstacles)"
+echo "== 3. The classical planners on 100 solvable complex paper worlds (20 x 20, 75 obstacles)"
 "$bin" benchmark --random 75 --maps 100 --seed 1 --time 0.5 --output "$out/complex"
 
-echo "== 4. Benchmark on 100 solvable simple paper worlds (20 x 20, 40 obstacles)"
+echo "== 4. The classical planners on 100 solvable simple paper worlds (20 x 20, 40 obstacles)"
 "$bin" benchmark --random 40 --maps 100 --seed 2 --time 0.5 --output "$out/simple"
 
 echo "== 5. The same complex worlds with OMPL's default sampled motion checking, for comparison"
@@ -40,23 +55,73 @@ echo "== 5. The same complex worlds with OMPL's default sampled motion checking,
 "$bin" benchmark --random 75 --maps 100 --seed 1 --time 0.5 --allow-unsolvable --motion-check exact \
   --planners RRT,RRTConnect,PRM,GridAStar --output "$out/complex_exact"
 
-echo "== 6. Train a DQN with similarity-screened replay (the defaults), evaluated on unseen paper maps"
-"$bin" train --output "$out/screened.model" | tee "$out/train_screened.txt"
+echo "== 6. The default model"
+# Run from the source tree with relative names, so that the committed summaries carry relative paths.
+rel_out=$(realpath --relative-to="$root" "$out")
+(cd "$root" && "$bin" inspect "$(realpath --relative-to="$root" "$model")") | tee "$out/default_model.txt"
 
-echo "== 7. The trained model as an OMPL planner, beside the classical ones, on 200 unseen solvable maps of each kind"
-for kind in complex simple; do
-  model="$out/screened.model"
-  "$bin" benchmark --config "$root/demos/experiments/paper_$kind.ini" --output "$out/dqn_$kind" \
-    --model dqn="$model" --model dqn_plain="$model" --model dqn_fallback="$model"
+echo "== 7. The default model (safeguards, plain, search fallback) beside GridGreedy, GridWindow, GridAStar and"
+echo "      RRTConnect: geb079 ($geb_pairs pairs), paper worlds ($paper_maps of each kind), every family at 32 x 32"
+echo "      ($family_maps maps each); at most $jobs benchmarks at a time"
+ini=demos/experiments/default_model.ini
+running=()
+declare -A names
+finish() {  # waits for the oldest running benchmark; shows its output and stops when it failed
+  local pid=${running[0]}
+  running=("${running[@]:1}")
+  wait "$pid" || { cat "$out/main_${names[$pid]}.txt" >&2; echo "run_main: benchmark ${names[$pid]} failed" >&2; exit 1; }
+}
+bench() {  # bench NAME ARGS...: one benchmark in the background, at most $jobs at a time
+  local name=$1
+  shift
+  [ ${#running[@]} -lt "$jobs" ] || finish
+  (cd "$root" && exec "$bin" benchmark --config "$ini" "$@" --output "$rel_out/main_$name") >"$out/main_$name.txt" 2>&1 &
+  running+=($!)
+  names[$!]=$name
+}
+bench geb079 --map "$geb" "${band[@]}" --pairs "$geb_pairs" --seed 7
+bench complex --random 75 --maps "$paper_maps" --seed 101 --size 20
+bench simple --random 40 --maps "$paper_maps" --seed 102 --size 20
+for f in "${families[@]}"; do bench "family_$f" --family "$f" --size 32 --maps "$family_maps" --seed 11; done
+while [ ${#running[@]} -gt 0 ]; do finish; done
+main=(geb079 complex simple "${families[@]/#/family_}")
+for m in "${main[@]}"; do cat "$out/main_$m.txt"; done
+
+"$bin" plan --random 75 --seed 101 --fallback search --compare --png "$out/main_plan.png" || true
+
+summary=$out/MAIN.md
+{
+  echo "# The default model against the controls (main job)"
+  echo
+  echo "Made by \`scripts/run_main.sh\`: the shipped model \`$(realpath --relative-to="$root" "$model" 2>/dev/null || echo "$model")\`"
+  echo "(\`ompl_dqn inspect\` below) as \`dqn\` (default safeguards), \`dqn_plain\` (none) and \`dqn_fallback\` (the"
+  echo "search fallback), beside RRTConnect, GridGreedy, GridWindow and GridAStar (\`demos/experiments/default_model.ini\`)."
+  echo "Map sets: geb079 (z band [0.08, 1.04) m, $geb_pairs random connected pairs), $paper_maps solvable paper worlds of"
+  echo "each kind (corner to corner), and $family_maps generated maps of each family at 32 x 32 (one query each, any"
+  echo "direction, at least 8 cells apart). Issue 11's T2 asks 1000 queries per family at 32² and 64²: run"
+  echo "\`ompl_dqn benchmark --config demos/experiments/default_model.ini --family random,rooms,mazes,corridors,offices --size 64 --maps 1000 ...\`"
+  echo "for the 64² half (left out here for time)."
+  echo
+  echo '```'
+  cat "$out/default_model.txt"
+  echo '```'
+  for m in "${main[@]}"; do
+    echo
+    echo "## $m"
+    echo
+    cat "$out/main_$m.md"
+  done
+} >"$summary.tmp"
+mv "$summary.tmp" "$summary"
+
+mkdir -p "$results/foundation" "$results/main"
+for f in geb079 complex simple complex_sampled complex_exact; do
+  cp "$out/$f.md" "$out/${f}_summary.png" "$out/${f}_paths.png" "$results/foundation/"
 done
-"$bin" plan --model "$out/screened.model" --random 75 --seed 101 --compare --png "$out/dqn_plan.png" || true
-
-results=$root/results/foundation
-mkdir -p "$results" "$root/results/learning"
-for f in geb079 complex simple complex_sampled complex_exact; do cp "$out/$f.md" "$out/${f}_summary.png" "$out/${f}_paths.png" "$results/"; done
-cp "$out/geb079.png" "$results/"
-cp "$out/screened.model.png" "$out/screened.model.csv" "$out/train_screened.txt" "$out"/dqn_*.md "$out"/dqn_*.png \
-  "$root/results/learning/"
+cp "$out/geb079.png" "$results/foundation/"
+for m in "${main[@]}"; do cp "$out/main_$m.md" "$out/main_${m}_summary.png" "$out/main_${m}_paths.png" "$results/main/"; done
+cp "$summary" "$results/main/SUMMARY.md"
+cp "$out/main_plan.png" "$results/main/"
 echo
 echo "Logs and databases: $out/*.log, $out/*.db (ompl_benchmark_statistics format; Planner Arena reads them)."
-echo "Summaries and figures: $results/"
+echo "Summaries and figures: $results/foundation/, $results/main/ (SUMMARY.md)"
