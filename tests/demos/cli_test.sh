@@ -56,6 +56,9 @@ expect 0 "benchmark_family_maps_independent_of_the_list" -- "$bin" benchmark --f
   --seed 4 --planners GridGreedy,GridAStar --time 0.2 --output "$tmp/fam1"
 [ "$(grep -c '^| mazes ' "$tmp/fam1.md")" = 2 ] && [ "$(grep '^| mazes ' "$tmp/fam.md")" = "$(grep '^| mazes ' "$tmp/fam1.md")" ] ||
   { echo "FAIL: the mazes differ with the family list"; fails=$((fails + 1)); }
+printf '[problem]\nfamily = rooms,corridors\nmaps = 2\nsize = 16\ndensity = 0.1\n[benchmark]\ntime_limit = 0.2\n[planner]\ngridastar =\n' >"$tmp/fam.ini"
+expect 0 "benchmark_config_family" -- "$bin" benchmark --config "$tmp/fam.ini" --output "$tmp/famini"
+grep -q "| corridors | 2 | gridastar | 100.0 % |" "$tmp/famini.md" || { echo "FAIL: no family rows from [problem] family"; cat "$tmp/famini.md"; fails=$((fails + 1)); }
 expect 2 "benchmark_family_unknown_name_lists_the_families" -- "$bin" benchmark --family random,forest --output "$tmp/b"
 expect_err_line "--family: unknown family 'forest' (families: random, rooms, mazes, corridors, offices)"
 expect 2 "benchmark_family_with_random_is_a_usage_error" -- "$bin" benchmark --family random --random 40 --output "$tmp/b"
