@@ -44,6 +44,29 @@ expect 2 "benchmark without a map set" -- "$bin" benchmark --output "$tmp/b"
 expect 2 "benchmark with a bad shard" -- "$bin" benchmark --random 40 --maps 2 --shard 3/2 --output "$tmp/b"
 expect 2 "benchmark with an unknown planner" -- "$bin" benchmark --random 40 --maps 2 --planners Foo --output "$tmp/b"
 expect 2 "benchmark with a bad start" -- "$bin" benchmark --map "$tmp/bad.map" --start 1 --goal 2,2 --output "$tmp/b"
+# --family: generated map families, a third map-set source (issue 11): per-family and per-octant tables.
+expect 0 "benchmark_family_writes_family_and_octant_tables" -- "$bin" benchmark --family random,mazes --maps 3 \
+  --size 16 --seed 4 --planners GridGreedy,GridAStar --time 0.2 --output "$tmp/fam"
+for want in "### Per family" "| random | 3 | GridGreedy |" "| mazes | 3 | GridAStar | 100.0 % | 1.000 | 1.000 |" \
+  "| planner | E | NE | N | NW | W | SW | S | SE | spread (max - min) |" "| GridAStar | " "| GridAStar | 6 | 100.0 % |"; do
+  grep -qF -- "$want" "$tmp/fam.md" || { echo "FAIL: fam.md lacks '$want'"; cat "$tmp/fam.md"; fails=$((fails + 1)); }
+done
+# A family's maps do not depend on the other families listed: the mazes rows are the same alone.
+expect 0 "benchmark_family_maps_independent_of_the_list" -- "$bin" benchmark --family mazes --maps 3 --size 16 \
+  --seed 4 --planners GridGreedy,GridAStar --time 0.2 --output "$tmp/fam1"
+[ "$(grep -c '^| mazes ' "$tmp/fam1.md")" = 2 ] && [ "$(grep '^| mazes ' "$tmp/fam.md")" = "$(grep '^| mazes ' "$tmp/fam1.md")" ] ||
+  { echo "FAIL: the mazes differ with the family list"; fails=$((fails + 1)); }
+printf '[problem]\nfamily = rooms,corridors\nmaps = 2\nsize = 16\ndensity = 0.1\n[benchmark]\ntime_limit = 0.2\n[planner]\ngridastar =\n' >"$tmp/fam.ini"
+expect 0 "benchmark_config_family" -- "$bin" benchmark --config "$tmp/fam.ini" --output "$tmp/famini"
+grep -q "| corridors | 2 | gridastar | 100.0 % |" "$tmp/famini.md" || { echo "FAIL: no family rows from [problem] family"; cat "$tmp/famini.md"; fails=$((fails + 1)); }
+expect 2 "benchmark_family_unknown_name_lists_the_families" -- "$bin" benchmark --family random,forest --output "$tmp/b"
+expect_err_line "--family: unknown family 'forest' (families: random, rooms, mazes, corridors, offices)"
+expect 2 "benchmark_family_with_random_is_a_usage_error" -- "$bin" benchmark --family random --random 40 --output "$tmp/b"
+expect_err_line "give exactly one of --map FILE, --random N or --family A,B,..."
+expect 2 "benchmark_family_size_bounded" -- "$bin" benchmark --family rooms --size 8 --output "$tmp/b"
+expect_err_line "--family/--size/--density:"
+expect 2 "benchmark_family_density_bounded" -- "$bin" benchmark --family random --density 0.6 --output "$tmp/b"
+expect_err_line "--density must be"
 
 expect 2 "train without --output" -- "$bin" train
 expect 2 "train with a negative learning rate" -- "$bin" train --output "$tmp/x.model" --lr -1
@@ -138,7 +161,45 @@ ls "$tmp/g.model.maps/"*.bt >/dev/null 2>&1 || { echo "FAIL: the general pool wa
 expect 0 "plan with the trained model" -- "$bin" plan --model "$tmp/m.model" --random 40 --seed 3 --fallback search \
   --compare --png "$tmp/plan.png"
 [ -s "$tmp/plan.png" ] || { echo "FAIL: plan wrote no picture"; fails=$((fails + 1)); }
-expect 2 "plan without --model" -- "$bin" plan --random 40
+# The shipped default model: plan and benchmark use it when no model is given (DefaultModel.h's lookup order).
+source_model=$(cd "$(dirname "$0")/../.." && pwd)/models/default.model
+expect 0 "plan_without_model_uses_the_source_tree_default" -- "$bin" plan --random 40 --seed 3
+grep -qx "model: $source_model" "$tmp/out" || { echo "FAIL: plan did not use $source_model"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "inspect_shipped_default_model" -- "$bin" inspect "$source_model"
+grep -q "^  window_radius: " "$tmp/out" || { echo "FAIL: inspect shows no metadata"; cat "$tmp/out"; fails=$((fails + 1)); }
+mkdir -p "$tmp/moved/bin"
+cp "$bin" "$tmp/moved/bin/ompl_dqn"  # outside its build tree: the source tree's copy no longer counts
+expect 1 "default_model_missing_names_where_it_looked" -- "$tmp/moved/bin/ompl_dqn" plan --random 40
+expect_err_line "no default model: looked in $tmp/moved/share/ompl_dqn/models/default.model, "
+grep -q "OMPL_DQN_MODEL is unset); make one with scripts/make_default_model.sh" "$tmp/err" ||
+  { echo "FAIL: the missing default does not say how to make one"; fails=$((fails + 1)); }
+expect 1 "default_model_missing_environment_file_named" -- env OMPL_DQN_MODEL="$tmp/none.model" "$bin" plan --random 40
+expect_err_line "looked in OMPL_DQN_MODEL=$tmp/none.model (no such file)"
+mkdir -p "$tmp/moved/share/ompl_dqn/models"
+cp "$source_model" "$tmp/moved/share/ompl_dqn/models/default.model"
+expect 0 "default_model_installed_beside_the_program" -- "$tmp/moved/bin/ompl_dqn" plan --random 40 --seed 3
+grep -qx "model: $tmp/moved/share/ompl_dqn/models/default.model" "$tmp/out" ||
+  { echo "FAIL: the installed copy was not used"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "default_model_environment_beats_installed" -- env OMPL_DQN_MODEL="$tmp/m.model" \
+  "$tmp/moved/bin/ompl_dqn" plan --random 40 --seed 3 --fallback search
+grep -qx "model: $tmp/m.model" "$tmp/out" || { echo "FAIL: OMPL_DQN_MODEL was not used"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "benchmark_DQN_without_model_uses_the_default" -- env OMPL_DQN_MODEL="$tmp/m.model" "$bin" benchmark \
+  --random 40 --maps 2 --planners DQN,DQN_plain,GridGreedy --time 0.2 --output "$tmp/bdef"
+grep -q "DQN is the default model $tmp/m.model" "$tmp/err" || { echo "FAIL: benchmark names no default model"; cat "$tmp/err"; fails=$((fails + 1)); }
+grep -q "| DQN | 2 |" "$tmp/bdef.md" && grep -q "| DQN_plain | 2 |" "$tmp/bdef.md" ||
+  { echo "FAIL: no DQN/DQN_plain rows"; cat "$tmp/bdef.md"; fails=$((fails + 1)); }
+expect 0 "benchmark_config_dqn_without_model_is_the_default" -- env OMPL_DQN_MODEL="$tmp/m.model" "$bin" benchmark \
+  --config "$(dirname "$source_model")/../demos/experiments/default_model.ini" --family offices --size 16 --maps 2 \
+  --time 0.2 --output "$tmp/bini"
+for p in dqn dqn_plain dqn_fallback gridwindow; do
+  grep -q "| $p | 2 |" "$tmp/bini.md" || { echo "FAIL: no $p row"; cat "$tmp/bini.md"; fails=$((fails + 1)); }
+done
+grep -q " fallback runs | mean expansions | gridastar expansions |" "$tmp/bini.md" &&
+  grep -q "| offices | 2 | dqn_fallback | 100.0 % |" "$tmp/bini.md" ||
+  { echo "FAIL: the fallback did not solve every offices query"; cat "$tmp/bini.md"; fails=$((fails + 1)); }
+expect 1 "benchmark_DQN_with_a_missing_default" -- env OMPL_DQN_MODEL="$tmp/none.model" "$bin" benchmark \
+  --random 40 --maps 2 --planners DQN --time 0.2 --output "$tmp/bdef"
+expect_err_line "no default model"
 expect 1 "plan with a corrupt model" -- "$bin" plan --model "$tmp/bad.map" --random 40
 expect 0 "benchmark with a model" -- "$bin" benchmark --random 40 --maps 3 --planners GridGreedy \
   --model tiny="$tmp/m.model" --time 0.2 --output "$tmp/bm"
