@@ -17,8 +17,12 @@ bool moveAllowed(const OccupancyGrid& grid, Cell from, int dx, int dy) {
 }
 
 void GridSearch::reserve(const OccupancyGrid& grid) {
+  // Two shapes of one padded size (20 x 30 and 30 x 20) put the border elsewhere: the layout follows the
+  // shape, not the size.
   const std::size_t n = static_cast<std::size_t>(grid.width() + 2) * (grid.height() + 2);
-  if (g_.size() != n) {
+  if (grid.width() != width_ || grid.height() != height_) {
+    width_ = grid.width();
+    height_ = grid.height();
     g_.assign(n, kInf);
     parent_.assign(n, -1);
     stamp_.assign(n, 0);

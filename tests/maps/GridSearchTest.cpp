@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/Random.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
 using namespace ompl_dqn::maps;
@@ -117,4 +118,27 @@ TEST(GridSearch, StopCallbackStops) {
   const SearchResult r = search.dijkstra(g, {0, 0}, {199, 199}, [] { return true; });
   EXPECT_EQ(r.status, SearchStatus::Stopped);
   EXPECT_EQ(r.expansions, 1024u);
+}
+
+TEST(GridSearch, ReusedOnTwoShapesOfOnePaddedSizeGivesEachItsOwnDistances) {
+  // 20 x 30 and 30 x 20 pad to the same 22 x 32 cells; the second search must not walk through the first
+  // layout's border (it did: stale free cells where the new border lies, the map set of mixed shapes
+  // crashed).
+  Rng rng(4);
+  GridSearch reused;
+  for (int k = 0; k < 20; ++k) {
+    const bool wide = k % 2 == 0;
+    OccupancyGrid g(wide ? 30 : 20, wide ? 20 : 30);
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (uniform01(rng) < 0.2) g.set(g.cellOf(i), CellState::Occupied);
+    const Cell goal{1, 1};
+    g.set(goal, CellState::Free);
+    std::vector<double> mine, fresh;
+    reused.costToGo(g, goal, mine);
+    GridSearch().costToGo(g, goal, fresh);
+    ASSERT_EQ(mine, fresh) << "map " << k;
+    const Cell far{g.width() - 2, g.height() - 2};
+    if (!g.isFree(far)) continue;
+    EXPECT_EQ(reused.dijkstra(g, goal, far).length, GridSearch().dijkstra(g, goal, far).length);
+  }
 }

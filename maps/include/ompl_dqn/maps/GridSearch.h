@@ -89,6 +89,7 @@ class GridSearch {
       stamp_;  // g_/parent_/closed_ are valid where stamp_ == current_ (padded indices)
   std::vector<std::uint8_t> closed_;
   std::vector<std::uint8_t> free_;  // passability with a blocked border
+  int width_{-1}, height_{-1};      // the shape the buffers (and free_'s border) were laid out for
   std::uint32_t current_{0};
   struct Entry {
     double f;            // g + heuristic
