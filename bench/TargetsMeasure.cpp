@@ -17,9 +17,11 @@
 #include <vector>
 
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/MapFamilies.h"
+#include "ompl_dqn/maps/OctoMapProjection.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
 using namespace ompl_dqn;
@@ -68,6 +70,40 @@ std::vector<maps::RandomWorld> familyQueries(maps::MapFamily family, int side, i
   }
   return worlds;
 }
+
+// One row per policy on a query set: success with safeguards, its octant spread, and the complete mode's
+// median and 95th-percentile length / optimal.
+void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& worlds,
+               const std::vector<Policy>& policies) {
+  for (const Policy& p : policies) {
+    int reached[8] = {0}, total[8] = {0}, successes = 0;
+    for (const maps::RandomWorld& w : worlds) {
+      const int o = octant(w.start, w.goal);
+      const bool ok = rollout(w.grid, w.start, w.goal, p.score, with(plannerSafeguards(), p)).reached;
+      reached[o] += ok;
+      ++total[o];
+      successes += ok;
+    }
+    double lo = 1.0, hi = 0.0;
+    for (int o = 0; o < 8; ++o)
+      if (total[o] > 0) {
+        const double r = static_cast<double>(reached[o]) / total[o];
+        lo = std::min(lo, r), hi = std::max(hi, r);
+      }
+    RolloutOptions fb = with(plannerSafeguards(), p);
+    fb.fallback = true;
+    const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
+    std::printf("| %s | %s | %.1f %% | %.1f-%.1f %% | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
+                100.0 * successes / static_cast<double>(worlds.size()), 100.0 * lo, 100.0 * hi,
+                100.0 * complete.successRate(), complete.medianLengthRatio(),
+                percentile(complete.lengthRatios, 0.95));
+    std::fflush(stdout);
+  }
+}
+
+const char* kQueryHeader =
+    "| set | policy | with safeguards | octant min-max | complete mode | median length / optimal | 95th "
+    "percentile |\n|---|---|---|---|---|---|---|\n";
 
 }  // namespace
 
@@ -127,6 +163,12 @@ int main(int argc, char** argv) {
     policies.push_back({models[k], networkScorer(agents.back(), encoders.back()), frame});
   }
 
+  std::string command = "build/bench/ompl_dqn_targets";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  std::printf(
+      "# The learned planner against the controls\n\nMade by `%s`. GridWindow penalty 0.5 is the window "
+      "control with a visited-cell penalty: the window prior the network starts from.\n\n",
+      command.c_str());
   std::printf("## T1: paper protocol, %d solvable worlds per kind, corner query (seed %llu)\n\n", count,
               static_cast<unsigned long long>(kTestSeed));
   std::printf("| worlds | policy | plain greedy | with safeguards | safeguards: median length |\n");
@@ -143,36 +185,37 @@ int main(int argc, char** argv) {
 
   std::printf("\n## T2, T4: generated families, %d maps each, one query over free space (seed %llu)\n\n",
               count, static_cast<unsigned long long>(kTestSeed));
-  std::printf(
-      "| family | side | policy | with safeguards | octant min-max | fallback median ratio | fallback p95 "
-      "ratio |\n|---|---|---|---|---|---|---|\n");
+  std::printf("%s", kQueryHeader);
   for (int side : sides)
     for (maps::MapFamily family : maps::allMapFamilies()) {
       const std::vector<maps::RandomWorld> worlds = familyQueries(family, side, count);
-      for (const Policy& p : policies) {
-        int reached[8] = {0}, total[8] = {0}, successes = 0;
-        for (const maps::RandomWorld& w : worlds) {
-          const int o = octant(w.start, w.goal);
-          const bool ok = rollout(w.grid, w.start, w.goal, p.score, with(plannerSafeguards(), p)).reached;
-          reached[o] += ok;
-          ++total[o];
-          successes += ok;
-        }
-        double lo = 1.0, hi = 0.0;
-        for (int o = 0; o < 8; ++o)
-          if (total[o] > 0) {
-            const double r = static_cast<double>(reached[o]) / total[o];
-            lo = std::min(lo, r), hi = std::max(hi, r);
-          }
-        RolloutOptions fb = with(plannerSafeguards(), p);
-        fb.fallback = true;
-        const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
-        std::printf("| %s | %d | %s | %.1f %% | %.1f-%.1f %% | %.3f | %.3f |\n",
-                    maps::mapFamilyName(family).c_str(), side, p.name.c_str(),
-                    100.0 * successes / static_cast<double>(worlds.size()), 100.0 * lo, 100.0 * hi,
-                    complete.medianLengthRatio(), percentile(complete.lengthRatios, 0.95));
-        std::fflush(stdout);
-      }
+      queryRows(maps::mapFamilyName(family) + " " + std::to_string(side), worlds, policies);
     }
+
+  const std::string geb = maps::findGeb079();
+  if (geb.empty()) {
+    std::printf("\n(T3 left out: OctoMap's geb079.bt is not installed; it comes with liboctomap-dev.)\n");
+    return 0;
+  }
+  maps::OctoMapProjection band;
+  band.zmin = kGeb079Zmin;
+  band.zmax = kGeb079Zmax;
+  maps::RandomWorld scan;
+  scan.grid = maps::readOctoMap(geb, band);
+  maps::Rng rng(kTestSeed);
+  std::vector<maps::RandomWorld> pairs;
+  for (int i = 0; i < 100; ++i) {
+    maps::RandomWorld w = scan;
+    const maps::Query q = maps::drawQuery(w.grid, rng, 8.0);
+    w.start = q.start;
+    w.goal = q.goal;
+    pairs.push_back(std::move(w));
+  }
+  std::printf(
+      "\n## T3: geb079, z band [%.2f, %.2f) m, 100 random connected pairs at least 8 cells apart (seed "
+      "%llu)\n\n",
+      kGeb079Zmin, kGeb079Zmax, static_cast<unsigned long long>(kTestSeed));
+  std::printf("%s", kQueryHeader);
+  queryRows("geb079", pairs, policies);
   return 0;
 }

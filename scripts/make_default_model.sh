@@ -3,7 +3,7 @@
 # no model is given (and that CMake installs to share/ompl_dqn/models/default.model). Trains with the defaults of
 # `ompl_dqn train`; extra arguments are passed on to it (e.g. --episodes 300 for a quick placeholder).
 # Writes models/default.model and, beside it, its training log and figure (models/default.model.csv, .png);
-# the checkpoint is removed. BIN=PATH selects the ompl_dqn program (default: build/demos/ompl_dqn).
+# the checkpoint, the lock and the written training maps are removed. BIN=PATH selects the ompl_dqn program (default: build/demos/ompl_dqn).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${BIN:-$root/build/demos/ompl_dqn}
@@ -12,5 +12,5 @@ if [ ! -x "$bin" ]; then
   exit 1
 fi
 "$bin" train --output "$root/models/default.model" "$@"
-rm -f "$root/models/default.model.ckpt"
+rm -rf "$root/models/default.model.ckpt" "$root/models/default.model.lock" "$root/models/default.model.maps"
 "$bin" inspect "$root/models/default.model"

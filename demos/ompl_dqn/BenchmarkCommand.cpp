@@ -138,7 +138,8 @@ const std::map<std::string, std::string>& experimentKeys() {
 // file parser as OMPL.app reads it: [problem], [benchmark] and [planner] sections, '#' comments. The first
 // two set the equivalent options (settings, stored after the command line so that it overrides them); each
 // [planner] line NAME=key:value,key:value adds a planner named NAME, of the type its name gives (rrtconnect,
-// gridastar, ..., case-insensitive) or a DQNPlanner when NAME starts with "dqn" (its model: model:FILE;
+// gridastar, ..., case-insensitive, or TYPE_SUFFIX for a second instance of one type) or a DQNPlanner when
+// NAME starts with "dqn" (its model: model:FILE;
 // without it, the shipped default model).
 struct Experiment {
   std::vector<po::option> settings;
@@ -169,8 +170,11 @@ void addExperimentPlanner(const std::string& file, const std::string& name, cons
     x.models[name] = model.empty() || model.is_absolute() ? model.string() : (base / model).string();
     params.erase("model");
   } else {
-    for (const auto& n : plugin::plannerNames())
-      if (lowerCase(n) == lower) x.types[name] = n;
+    // TYPE or TYPE_SUFFIX: a second instance of a type under its own name (gridwindow_penalty = ...).
+    for (const auto& n : plugin::plannerNames()) {
+      const std::string type = lowerCase(n);
+      if (lower == type || lower.rfind(type + "_", 0) == 0) x.types[name] = n;
+    }
     if (!x.types.count(name)) throw maps::FormatError(file, "unknown planner '" + name + "' in [planner]");
   }
   if (std::find(x.planners.begin(), x.planners.end(), name) != x.planners.end())

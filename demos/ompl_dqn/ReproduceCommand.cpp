@@ -65,7 +65,7 @@ const Kind& kindOf(const std::string& name) {
 learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::path& runs) {
   const Kind& kind = kindOf(r.kind);
   learning::TrainerConfig c =
-      r.setting == "paper" ? learning::TrainerConfig::paper() : learning::TrainerConfig{};
+      r.setting == "paper" ? learning::TrainerConfig::paper() : learning::TrainerConfig::paperWorlds();
   if (r.setting ==
       "curriculum") {  // the project's first defaults: free pairs, a curriculum, plain epsilon-greedy
     c.fixedCorners = false;
@@ -398,9 +398,9 @@ int reproduceCommand(const std::vector<std::string>& args) {
         const std::size_t n = ++done;
         std::cerr << "[" << n << "/" << todo.size() << "] " << specs[i].name() << ": plain greedy "
                   << learning::percent(results[i].get("test_plain")) << " %, with safeguards "
-                  << learning::percent(results[i].get("test_safeguards")) << " % on " << o.testMaps << " test maps ("
-                  << std::fixed << std::setprecision(0) << results[i].get("wall_time_s") << " s; ETA "
-                  << elapsed / n * (todo.size() - n) / 60.0 << " min)\n";
+                  << learning::percent(results[i].get("test_safeguards")) << " % on " << o.testMaps
+                  << " test maps (" << std::fixed << std::setprecision(0) << results[i].get("wall_time_s")
+                  << " s; ETA " << elapsed / n * (todo.size() - n) / 60.0 << " min)\n";
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(printMutex);
         errors.push_back(specs[i].name() + ": " + e.what());

@@ -134,7 +134,7 @@ std::string episodeCell(const Runs& rs, const std::string& key) {
 // The defaults' settings as `key`=value, from describeConfig (without the seed and output of one run).
 std::string describeDefaults() {
   std::ostringstream s;
-  for (const auto& [k, v] : describeConfig(TrainerConfig{}))
+  for (const auto& [k, v] : describeConfig(TrainerConfig::paperWorlds()))
     if (k != "seed" && k != "output") s << (s.tellp() > 0 ? ", " : "") << "`" << k << "`=" << v;
   return s.str();
 }

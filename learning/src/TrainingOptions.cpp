@@ -291,6 +291,7 @@ std::vector<TrainingOption> makeTable() {
                      {"max_side", std::to_string(c.maps.maxSide)},
                      {"family_pool", std::to_string(c.maps.familyPool)}};
       }));
+  t.back().paper = "paper";
   t.push_back(choice(
       "pairs", "", kEnvironment,
       "training start/goal pairs: paper (top-left to bottom-right), corners (one of the four diagonals each "
@@ -501,6 +502,15 @@ std::vector<std::pair<std::string, std::string>> describeConfig(const TrainerCon
     if (o.describe)
       for (auto& kv : o.describe(config)) out.push_back(std::move(kv));
   return out;
+}
+
+TrainerConfig TrainerConfig::paperWorlds() {
+  TrainerConfig c;
+  c.maps.mapSet = "paper";
+  c.fixedCorners = true;
+  c.encoder = EncoderConfig{};
+  c.agent = AgentConfig{};
+  return c;
 }
 
 TrainerConfig TrainerConfig::paper() {

@@ -9,7 +9,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0
 # The options the corpus checkpoint was written with (tests/fuzz/fuzz_checkpoint.cpp).
-opts=(--episodes 4 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0 --size 5
+opts=(--map-set paper --episodes 4 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0 --size 5
       --max-obstacles 3 --output "$tmp/c.model")
 for f in "$inputs"/regressions/checkpoint/*.ckpt; do
   cp "$f" "$tmp/c.model.ckpt"

@@ -95,7 +95,7 @@ train_refuses "--buffer 10000000: transitions of 8453 floats need" --buffer 1000
 train_refuses "--episodes must be an integer in \[1, 100000000\], got 'nan'" --episodes nan
 [ -e "$tmp/x.model" ] && { echo "FAIL: a refused train wrote a model"; fails=$((fails + 1)); }
 # Outputs are checked before the work starts, one writer holds OUTPUT.lock, stale temporaries are removed.
-micro=(--episodes 3 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0 --size 5 --max-obstacles 3)
+micro=(--map-set paper --episodes 3 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0 --size 5 --max-obstacles 3)
 expect 2 "train --output into a directory name" -- "$bin" train "${micro[@]}" --output "$tmp/outdir/"
 expect_err_line "--output must be a file name"
 expect 1 "train --output in a missing directory" -- "$bin" train "${micro[@]}" --output "$tmp/missing/x.model"
@@ -116,7 +116,7 @@ expect 0 "a run after a killed one" -- "$bin" train "${micro[@]}" --output "$tmp
 [ -e "$tmp/stale.model.csv.tmp.999999" ] && { echo "FAIL: a dead run's temporary was left"; fails=$((fails + 1)); }
 [ -e "$tmp/stale.model.tmp.$$" ] || { echo "FAIL: a live process's temporary was removed"; fails=$((fails + 1)); }
 rm -f "$tmp/stale.model.tmp.$$"
-tiny=(--pool 10 --eval-every 10 --eval-maps 4 --warmup 50 --buffer 500 --batch 16 --hidden 16,16 --checkpoint-every 10)
+tiny=(--map-set paper --pool 10 --eval-every 10 --eval-maps 4 --warmup 50 --buffer 500 --batch 16 --hidden 16,16 --checkpoint-every 10)
 expect 0 "a tiny training run" -- "$bin" train --episodes 30 "${tiny[@]}" --output "$tmp/m.model"
 for f in m.model m.model.csv m.model.ckpt m.model.png; do
   [ -s "$tmp/$f" ] || { echo "FAIL: train did not write $f"; fails=$((fails + 1)); }
@@ -244,7 +244,7 @@ expect 0 "resuming the interrupted run" -- "$bin" train --episodes $((done_rows 
   --output "$tmp/int.model" --resume
 
 # A stop request while 100000 pool maps are made ends the run there (exit 130), not after them.
-"$bin" train --pool 100000 --output "$tmp/pool.model" >/dev/null 2>"$tmp/pool.err" &
+"$bin" train --map-set paper --pool 100000 --output "$tmp/pool.model" >/dev/null 2>"$tmp/pool.err" &
 pid=$!
 for _ in $(seq 300); do [ -s "$tmp/pool.model.maps/world_00000.bt" ] && break; sleep 0.1; done
 kill -INT "$pid"

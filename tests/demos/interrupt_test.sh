@@ -11,7 +11,7 @@ fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 crc() { "$bin" inspect "$1" | sed -n 's/^  weights_crc32: //p'; }
 
 episodes=150
-tiny=(--episodes $episodes --eval-every 25 --eval-maps 4 --warmup 50 --buffer 2000 --batch 16 --hidden 16,16
+tiny=(--map-set paper --episodes $episodes --eval-every 25 --eval-maps 4 --warmup 50 --buffer 2000 --batch 16 --hidden 16,16
       --checkpoint-every 10)
 "$bin" train "${tiny[@]}" --output "$tmp/ref.model" >/dev/null 2>&1 || fail "the reference run failed"
 want=$(crc "$tmp/ref.model")

@@ -16,14 +16,14 @@ namespace {
 
 using namespace ompl_dqn::learning;
 
-// --episodes 3 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0 --size 5
-// --max-obstacles 3
+// --map-set paper --episodes 3 --hidden 8 --buffer 64 --batch 8 --warmup 8 --radius 1 --eval-every 0
+// --size 5 --max-obstacles 3
 const TrainerConfig& config() {
   static const TrainerConfig c = [] {
     const std::pair<const char*, const char*> options[] = {
-        {"episodes", "3"},      {"hidden", "8"},         {"buffer", "64"},    {"batch", "8"},
-        {"warmup", "8"},        {"radius", "1"},         {"eval-every", "0"}, {"size", "5"},
-        {"max-obstacles", "3"}, {"output", "fuzz.model"}};
+        {"episodes", "3"},      {"hidden", "8"},      {"buffer", "64"},        {"batch", "8"},
+        {"warmup", "8"},        {"radius", "1"},      {"eval-every", "0"},     {"size", "5"},
+        {"max-obstacles", "3"}, {"map-set", "paper"}, {"output", "fuzz.model"}};
     TrainerConfig t;
     for (const auto& [name, value] : options)
       for (const TrainingOption& o : trainingOptions())

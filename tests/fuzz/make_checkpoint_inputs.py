@@ -16,7 +16,7 @@ import tempfile
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-OPTIONS = ["--episodes", "3", "--hidden", "8", "--buffer", "64", "--batch", "8", "--warmup", "8",
+OPTIONS = ["--map-set", "paper", "--episodes", "3", "--hidden", "8", "--buffer", "64", "--batch", "8", "--warmup", "8",
            "--radius", "1", "--eval-every", "0", "--size", "5", "--max-obstacles", "3"]
 
 

@@ -252,7 +252,7 @@ TEST(ExperimentReport, ResultsTableCellsFromHandMadeRuns) {
   EXPECT_EQ(md.find("## Ablations"), std::string::npos);  // the plan has no defaults setting
   EXPECT_EQ(md.find("## Setting: defaults"), std::string::npos);
   // The settings list is describeConfig's, without a run's seed and output.
-  for (const auto& [k, v] : describeConfig(TrainerConfig{})) {
+  for (const auto& [k, v] : describeConfig(TrainerConfig::paperWorlds())) {
     const std::string item = "`" + k + "`=" + v;
     EXPECT_EQ(md.find(item) != std::string::npos, k != "seed" && k != "output") << item;
   }

@@ -263,3 +263,33 @@ TEST(MapMixture, AResumedGeneralRunKeepsTheEarlierFamilyColumns) {
   EXPECT_EQ(a, b);
   EXPECT_NE(a[20].find("0."), std::string::npos) << a[20];  // episode 20 was evaluated
 }
+
+TEST(MapMixture, AShortGeneralRunBeatsTheUntrainedNetworkOnUnseenQueries) {
+  // The canonical frame and the margin loss on a small mixture (sides up to 24, 40 maps), without the
+  // window prior (with it the untrained network already plans as GridWindow does, and 400 episodes do not
+  // move it): 400 episodes lift plain greedy success on 200 unseen mixture queries (seed 777, never a
+  // training or validation seed) above the same network untrained. Measured: untrained 0.015, trained 0.465;
+  // the margin asserted is 0.25.
+  TempDir dir;
+  TrainerConfig c = general(dir, "short.model");
+  c.encoder.windowPrior = false;
+  c.maps.maxSide = 24;
+  c.maps.familyPool = 40;
+  c.episodes = 400;
+  c.evalEvery = 0;
+  Trainer t(c);
+  t.run();
+  const ObservationEncoder enc(c.encoder);
+  std::mt19937_64 rng(c.seed);
+  const DqnAgent untrained(enc.size(), c.agent, rng, enc.config().priorOffset());
+  const MapMixture mixture(c.maps);
+  const std::vector<ValidationQuery> queries = validationQueries(mixture, 200, 777);
+  const std::vector<std::string> families = mixture.families();
+  const double before = evaluateGreedy(untrained, enc, queries, families, c.mdp).success;
+  const double after = evaluateGreedy(t.agent(), enc, queries, families, c.mdp).success;
+  RecordProperty("untrained", std::to_string(before));
+  RecordProperty("trained", std::to_string(after));
+  std::cout << "plain greedy success on 200 unseen mixture queries: untrained " << before << ", trained "
+            << after << "\n";
+  EXPECT_GE(after - before, 0.25);
+}

@@ -20,7 +20,7 @@ using namespace ompl_dqn::learning;
 namespace {
 
 TrainerConfig small(const TempDir& dir, const std::string& name) {
-  TrainerConfig c;
+  TrainerConfig c = TrainerConfig::paperWorlds();
   c.episodes = 60;
   c.maps.pool = 20;
   c.bufferCapacity = 2000;
@@ -186,7 +186,7 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
-  TrainerConfig c;
+  TrainerConfig c = TrainerConfig::paperWorlds();
   c.setGamma(0.9);
   c.maps.width = c.maps.height = 12;
   const auto d = describeConfig(c);
@@ -221,10 +221,11 @@ TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {
 }
 
 TEST(Trainer, AShortRunBeatsTheUntrainedNetworkOnUnseenMaps) {
-  // The defaults train for the paper's protocol; 1,500 episodes (about 15 s) already lift the plain greedy
-  // policy on unseen simple maps (seed 555, never a training seed) far above the untrained network.
+  // The paper comparison's DQN trains for the paper's protocol; 1,500 episodes (about 15 s) already lift the
+  // plain greedy policy on unseen simple maps (seed 555, never a training seed) far above the untrained
+  // network.
   TempDir dir;
-  TrainerConfig c;
+  TrainerConfig c = TrainerConfig::paperWorlds();
   c.episodes = 1500;
   c.maps.maxObstacles = 40;
   c.evalEvery = 0;

@@ -131,7 +131,7 @@ TEST(GridGreedy, AForeignSpaceTooLargeForCellSizeIsRefusedBeforeAllocating) {
 
 TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
   TempDir dir;
-  learning::TrainerConfig c;
+  learning::TrainerConfig c = learning::TrainerConfig::paperWorlds();
   c.episodes = 30;
   c.maps.pool = 10;
   c.warmup = 50;

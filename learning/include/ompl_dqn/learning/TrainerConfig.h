@@ -29,7 +29,7 @@ struct TrainingMaps {
   double octomapShare{0.0};               ///< Fraction of episodes on the real maps (when given).
   /// \brief "paper": the random worlds above; "general": the mixture of MapMixture.h (generated families,
   /// geb079's crops and the user's files), pairs over free space.
-  std::string mapSet{"paper"};
+  std::string mapSet{"general"};
   int maxSide{64};      ///< general: sides of generated maps are drawn in [16, maxSide].
   int familyPool{300};  ///< general: generated maps (families and geb079 crops) written as .bt.
   std::vector<std::string> userFiles;  ///< general: the user's maps (any format maps::loadMap reads).
@@ -40,7 +40,24 @@ struct TrainingMaps {
   void validate() const;
 };
 
-/// \brief Every option of a training run. Each component validates its own part.
+/// \brief The general planner's observation: the canonical frame and the window prior.
+inline EncoderConfig generalEncoder() {
+  EncoderConfig e;
+  e.canonicalFrame = true;
+  e.windowPrior = true;
+  return e;
+}
+
+/// \brief The general planner's learner: DQN with the large-margin loss towards the grid's optimal moves.
+inline AgentConfig generalAgent() {
+  AgentConfig a;
+  a.marginWeight = 10.0;
+  return a;
+}
+
+/// \brief Every option of a training run. Each component validates its own part. The defaults train the
+/// general planner (the map mixture, pairs over free space, the canonical frame, the window prior and the
+/// margin loss); paperWorlds() is the DQN of the paper comparison, paper() the paper as written.
 struct TrainerConfig {
   int episodes{6000};                 ///< Episodes to run.
   std::uint64_t seed{1};              ///< The one seed of the run.
@@ -56,7 +73,7 @@ struct TrainerConfig {
   /// of pairs drawn over free space. With reward (1) the start-goal distance c scales every penalty, and only
   /// long pairs keep detours cheap; safe exploration (epsilon.safeShare) is what lets such episodes reach
   /// the goal at all.
-  bool fixedCorners{true};
+  bool fixedCorners{false};
   /// \brief With fixedCorners: 1 uses only the paper's orientation; 4 draws one of the map's four diagonals
   /// and directions each episode (goals in every direction, the same distance structure).
   int cornerOrientations{1};
@@ -67,8 +84,8 @@ struct TrainerConfig {
   /// curriculum's largest. Reward (1) scales deviations by that distance c, so very near pairs make every
   /// detour cost the full -1 a step.
   double minPairDistance{0.0};
-  EncoderConfig encoder;  ///< Observation.
-  AgentConfig agent;      ///< Learner.
+  EncoderConfig encoder{generalEncoder()};  ///< Observation.
+  AgentConfig agent{generalAgent()};        ///< Learner.
   /// \brief The learning rate falls linearly from agent.adam.learningRate at the first episode to this
   /// fraction of it at the last (1: constant). Late small steps keep the greedy policy from flipping between
   /// evaluations: its action gaps are a few hundredths far from the goal.
@@ -97,6 +114,10 @@ struct TrainerConfig {
   /// \brief The paper's setting exactly as written: fixed corners, reward (1) alone, squared loss, no Double
   /// DQN, no curriculum, no hindsight, one-step targets.
   static TrainerConfig paper();
+  /// \brief The DQN of the paper comparison (reproduce's curriculum and defaults settings, the project's
+  /// defaults before the general planner): the paper's 20 x 20 random worlds, corner pairs, the world frame,
+  /// no window prior, no margin loss; the rest as the defaults.
+  static TrainerConfig paperWorlds();
 };
 
 /// \brief Every option of \p config that shapes a run, as (name, value) text: the model's metadata and the
