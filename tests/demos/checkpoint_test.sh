@@ -15,7 +15,11 @@ for f in "$inputs"/regressions/checkpoint/*.ckpt; do
   cp "$f" "$tmp/c.model.ckpt"
   "$bin" train "${opts[@]}" --resume >/dev/null 2>"$tmp/err"
   rc=$?
-  if [ "$rc" != 1 ] || [ "$(wc -l <"$tmp/err")" != 1 ] || ! grep -q "c.model.ckpt: " "$tmp/err"; then
+  if grep -q "written by a run with other options" "$tmp/err"; then
+    # The inputs predate an options or format change: they stop at the fingerprint, not at their field.
+    echo "FAIL: $(basename "$f") is stale (regenerate with tests/fuzz/make_checkpoint_inputs.py): $(cat "$tmp/err")"
+    fails=$((fails + 1))
+  elif [ "$rc" != 1 ] || [ "$(wc -l <"$tmp/err")" != 1 ] || ! grep -q "c.model.ckpt: " "$tmp/err"; then
     echo "FAIL: $(basename "$f"): exit $rc, expected 1 with one line naming the checkpoint:"; cat "$tmp/err"
     fails=$((fails + 1))
   else

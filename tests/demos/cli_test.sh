@@ -89,9 +89,9 @@ train_refuses "--draw-budget must be a number in \[1, 1000\], got 'inf'" --draw-
 train_refuses "--draw-budget must be a number in \[1, 1000\], got '1e15'" --draw-budget 1e15
 train_refuses "--hidden must be 1 to 16 layer sizes" --hidden "$(printf '8,%.0s' $(seq 63))8"
 train_refuses "--min-pair-distance must be a number in \[0, 10000\], got 'inf'" --min-pair-distance inf
-train_refuses "--min-pair-distance 100 exceeds the training worlds' diagonal" --min-pair-distance 100
+train_refuses "--min-pair-distance 100 exceeds the training worlds' diagonal" --map-set paper --min-pair-distance 100
 train_refuses "--curriculum-start must be a number in \[1, 10000\], got 'inf'" --curriculum-start inf
-train_refuses "--buffer 10000000: transitions of 8453 floats need" --buffer 10000000 --radius 32
+train_refuses "--buffer 10000000: transitions of 8461 floats need" --buffer 10000000 --radius 32
 train_refuses "--episodes must be an integer in \[1, 100000000\], got 'nan'" --episodes nan
 [ -e "$tmp/x.model" ] && { echo "FAIL: a refused train wrote a model"; fails=$((fails + 1)); }
 # Outputs are checked before the work starts, one writer holds OUTPUT.lock, stale temporaries are removed.
@@ -141,7 +141,7 @@ for f in "$tmp/missing_user.yaml" "$tmp/corrupt.bt" "$tmp/walled.map"; do
     [ ! -e "$tmp/bad_$name.model$o" ] || { echo "FAIL: train --maps $name wrote $o"; fails=$((fails + 1)); }
   done
 done
-train_refuses "--maps needs --map-set general" --maps "$tmp/walled.map"
+train_refuses "--maps needs --map-set general" --map-set paper --maps "$tmp/walled.map"
 train_refuses "--pairs must be free" --map-set general --pairs corners
 train_refuses "--max-size must be an integer in \[16, 128\], got '129'" --map-set general --max-size 129
 printf 'type octile\nheight 8\nwidth 10\nmap\n..........\n..@@@.....\n..........\n......@...\n..........\n..........\n...@......\n..........\n' \

@@ -180,9 +180,10 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_EQ(p.agent.marginWeight, 0.0);
   EXPECT_FALSE(p.encoder.canonicalFrame);
   EXPECT_FALSE(p.encoder.windowPrior);
+  EXPECT_EQ(p.maps.mapSet, "paper");
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 14);
+  EXPECT_EQ(paperOptions, 15);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
