@@ -1,12 +1,15 @@
 // ompl_dqn_targets: a model against the controls on the learned planner's targets (issue 11's T1, T2, T4),
-// outside the test suite because it reports figures. Test maps come from seed 2025 (never a training or a
-// validation seed):
+// outside the test suite because it reports figures. Test maps come from --seed (default 2025; never a
+// training or a validation seed; pick another one to choose between candidates, so the reported seed stays
+// unseen):
 // - T1: N solvable paper worlds per kind (20 x 20, 75 and 40 obstacles), corner query: plain greedy and with
 //   the planner's safeguards (no fallback).
 // - T2/T4: N maps per generated family at each side, one query each over free space (drawQuery, at least
 //   side / 4 apart): success with safeguards, its spread over the 8 octants of the goal's direction, and with
 //   the fallback (weighted A*, w 1.5) the median and 95th-percentile length / optimal.
-// Run: build/bench/ompl_dqn_targets --model FILE [--maps N] [--sides 32,64]
+// Run: build/bench/ompl_dqn_targets --model FILE[@SCALE] [--maps N] [--sides 32,64] [--seed S]
+// FILE@SCALE scales the network's last layer, the learned correction of a model with the window prior (0:
+// the prior alone, GridWindow penalty 0.5): a diagnostic of what the correction adds.
 
 #include <algorithm>
 #include <cmath>
@@ -29,7 +32,7 @@ using namespace ompl_dqn::learning;
 
 namespace {
 
-constexpr std::uint64_t kTestSeed = 2025;
+std::uint64_t testSeed = 2025;  // --seed
 
 struct Policy {
   std::string name;
@@ -56,7 +59,7 @@ int octant(maps::Cell a, maps::Cell b) {
 }
 
 std::vector<maps::RandomWorld> familyQueries(maps::MapFamily family, int side, int count) {
-  maps::Rng rng(kTestSeed + static_cast<std::uint64_t>(side) * 131 + static_cast<std::uint64_t>(family));
+  maps::Rng rng(testSeed + static_cast<std::uint64_t>(side) * 131 + static_cast<std::uint64_t>(family));
   maps::MapFamilyOptions o;
   o.width = o.height = side;
   std::vector<maps::RandomWorld> worlds;
@@ -117,6 +120,8 @@ int main(int argc, char** argv) {
       count = std::atoi(argv[++i]);
     } else if (a == "--model" && i + 1 < argc) {
       models.push_back(argv[++i]);
+    } else if (a == "--seed" && i + 1 < argc) {
+      testSeed = std::strtoull(argv[++i], nullptr, 10);
     } else if (a == "--sides" && i + 1 < argc) {
       sides.clear();
       for (const char* p = argv[++i]; *p;) {
@@ -125,7 +130,9 @@ int main(int argc, char** argv) {
         if (*p == ',') ++p;
       }
     } else {
-      std::fprintf(stderr, "usage: ompl_dqn_targets [--model FILE]... [--maps N] [--sides 32,64]\n");
+      std::fprintf(
+          stderr,
+          "usage: ompl_dqn_targets [--model FILE[@SCALE]]... [--maps N] [--sides 32,64] [--seed S]\n");
       return 2;
     }
   }
@@ -142,7 +149,16 @@ int main(int argc, char** argv) {
   std::vector<ObservationEncoder> encoders;
   std::vector<DqnAgent> agents;
   try {
-    for (const std::string& f : models) loaded.push_back(loadModel(f));
+    for (const std::string& f : models) {
+      const auto at = f.find('@');
+      loaded.push_back(loadModel(f.substr(0, at)));
+      if (at != std::string::npos) {
+        const float beta = std::strtof(f.c_str() + at + 1, nullptr);
+        auto& last = loaded.back().network.layers().back();
+        last.w *= beta;
+        last.b *= beta;
+      }
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ompl_dqn_targets: %s\n", e.what());
     return 1;
@@ -170,11 +186,11 @@ int main(int argc, char** argv) {
       "control with a visited-cell penalty: the window prior the network starts from.\n\n",
       command.c_str());
   std::printf("## T1: paper protocol, %d solvable worlds per kind, corner query (seed %llu)\n\n", count,
-              static_cast<unsigned long long>(kTestSeed));
+              static_cast<unsigned long long>(testSeed));
   std::printf("| worlds | policy | plain greedy | with safeguards | safeguards: median length |\n");
   std::printf("|---|---|---|---|---|\n");
   for (const auto& [kind, obstacles] : {std::pair{"complex", 75}, std::pair{"simple", 40}}) {
-    const std::vector<maps::RandomWorld> worlds = protocolMaps(obstacles, count, kTestSeed);
+    const std::vector<maps::RandomWorld> worlds = protocolMaps(obstacles, count, testSeed);
     for (const Policy& p : policies) {
       const PolicyOutcome plain = evaluatePolicy(worlds, p.score, with(plainGreedy(), p));
       const PolicyOutcome safe = evaluatePolicy(worlds, p.score, with(plannerSafeguards(), p));
@@ -184,7 +200,7 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n## T2, T4: generated families, %d maps each, one query over free space (seed %llu)\n\n",
-              count, static_cast<unsigned long long>(kTestSeed));
+              count, static_cast<unsigned long long>(testSeed));
   std::printf("%s", kQueryHeader);
   for (int side : sides)
     for (maps::MapFamily family : maps::allMapFamilies()) {
@@ -202,7 +218,7 @@ int main(int argc, char** argv) {
   band.zmax = kGeb079Zmax;
   maps::RandomWorld scan;
   scan.grid = maps::readOctoMap(geb, band);
-  maps::Rng rng(kTestSeed);
+  maps::Rng rng(testSeed);
   std::vector<maps::RandomWorld> pairs;
   for (int i = 0; i < 100; ++i) {
     maps::RandomWorld w = scan;
@@ -214,7 +230,7 @@ int main(int argc, char** argv) {
   std::printf(
       "\n## T3: geb079, z band [%.2f, %.2f) m, 100 random connected pairs at least 8 cells apart (seed "
       "%llu)\n\n",
-      kGeb079Zmin, kGeb079Zmax, static_cast<unsigned long long>(kTestSeed));
+      kGeb079Zmin, kGeb079Zmax, static_cast<unsigned long long>(testSeed));
   std::printf("%s", kQueryHeader);
   queryRows("geb079", pairs, policies);
   return 0;

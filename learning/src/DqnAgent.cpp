@@ -20,6 +20,8 @@ void AgentConfig::validate() const {
   if (!(marginWeight >= 0.0 && marginWeight <= 1e3))
     throw std::invalid_argument("margin weight must be in [0, 1000]");
   if (!(margin > 0.0 && margin <= 1e3)) throw std::invalid_argument("margin must be in (0, 1000]");
+  if (!(regretWeight >= 0.0 && regretWeight <= 1e3))
+    throw std::invalid_argument("regret weight must be in [0, 1000]");
 }
 
 double EpsilonSchedule::value(long step) const {
@@ -70,6 +72,7 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
   Vector r(n), disc(n);
   actions_.resize(indices.size());
   optimal_.resize(indices.size());
+  if (config_.regretWeight > 0.0) regret_.resize(kActions, n);
   for (Eigen::Index j = 0; j < n; ++j) {
     const TransitionView t = store.at(indices[j]);
     s_.col(j) = Eigen::Map<const Vector>(t.observation, d);
@@ -78,6 +81,7 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
     disc(j) = t.discount;
     actions_[j] = t.action;
     optimal_[j] = t.optimal;
+    if (config_.regretWeight > 0.0) regret_.col(j) = Eigen::Map<const Vector>(t.regret, kActions);
   }
   const Matrix qNextTarget = target_.predict(s2_);
   Vector y;
@@ -97,6 +101,9 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
   if (config_.marginWeight > 0.0)
     stats.marginLoss = largeMarginLoss<float>(q, optimal_, static_cast<float>(config_.margin),
                                               static_cast<float>(config_.marginWeight), gradQ_);
+  if (config_.regretWeight > 0.0)
+    stats.regretLoss =
+        regretLoss<float>(q, regret_, optimal_, static_cast<float>(config_.regretWeight), gradQ_);
   online_.backward(gradQ_, grads_);
   stats.gradientNorm = clipGradientNorm(grads_, config_.gradientClip);
   if (std::isfinite(stats.loss) && std::isfinite(stats.gradientNorm)) adam_.step(online_, grads_);

@@ -1,5 +1,6 @@
 #include "ompl_dqn/learning/ExactCost.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -37,8 +38,17 @@ void OptimalMoveLabels::reset(const maps::OccupancyGrid& grid, maps::Cell goal) 
   search_.costToGo(grid, goal, costToGo_);
 }
 
-std::uint8_t OptimalMoveLabels::at(maps::Cell cell, int frame) const {
-  return applySymmetryToActions(frame, optimalMoves(*grid_, costToGo_, cell));
+MoveLabel OptimalMoveLabels::at(maps::Cell cell, int frame) const {
+  MoveLabel label;
+  label.optimal = applySymmetryToActions(frame, optimalMoves(*grid_, costToGo_, cell));
+  double costs[kActions];
+  moveCosts(*grid_, costToGo_, cell, costs);
+  const double best = grid_->isFree(cell) ? costToGo_[grid_->index(cell.x, cell.y)] : 0.0;
+  for (int a = 0; a < kActions; ++a) {
+    const double regret = std::isfinite(best) ? costs[worldAction(frame, a)] - best : kRegretCap;
+    label.regret[a] = static_cast<float>(best == 0.0 ? 0.0 : std::clamp(regret, 0.0, kRegretCap));
+  }
+  return label;
 }
 
 }  // namespace ompl_dqn::learning

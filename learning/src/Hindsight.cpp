@@ -18,11 +18,11 @@ void storeHindsight(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
   int frame = encoder.encode(h, obs.data());
   for (std::size_t k = 0; k < actions.size() && !h.done(); ++k) {
     const std::uint8_t code = screeningCode(grid, h.agent(), frame);
-    const std::uint8_t optimal = labels ? labels->at(h.agent(), frame) : 0;
+    const MoveLabel label = labels ? labels->at(h.agent(), frame) : MoveLabel{};
     const int action = applySymmetryToAction(frame, actions[k]);
     const StepResult r = h.step(actions[k]);
     const int nextFrame = encoder.encode(h, next.data());
-    returns.add(store, obs.data(), action, r.reward, code, optimal, next.data(), r.terminal,
+    returns.add(store, obs.data(), action, r.reward, code, labels ? &label : nullptr, next.data(), r.terminal,
                 h.done() || k + 1 == actions.size());
     std::swap(obs, next);
     frame = nextFrame;

@@ -14,13 +14,15 @@ void NStepReturns::emit(TransitionStore& store, std::size_t i, const float* next
     ret += g * steps_[k].reward;
     g *= gamma_;
   }
-  store.push({steps_[i].obs.data(), next, steps_[i].action, static_cast<float>(ret),
-              terminal ? 0.0f : static_cast<float>(g), steps_[i].code, steps_[i].optimal});
+  const Step& s = steps_[i];
+  store.push({s.obs.data(), next, s.action, static_cast<float>(ret), terminal ? 0.0f : static_cast<float>(g),
+              s.code, s.label.optimal, s.labelled ? s.label.regret : nullptr});
 }
 
 void NStepReturns::add(TransitionStore& store, const float* obs, int action, double reward, std::uint8_t code,
-                       std::uint8_t optimal, const float* next, bool terminal, bool ended) {
-  steps_.push_back({std::vector<float>(obs, obs + store.observationSize()), action, reward, code, optimal});
+                       const MoveLabel* label, const float* next, bool terminal, bool ended) {
+  steps_.push_back({std::vector<float>(obs, obs + store.observationSize()), action, reward, code,
+                    label != nullptr, label ? *label : MoveLabel{}});
   if (steps_.size() - head_ == static_cast<std::size_t>(n_)) emit(store, head_++, next, terminal);
   if (ended) {
     for (; head_ < steps_.size(); ++head_) emit(store, head_, next, terminal);

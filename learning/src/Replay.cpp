@@ -23,6 +23,7 @@ TransitionStore::TransitionStore(std::size_t capacity, int observationSize)
   action_.resize(capacity);
   code_.resize(capacity);
   optimal_.resize(capacity);
+  regret_.resize(capacity * kRegretSize);
 }
 
 void TransitionStore::push(const TransitionView& t) {
@@ -33,6 +34,11 @@ void TransitionStore::push(const TransitionView& t) {
   action_[next_] = static_cast<std::uint8_t>(t.action);
   code_[next_] = t.code;
   optimal_[next_] = t.optimal;
+  float* regret = regret_.data() + next_ * kRegretSize;
+  if (t.regret)
+    std::copy(t.regret, t.regret + kRegretSize, regret);
+  else
+    std::fill(regret, regret + kRegretSize, std::nanf(""));
   next_ = (next_ + 1) % capacity_;
   size_ = std::min(size_ + 1, capacity_);
 }
@@ -44,7 +50,8 @@ TransitionView TransitionStore::at(std::size_t i) const {
           reward_[i],
           discount_[i],
           code_[i],
-          optimal_[i]};
+          optimal_[i],
+          regret(i)};
 }
 
 namespace {
@@ -79,6 +86,7 @@ void TransitionStore::write(std::ostream& out) const {
   putVec(out, action_, size_);
   putVec(out, code_, size_);
   putVec(out, optimal_, size_);
+  putVec(out, regret_, size_ * kRegretSize);
 }
 
 void TransitionStore::read(std::istream& in) {
@@ -99,6 +107,7 @@ void TransitionStore::read(std::istream& in) {
   getVec(in, action_, size_);
   getVec(in, code_, size_);
   getVec(in, optimal_, size_);
+  getVec(in, regret_, size_ * kRegretSize);
   // Every field is used as an index or a number by the updates: check them all.
   if (size_ < capacity_ && next_ != size_)
     throw std::runtime_error("replay buffer: next slot differs from its size");
@@ -108,6 +117,11 @@ void TransitionStore::read(std::istream& in) {
                                std::to_string(i) + " is not in [0, 7]");
     if (!std::isfinite(reward_[i]) || !(discount_[i] >= 0.0f && discount_[i] <= 1.0f))
       throw std::runtime_error("replay buffer: bad reward or discount of transition " + std::to_string(i));
+    for (std::size_t a = 0; a < kRegretSize; ++a) {
+      const float g = regret_[i * kRegretSize + a];
+      if (!std::isnan(g) && !(g >= 0.0f && g <= 1e3f))
+        throw std::runtime_error("replay buffer: bad regret of transition " + std::to_string(i));
+    }
   }
   const auto finite = [](const std::vector<float>& v, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i)

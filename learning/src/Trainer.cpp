@@ -129,7 +129,7 @@ EpisodeLog Trainer::runEpisode(const EpisodeSetting& setting) {
   const maps::OccupancyGrid& grid = *setting.grid;
   GridMdp mdp(grid, setting.start, setting.goal, c.mdp);
   NStepReturns nstep(c.nStep, c.agent.gamma);
-  OptimalMoveLabels* labels = c.agent.marginWeight > 0.0 ? &s.labels : nullptr;
+  OptimalMoveLabels* labels = c.agent.marginWeight > 0.0 || c.agent.regretWeight > 0.0 ? &s.labels : nullptr;
   if (labels) labels->reset(grid, setting.goal);
   std::vector<float> obs(static_cast<std::size_t>(s.encoder.size())), next(obs.size());
   std::vector<int> actions;  // world actions, for hindsight
@@ -144,11 +144,12 @@ EpisodeLog Trainer::runEpisode(const EpisodeSetting& setting) {
     const int a = s.agent.act(obs.data(), c.epsilon.value(s.progress.environmentSteps), c.epsilon.safeShare,
                               allowed, s.rng);
     const std::uint8_t code = screeningCode(grid, mdp.agent(), frame);
-    const std::uint8_t optimal = labels ? labels->at(mdp.agent(), frame) : 0;
+    const MoveLabel label = labels ? labels->at(mdp.agent(), frame) : MoveLabel{};
     const StepResult r = mdp.step(worldAction(frame, a));
     actions.push_back(worldAction(frame, a));
     const int nextFrame = s.encoder.encode(mdp, next.data());
-    nstep.add(s.store, obs.data(), a, r.reward, code, optimal, next.data(), r.terminal, mdp.done());
+    nstep.add(s.store, obs.data(), a, r.reward, code, labels ? &label : nullptr, next.data(), r.terminal,
+              mdp.done());
     row.episodeReturn += r.reward;
     row.success = row.success || r.reachedGoal;
     ++s.progress.environmentSteps;

@@ -383,6 +383,11 @@ std::vector<TrainingOption> makeTable() {
   t.back().paper = "0";
   t.push_back(real("margin", "margin", FIELD(agent.margin), 0, 1000, true, false, kLearner,
                    "how far an optimal move must score above every other (the margin loss's l)"));
+  t.push_back(real("regret-weight", "regret_weight", FIELD(agent.regretWeight), 0, 1000, false, false,
+                   kLearner,
+                   "weight of the regret loss: every move's score below the best optimal move's by its "
+                   "exact cost regret in cells (same labels as the margin loss; 0: off)"));
+  t.back().paper = "0";
   t.push_back(real("epsilon-start", "epsilon_start", FIELD(epsilon.start), 0, 1, false, false, kLearner,
                    "initial exploration"));
   t.push_back(real("epsilon-end", "epsilon_end", FIELD(epsilon.end), 0, 1, false, false, kLearner,

@@ -48,6 +48,8 @@ class Layout:
         p += 28 + 4 * size * dim * 2 + 4 * size * 2
         self.actions = p
         p += 3 * size  # actions, codes, optimal-move labels
+        self.regrets = p
+        p += 4 * 8 * size  # the labels' regrets, 8 floats each
         self.log_rows = p
 
     def u32(self, p):
@@ -83,6 +85,7 @@ def main():
         "buffer_size_huge.ckpt": patched(tiny, at.store_size, "<Q", 1 << 40),
         "episode_negative.ckpt": patched(tiny, at.episode, "<i", -5),
         "log_rows_huge.ckpt": patched(tiny, at.log_rows, "<I", 0xFFFFFFFF),
+        "regret_negative.ckpt": patched(tiny, at.regrets, "<f", -1.0),
         "steps_huge.ckpt": patched(tiny, at.steps, "<q", 1 << 62),
     }
     with open(os.path.join(HERE, "corpus", "checkpoint", "tiny.ckpt"), "wb") as f:

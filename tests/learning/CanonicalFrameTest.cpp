@@ -195,7 +195,7 @@ TEST(GridSymmetry, WorldActionInvertsTheActionMapAndSetsFollowTheirActions) {
   EXPECT_EQ(applySymmetryToActions(1, 0b111), (1u << 0) | (1u << 7) | (1u << 6));
 }
 
-TEST(CanonicalFrame, LabelsAndScreeningCodesInAStatesFrameAreTheTransformedMapsOwn) {
+TEST(CanonicalFrame, LabelsRegretsAndScreeningCodesInAStatesFrameAreTheTransformedMapsOwn) {
   // On the map transformed by T, the world label and code at T(cell) equal the ones at cell seen in frame
   // T: what the trainer stores for a state encoded in frame T is what the transformed map shows.
   maps::RandomWorldOptions o = maps::complexWorld();
@@ -213,9 +213,12 @@ TEST(CanonicalFrame, LabelsAndScreeningCodesInAStatesFrameAreTheTransformedMapsO
     for (int y = 0; y < n; ++y)
       for (int x = 0; x < n; ++x) {
         const maps::Cell c{x, y}, tc = transformed(s, c, n);
-        EXPECT_EQ(base.at(c, s), t.at(tc, 0)) << "symmetry " << s << " cell " << x << "," << y;
+        const MoveLabel inFrame = base.at(c, s), own = t.at(tc, 0);
+        EXPECT_EQ(inFrame.optimal, own.optimal) << "symmetry " << s << " cell " << x << "," << y;
+        for (int a = 0; a < kActions; ++a)
+          EXPECT_FLOAT_EQ(inFrame.regret[a], own.regret[a]) << "symmetry " << s << " action " << a;
         EXPECT_EQ(screeningCode(w.grid, c, s), screeningCode(g, tc)) << "symmetry " << s;
-        labelled += base.at(c, 0) != 0;
+        labelled += base.at(c, 0).optimal != 0;
       }
   }
   EXPECT_GT(labelled, 8 * 200);  // most free cells carry a label

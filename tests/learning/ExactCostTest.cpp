@@ -77,6 +77,26 @@ TEST(ExactCost, MoveCostsAndOptimalMovesAtACell) {
   EXPECT_EQ(optimalMoves(g, ctg, {1, 1}), 0u);  // a wall
 }
 
+TEST(ExactCost, RegretsOfTheLabelAreEachMovesExtraCostCapped) {
+  // The same hand map, identity frame: regret = step + cost-to-go after the move - cost-to-go here.
+  const maps::OccupancyGrid g = wallMap();
+  OptimalMoveLabels labels;
+  labels.reset(g, {3, 0});
+  const MoveLabel corner = labels.at({0, 3}, 0);  // E optimal, S 2 cells longer, the rest collide
+  EXPECT_EQ(corner.optimal, 1u << 2);
+  EXPECT_FLOAT_EQ(corner.regret[2], 0.0f);
+  EXPECT_FLOAT_EQ(corner.regret[4], 2.0f);  // (6 + sqrt 2) - (4 + sqrt 2)
+  for (int a : {0, 1, 3, 5, 6, 7}) EXPECT_FLOAT_EQ(corner.regret[a], float(kRegretCap)) << "action " << a;
+  const MoveLabel top = labels.at({2, 3}, 0);  // SE and S tie; E costs 4 against 2 + sqrt 2
+  EXPECT_FLOAT_EQ(top.regret[3], 0.0f);
+  EXPECT_FLOAT_EQ(top.regret[4], 0.0f);
+  EXPECT_FLOAT_EQ(top.regret[2], float(4.0 - (2.0 + kS2)));
+  EXPECT_FLOAT_EQ(top.regret[6], float(3.0 + kS2 + 1.0 - (2.0 + kS2)));  // W to (1, 3)
+  const MoveLabel goal = labels.at({3, 0}, 0);
+  EXPECT_EQ(goal.optimal, 0u);
+  for (float r : goal.regret) EXPECT_EQ(r, 0.0f);
+}
+
 TEST(ExactCost, LabelsEqualDijkstrasOptimalLengthsOnRandomWorlds) {
   maps::Rng rng(11);
   maps::GridSearch search;

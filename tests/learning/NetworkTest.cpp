@@ -17,6 +17,21 @@ double lossOf(MlpT<double>& net, const MatD& x, const std::vector<int>& actions,
   return tdLoss<double>(net.forward(x), actions, y, kind, g);
 }
 
+// A loss's analytic gradient (what \p loss adds into its gradient argument) against central differences.
+template <typename Loss>
+void expectCentralDifferences(MatD q, const Loss& loss) {
+  MatD grad = MatD::Zero(q.rows(), q.cols()), unused = grad;
+  loss(q, grad);
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const double keep = q.data()[i], e = 1e-7;
+    q.data()[i] = keep + e;
+    const double up = loss(q, unused);
+    q.data()[i] = keep - e;
+    const double down = loss(q, unused);
+    q.data()[i] = keep;
+    EXPECT_NEAR((up - down) / (2 * e), grad.data()[i], 1e-6) << "entry " << i;
+  }
+}
 }  // namespace
 
 TEST(Mlp, GradientsMatchCentralDifferencesInDoublePrecision) {
@@ -224,19 +239,10 @@ TEST(LargeMarginLoss, HandComputedValuesAndGradients) {
   largeMarginLoss<double>(q, optimal, 0.8, 2.0, h);
   EXPECT_DOUBLE_EQ(h(1, 0), 1.0 + 2.0 / 3);
   // Where it is differentiable it matches central differences (weight 1).
-  MatD q2 = MatD::Random(8, 4);
   const std::vector<std::uint8_t> sets{0b10010, 0b1, 0b10000000, 0b1100};
-  MatD grad = MatD::Zero(8, 4), unused = MatD::Zero(8, 4);
-  largeMarginLoss<double>(q2, sets, 0.3, 1.0, grad);
-  for (Eigen::Index i = 0; i < q2.size(); ++i) {
-    const double keep = q2.data()[i], e = 1e-7;
-    q2.data()[i] = keep + e;
-    const double up = largeMarginLoss<double>(q2, sets, 0.3, 1.0, unused);
-    q2.data()[i] = keep - e;
-    const double down = largeMarginLoss<double>(q2, sets, 0.3, 1.0, unused);
-    q2.data()[i] = keep;
-    EXPECT_NEAR((up - down) / (2 * e), grad.data()[i], 1e-6);
-  }
+  expectCentralDifferences(MatD::Random(8, 4), [&](const MatD& x, MatD& gx) {
+    return largeMarginLoss<double>(x, sets, 0.3, 1.0, gx);
+  });
 }
 
 TEST(DqnAgent, TheMarginLossMovesTheGreedyActionToTheLabel) {
@@ -258,6 +264,56 @@ TEST(DqnAgent, TheMarginLossMovesTheGreedyActionToTheLabel) {
   float q[kActions];
   agent.qValues(obs, q);
   for (int a = 0; a < kActions; ++a) {
-    if (a != 6) EXPECT_GE(q[6] - q[a], 0.8f - 1e-3f) << "action " << a;
+    if (a != 6) {
+      EXPECT_GE(q[6] - q[a], 0.8f - 1e-3f) << "action " << a;
+    }
   }
+}
+
+TEST(RegretLoss, HandComputedValuesAndGradients) {
+  // Two columns, weight 2: (a) optimal {0, 1} with q(1) > q(0), so e = 1; regrets 0 for 0 and 1, 1 for the
+  // rest; q(2) = 0.5 below q(1) = 2 by 1.5 where the regret says 1: d = 0.5, the others (q = 0) d = -1.
+  // (b) no label (NaN regrets): 0.
+  MatD q = MatD::Zero(8, 2);
+  q(0, 0) = 1.0, q(1, 0) = 2.0, q(2, 0) = 0.5;
+  MatD rho = MatD::Constant(8, 2, 1.0);
+  rho(0, 0) = rho(1, 0) = 0.0;
+  rho.col(1).setConstant(std::nan(""));
+  const std::vector<std::uint8_t> optimal{0b11, 0b1};
+  MatD g = MatD::Zero(8, 2);
+  // d: action 0: 1 - 2 + 0 = -1; action 2: 0.5 - 2 + 1 = -0.5; actions 3..7: 0 - 2 + 1 = -1.
+  // J = (1 + 0.25 + 5) / 2 / 7 per column, mean over the 2 columns.
+  EXPECT_DOUBLE_EQ(regretLoss<double>(q, rho, optimal, 2.0, g), 6.25 / 14 / 2);
+  EXPECT_DOUBLE_EQ(g(0, 0), 2.0 * -1.0 / 14);
+  EXPECT_DOUBLE_EQ(g(2, 0), 2.0 * -0.5 / 14);
+  EXPECT_DOUBLE_EQ(g(1, 0), 2.0 * 6.5 / 14);  // minus the sum of the others' d
+  EXPECT_EQ((g.col(1).array() != 0).count(), 0);
+  // Central differences (weight 1) on random scores and regrets.
+  MatD q2 = MatD::Random(8, 3), rho2 = MatD::Random(8, 3).cwiseAbs() * 4.0;
+  const std::vector<std::uint8_t> sets{0b100, 0b1000001, 0b10000000};
+  for (int j = 0; j < 3; ++j)
+    for (int a = 0; a < 8; ++a)
+      if ((sets[j] >> a) & 1u) rho2(a, j) = 0.0;
+  expectCentralDifferences(
+      q2, [&](const MatD& x, MatD& gx) { return regretLoss<double>(x, rho2, sets, 1.0, gx); });
+}
+
+TEST(DqnAgent, TheRegretLossMakesScoreGapsTheRegrets) {
+  // One labelled transition, repeated, only the regret loss acting: the scores' gaps to the optimal move
+  // become the regrets, and the optimal move becomes the greedy one.
+  std::mt19937_64 rng(3);
+  AgentConfig c;
+  c.hidden = {16};
+  c.regretWeight = 1.0;
+  DqnAgent agent(4, c, rng);
+  TransitionStore store(8, 4);
+  const float obs[4] = {0.5f, -1.0f, 0.25f, 1.0f};
+  const float regret[8] = {1.0f, 2.0f, 0.5f, 3.0f, 8.0f, 0.0f, 1.5f, 0.25f};
+  for (int i = 0; i < 8; ++i) store.push({obs, obs, 2, 0.0f, 0.0f, 0, 1u << 5, regret});
+  const std::vector<std::size_t> batch{0, 1, 2, 3, 4, 5, 6, 7};
+  for (int k = 0; k < 2000; ++k) agent.update(store, batch);
+  EXPECT_EQ(agent.greedyAction(obs), 5);
+  float q[kActions];
+  agent.qValues(obs, q);
+  for (int a = 0; a < kActions; ++a) EXPECT_NEAR(q[5] - q[a], regret[a], 0.05) << "action " << a;
 }

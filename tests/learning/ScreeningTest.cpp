@@ -115,7 +115,7 @@ TEST(NStepReturns, ReturnsAndDiscountsByHand) {
   learning::NStepReturns n2(2, 0.5);
   const float o[5] = {0, 1, 2, 3, 4};
   const double r[4] = {1, 2, 4, 8};
-  for (int k = 0; k < 4; ++k) n2.add(store, &o[k], k, r[k], 0, 0, &o[k + 1], false, k == 3);  // truncated
+  for (int k = 0; k < 4; ++k) n2.add(store, &o[k], k, r[k], 0, nullptr, &o[k + 1], false, k == 3);  // truncated
   ASSERT_EQ(store.size(), 4u);
   EXPECT_FLOAT_EQ(store.at(0).reward, 1 + 0.5f * 2);  // s0 -> s2
   EXPECT_FLOAT_EQ(store.at(0).discount, 0.25f);

@@ -178,12 +178,13 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_FALSE(p.hindsight);
   EXPECT_EQ(p.nStep, 1);
   EXPECT_EQ(p.agent.marginWeight, 0.0);
+  EXPECT_EQ(p.agent.regretWeight, 0.0);
   EXPECT_FALSE(p.encoder.canonicalFrame);
   EXPECT_FALSE(p.encoder.windowPrior);
   EXPECT_EQ(p.maps.mapSet, "paper");
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 15);
+  EXPECT_EQ(paperOptions, 16);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
@@ -200,7 +201,7 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("distance_scale"), "32");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 54u);
+  EXPECT_EQ(d.size(), 55u);
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {

@@ -30,7 +30,7 @@ struct RunProgress {
 };
 
 /// \brief Current checkpoint format version.
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 4;  // 3: exact-cost labels; 4: their regrets
 
 /// \brief The options of \p config that shape a run, as the text a checkpoint records (only a run with the
 /// same text may resume from it).

@@ -3,6 +3,7 @@
 /// \brief The DQN learner: online and target networks, Adam, TD loss, epsilon-greedy (Mnih et al., 2015),
 /// with Double DQN (van Hasselt et al., 2016) as an option.
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -38,6 +39,9 @@ struct AgentConfig {
   double marginWeight{0.0};
   /// \brief The margin l of J_E: how far above every non-optimal action an optimal one must score.
   double margin{0.8};
+  /// \brief Weight of the regret loss (regretLoss()): every action's score below the best optimal one's by
+  /// its exact-cost regret, on every labelled transition (0: off).
+  double regretWeight{0.0};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
 };
@@ -137,10 +141,40 @@ S largeMarginLoss(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q,
   return loss / S(n);
 }
 
+/// \brief The regret loss, averaged over the batch, and its gradient with respect to q added into \p gradQ
+/// (times \p weight): exact-cost supervision of every action's score, not only the optimal one's. For a
+/// column j with regrets rho (8 x n, a NaN column: no label) and e_j its highest-scoring optimal action
+/// (rho = 0): J_R = 1/7 sum_{a != e} (q(a, j) - q(e, j) + rho(a, j))^2 / 2, 0 exactly when the scores'
+/// differences are the regrets' (Q* up to a constant, in cells). Columns without an optimal action add 0.
+template <typename S>
+S regretLoss(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q,
+             const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& regret,
+             const std::vector<std::uint8_t>& optimal, S weight,
+             Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& gradQ) {
+  const Eigen::Index n = q.cols(), k = q.rows();
+  S loss = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const std::uint8_t set = optimal[static_cast<std::size_t>(j)];
+    if (set == 0 || std::isnan(regret(0, j))) continue;
+    Eigen::Index e = -1;
+    for (Eigen::Index a = 0; a < k; ++a)
+      if (((set >> a) & 1u) && (e < 0 || q(a, j) > q(e, j))) e = a;
+    for (Eigen::Index a = 0; a < k; ++a) {
+      if (a == e) continue;
+      const S d = q(a, j) - q(e, j) + regret(a, j);
+      loss += S(0.5) * d * d / S(k - 1);
+      gradQ(a, j) += weight * d / S((k - 1) * n);
+      gradQ(e, j) -= weight * d / S((k - 1) * n);
+    }
+  }
+  return loss / S(n);
+}
+
 /// \brief What one update did.
 struct UpdateStats {
   double loss{0.0};          ///< Mean TD loss of the batch.
   double marginLoss{0.0};    ///< Mean large-margin loss J_E of the batch (0 without marginWeight).
+  double regretLoss{0.0};    ///< Mean regret loss J_R of the batch (0 without regretWeight).
   double gradientNorm{0.0};  ///< Before clipping.
   std::size_t batch{0};      ///< Samples in the batch.
 };
@@ -192,7 +226,7 @@ class DqnAgent {
   Adam adam_;
   long updates_{0};
   Gradients grads_;
-  Matrix s_, s2_, gradQ_;
+  Matrix s_, s2_, gradQ_, regret_;
   std::vector<int> actions_;
   std::vector<std::uint8_t> optimal_;
   mutable Matrix single_;

@@ -7,10 +7,15 @@
 #include <vector>
 
 #include "ompl_dqn/learning/GridMdp.h"
+#include "ompl_dqn/learning/Replay.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
 
 namespace ompl_dqn::learning {
+
+/// \brief Regrets are capped here (cells): a colliding move, one that cannot reach the goal, or a long detour
+/// all count this much (the window prior's floor, ObservationEncoder.h).
+inline constexpr double kRegretCap = 8.0;
 
 /// \brief The optimal cost to the goal of taking each move at \p cell, then going on optimally: the move's
 /// step cost (1 or sqrt 2) plus \p costToGo of the target cell; infinity for a move that collides (blocked or
@@ -31,9 +36,10 @@ class OptimalMoveLabels {
  public:
   /// \brief Labels towards \p goal on \p grid (which must outlive the labels' use).
   void reset(const maps::OccupancyGrid& grid, maps::Cell goal);
-  /// \brief optimalMoves() at \p cell, as symmetry \p frame (GridSymmetry.h) makes the set: the label of a
-  /// state encoded in that frame.
-  std::uint8_t at(maps::Cell cell, int frame) const;
+  /// \brief The label of a state at \p cell encoded in symmetry \p frame (GridSymmetry.h): optimalMoves()
+  /// as the frame makes the set, and each frame action's regret (moveCosts() minus the cell's cost-to-go,
+  /// at most kRegretCap; all kRegretCap where the goal cannot be reached, all 0 at the goal).
+  MoveLabel at(maps::Cell cell, int frame) const;
 
  private:
   const maps::OccupancyGrid* grid_{nullptr};

@@ -17,11 +17,11 @@ class NStepReturns {
  public:
   /// \brief n >= 1 steps per return, discount \p gamma.
   NStepReturns(int n, double gamma);
-  /// \brief Adds the step (s = \p obs, \p action, \p reward, screening \p code, exact-cost label \p optimal
-  /// as TransitionView::optimal) that led to \p next; \p terminal: \p next is terminal; \p ended: the
-  /// episode ends with this step (terminal or truncated).
+  /// \brief Adds the step (s = \p obs, \p action, \p reward, screening \p code, exact-cost \p label, null
+  /// for none) that led to \p next; \p terminal: \p next is terminal; \p ended: the episode ends with this
+  /// step (terminal or truncated).
   void add(TransitionStore& store, const float* obs, int action, double reward, std::uint8_t code,
-           std::uint8_t optimal, const float* next, bool terminal, bool ended);
+           const MoveLabel* label, const float* next, bool terminal, bool ended);
 
  private:
   void emit(TransitionStore& store, std::size_t i, const float* next, bool terminal);
@@ -29,7 +29,9 @@ class NStepReturns {
     std::vector<float> obs;
     int action;
     double reward;
-    std::uint8_t code, optimal;
+    std::uint8_t code;
+    bool labelled;
+    MoveLabel label;
   };
   int n_;
   double gamma_;

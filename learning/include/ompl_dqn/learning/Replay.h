@@ -22,6 +22,17 @@ struct TransitionView {
   /// \brief Exact-cost label of s: bit a set for each optimal action (in the frame s is encoded in), from
   /// the grid's reverse Dijkstra; 0 for no label (the margin loss skips the transition).
   std::uint8_t optimal{0};
+  /// \brief Exact-cost regrets of s: for each action (in the frame s is encoded in), its step cost plus the
+  /// optimal cost-to-go after it minus the optimal cost-to-go of s, capped (ExactCost.h: kRegretCap); 8
+  /// floats, or null for none (stored as NaN: the regret loss skips the transition).
+  const float* regret{nullptr};
+};
+
+/// \brief A state's exact-cost label as the trainer computes it (ExactCost.h) and stores it: the optimal
+/// actions (TransitionView::optimal) and every action's regret (TransitionView::regret).
+struct MoveLabel {
+  std::uint8_t optimal{0};
+  float regret[8]{};
 };
 
 /// \brief Fixed-capacity ring buffer of transitions, structure of arrays.
@@ -45,6 +56,8 @@ class TransitionStore {
   int action(std::size_t i) const { return action_[i]; }
   /// \brief Exact-cost label of transition \p i (TransitionView::optimal).
   std::uint8_t optimal(std::size_t i) const { return optimal_[i]; }
+  /// \brief Exact-cost regrets of transition \p i (TransitionView::regret; NaN when it had none).
+  const float* regret(std::size_t i) const { return regret_.data() + i * kRegretSize; }
   /// \brief Writes the buffer (for checkpoints).
   void write(std::ostream& out) const;
   /// \brief Reads what write() wrote; throws std::runtime_error on a mismatch.
@@ -53,7 +66,8 @@ class TransitionStore {
  private:
   std::size_t capacity_, size_{0}, next_{0};
   int dim_;
-  std::vector<float> obs_, nextObs_, reward_, discount_;
+  static constexpr std::size_t kRegretSize = 8;  // one per action
+  std::vector<float> obs_, nextObs_, reward_, discount_, regret_;
   std::vector<std::uint8_t> action_, code_, optimal_;
 };
 
