@@ -1,23 +1,31 @@
 #!/usr/bin/env bash
-# The general planner's targets (issue 11: T1 paper protocol, T2 generated families at 32^2 and 64^2, T4 the
-# octant balance, the complete mode's length) for the shipped model and its ablations, against GridGreedy and
-# GridWindow (without and with its visited-cell penalty, the network's prior). Trains the ablation arms of the
-# defaults (seed 1, the same 6000 episodes: --window-prior off, --canonical-frame off, --margin-weight 0) into
-# out/ablations/ unless they are there, then writes results/general/TARGETS.md with
-# build/bench/ompl_dqn_targets. MAPS=N (1000) sets the test maps per set. About 20 minutes on 2 cores
-# (3 minutes when the ablations are already trained).
+# The general planner's targets (issue 11: T1 paper protocol, T2 generated families at 32^2 and 64^2, T3
+# geb079, T4 the octant balance, the complete mode's length) for the shipped model and its ablations, against
+# GridGreedy and GridWindow (without and with its visited-cell penalty, the network's prior). Trains the
+# ablation arms of the defaults (seed 1, the same 6000 episodes) into out/ablations/:
+#   no_prior      --window-prior off
+#   no_canonical  --canonical-frame off
+#   no_regret     --regret-weight 0 (TD and screened replay alone)
+#   margin        --regret-weight 0 --margin-weight 10 (DQfD's large-margin loss instead: the previous default)
+# then writes results/general/TARGETS.md with build/bench/ompl_dqn_targets on test seed SEED (2026; defaults
+# were chosen on seed 77). MAPS=N (1000) sets the test maps per set; REUSE=1 keeps arms already trained.
+# About 20 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${OUT:-$root/out}/ablations
 maps=${MAPS:-1000}
+seed=${SEED:-2026}
 bash "$root/scripts/install_deps.sh"
 bash "$root/scripts/build.sh"
 bin=$root/build/demos/ompl_dqn
 mkdir -p "$out" "$root/results/general"
-declare -A arms=([no_prior]="--window-prior off" [no_canonical]="--canonical-frame off" [no_margin]="--margin-weight 0")
+names=(no_prior no_canonical no_regret margin)
+declare -A arms=([no_prior]="--window-prior off" [no_canonical]="--canonical-frame off"
+  [no_regret]="--regret-weight 0" [margin]="--regret-weight 0 --margin-weight 10")
 pids=()
-for arm in no_prior no_canonical no_margin; do
-  if [ ! -f "$out/$arm.model" ]; then
+for arm in "${names[@]}"; do
+  if [ "${REUSE:-0}" != 1 ] || [ ! -f "$out/$arm.model" ]; then
+    rm -rf "$out/$arm".model*
     # shellcheck disable=SC2086
     "$bin" train ${arms[$arm]} --output "$out/$arm.model" >"$out/$arm.log" 2>&1 &
     pids+=($!)
@@ -27,7 +35,8 @@ done
 for p in "${pids[@]}"; do wait "$p"; done
 cd "$root"  # relative names in the report
 rel=$(realpath --relative-to="$root" "$out")
-build/bench/ompl_dqn_targets --maps "$maps" --model models/default.model --model "$rel/no_prior.model" \
-  --model "$rel/no_canonical.model" --model "$rel/no_margin.model" >results/general/TARGETS.md.tmp
+models=(--model models/default.model)
+for arm in "${names[@]}"; do models+=(--model "$rel/$arm.model"); done
+build/bench/ompl_dqn_targets --maps "$maps" --seed "$seed" "${models[@]}" >results/general/TARGETS.md.tmp
 mv results/general/TARGETS.md.tmp results/general/TARGETS.md
 echo "wrote results/general/TARGETS.md"
