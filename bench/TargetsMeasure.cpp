@@ -19,7 +19,6 @@
 #include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/ModelFile.h"
-#include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/MapFamilies.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -29,18 +28,7 @@ using namespace ompl_dqn::learning;
 
 namespace {
 
-constexpr std::uint64_t kTestSeed = 2025;
-
-struct Policy {
-  std::string name;
-  ActionScorer score;
-  FrameFn frame;
-};
-
-RolloutOptions with(RolloutOptions o, const Policy& p) {
-  o.tieFrame = p.frame;
-  return o;
-}
+constexpr std::uint64_t kTestSeed = kGeneralTestSeed;
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -55,31 +43,15 @@ int octant(maps::Cell a, maps::Cell b) {
   return (std::clamp(k, 0, 7) + 4) % 8;
 }
 
-std::vector<maps::RandomWorld> familyQueries(maps::MapFamily family, int side, int count) {
-  maps::Rng rng(kTestSeed + static_cast<std::uint64_t>(side) * 131 + static_cast<std::uint64_t>(family));
-  maps::MapFamilyOptions o;
-  o.width = o.height = side;
-  std::vector<maps::RandomWorld> worlds;
-  for (int i = 0; i < count; ++i) {
-    maps::RandomWorld w;
-    w.grid = maps::generateMapFamily(family, o, rng);
-    const maps::Query q = maps::drawQuery(w.grid, rng, side / 4.0);
-    w.start = q.start;
-    w.goal = q.goal;
-    worlds.push_back(std::move(w));
-  }
-  return worlds;
-}
-
 // One row per policy on a query set: success with safeguards, its octant spread, and the complete mode's
 // median and 95th-percentile length / optimal.
 void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& worlds,
-               const std::vector<Policy>& policies) {
-  for (const Policy& p : policies) {
+               const std::vector<TestedPolicy>& policies) {
+  for (const TestedPolicy& p : policies) {
     int reached[8] = {0}, total[8] = {0}, successes = 0;
     for (const maps::RandomWorld& w : worlds) {
       const int o = octant(w.start, w.goal);
-      const bool ok = rollout(w.grid, w.start, w.goal, p.score, with(plannerSafeguards(), p)).reached;
+      const bool ok = rollout(w.grid, w.start, w.goal, p.score, p.with(plannerSafeguards())).reached;
       reached[o] += ok;
       ++total[o];
       successes += ok;
@@ -90,7 +62,7 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
         const double r = static_cast<double>(reached[o]) / total[o];
         lo = std::min(lo, r), hi = std::max(hi, r);
       }
-    RolloutOptions fb = with(plannerSafeguards(), p);
+    RolloutOptions fb = p.with(plannerSafeguards());
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
     std::printf("| %s | %s | %.1f %% | %.1f-%.1f %% | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
@@ -149,18 +121,11 @@ int main(int argc, char** argv) {
   }
   encoders.reserve(loaded.size());
   agents.reserve(loaded.size());
-  std::vector<Policy> policies{{"GridGreedy", greedyDistanceScores, {}},
-                               {"GridWindow", WindowSearchScorer(4, 0.0), {}},
-                               {"GridWindow penalty 0.5", WindowSearchScorer(4, 0.5), {}}};
+  std::vector<TestedPolicy> policies = controlPolicies();
   for (std::size_t k = 0; k < loaded.size(); ++k) {
     encoders.emplace_back(loaded[k].encoder);
     agents.emplace_back(loaded[k].network, AgentConfig{});
-    const ObservationEncoder* e = &encoders.back();
-    FrameFn frame;
-    if (e->config().canonicalFrame)
-      frame = [e](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
-                  const std::vector<std::uint16_t>& v) { return e->frame(g, a, t, v); };
-    policies.push_back({models[k], networkScorer(agents.back(), encoders.back()), frame});
+    policies.push_back(modelPolicy(models[k], agents.back(), encoders.back()));
   }
 
   std::string command = "build/bench/ompl_dqn_targets";
@@ -175,9 +140,9 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|\n");
   for (const auto& [kind, obstacles] : {std::pair{"complex", 75}, std::pair{"simple", 40}}) {
     const std::vector<maps::RandomWorld> worlds = protocolMaps(obstacles, count, kTestSeed);
-    for (const Policy& p : policies) {
-      const PolicyOutcome plain = evaluatePolicy(worlds, p.score, with(plainGreedy(), p));
-      const PolicyOutcome safe = evaluatePolicy(worlds, p.score, with(plannerSafeguards(), p));
+    for (const TestedPolicy& p : policies) {
+      const PolicyOutcome plain = evaluatePolicy(worlds, p.score, p.with(plainGreedy()));
+      const PolicyOutcome safe = evaluatePolicy(worlds, p.score, p.with(plannerSafeguards()));
       std::printf("| %s | %s | %.1f %% | %.1f %% | %.3f |\n", kind, p.name.c_str(),
                   100.0 * plain.successRate(), 100.0 * safe.successRate(), safe.medianLengthRatio());
     }
@@ -188,7 +153,7 @@ int main(int argc, char** argv) {
   std::printf("%s", kQueryHeader);
   for (int side : sides)
     for (maps::MapFamily family : maps::allMapFamilies()) {
-      const std::vector<maps::RandomWorld> worlds = familyQueries(family, side, count);
+      const std::vector<maps::RandomWorld> worlds = familyTestQueries(family, side, count, kTestSeed);
       queryRows(maps::mapFamilyName(family) + " " + std::to_string(side), worlds, policies);
     }
 

@@ -1,6 +1,7 @@
 // ompl_dqn reproduce: the paper's comparison (section 3) rerun with K seeds, evaluated on its 20-map protocol
-// and on 1000 unseen maps, in the paper's setting and in the project's defaults; tables with intervals,
-// Figure 3 (loss with a band over seeds), Figures 4-11 (paths of both replays) and RESULTS.md.
+// and on 1000 unseen maps, in the paper's setting and in the project's defaults; the general planner
+// (TrainerConfig{}) and its ablations on the paper's test maps and the generated families; tables with
+// intervals, Figure 3 (loss with a band over seeds), Figures 4-11 (paths of both replays) and RESULTS.md.
 
 #include <algorithm>
 #include <atomic>
@@ -42,9 +43,10 @@ struct Options {
   int testMaps{1000};
   int evalMaps{100};
   int evalEvery{100};
+  int familyMaps{300};  // general setting: test queries per generated family
   int jobs{2};
   std::vector<std::string> kinds{"complex", "simple"};
-  std::vector<std::string> settings{"paper", "curriculum", "defaults"};
+  std::vector<std::string> settings{learning::ExperimentPlan{}.settings};
   int ablationSeeds{3};
   std::vector<std::string> ablationKinds{"complex"};
   std::string output{"results"};
@@ -57,15 +59,31 @@ using RunSpec = learning::ExperimentRun;
 
 using RunResult = learning::RunMetrics;  // what one trained model did, as written to NAME.result
 
+std::string joinedList(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& i : items) s += (s.empty() ? "" : ",") + i;
+  return s;
+}
+
+std::string armNames(const std::vector<learning::AblationArm>& arms) {
+  std::string s;
+  for (const learning::AblationArm& a : arms) s += (s.empty() ? "" : ", ") + a.name;
+  return s;
+}
+
 const Kind& kindOf(const std::string& name) {
   if (const Kind* k = learning::findMapKind(name)) return *k;
   throw UsageError("--kinds: unknown kind '" + name + "' (complex, simple)");
 }
 
+bool isGeneral(const RunSpec& r) { return r.kind == learning::kMixtureKind; }
+
+// A run's training config: its setting's (the general setting and its arms: TrainerConfig{}, the shipped
+// model's; the other settings: the paper's 20 x 20 worlds of the run's kind), then its arm's change.
 learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::path& runs) {
-  const Kind& kind = kindOf(r.kind);
-  learning::TrainerConfig c =
-      r.setting == "paper" ? learning::TrainerConfig::paper() : learning::TrainerConfig::paperWorlds();
+  learning::TrainerConfig c = r.setting == "paper" ? learning::TrainerConfig::paper()
+                              : isGeneral(r)       ? learning::TrainerConfig{}
+                                                   : learning::TrainerConfig::paperWorlds();
   if (r.setting ==
       "curriculum") {  // the project's first defaults: free pairs, a curriculum, plain epsilon-greedy
     c.fixedCorners = false;
@@ -75,20 +93,20 @@ learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::
     c.agent.targetSync = 500;
     c.learningRateEnd = 1.0;
   }
-  if (r.setting == "key=code+action") c.screening.key = learning::ScreeningKey::CodeAndAction;
-  if (r.setting == "cap=2") c.screening.maxPerKey = 2;
-  if (r.setting == "double-dqn=off") c.agent.doubleDqn = false;
-  if (r.setting == "no-progress-term") c.mdp.progressTerm = false;
+  if (const learning::AblationArm* arm = learning::findAblationArm(r.setting)) arm->vary(c);
   c.replay = r.replay;
   c.seed = r.seed;
   const int episodes = o.episodes > 0 ? o.episodes : c.episodes;
   c.episodes = r.setting == "paper" && o.paperEpisodes > 0 ? o.paperEpisodes : episodes;
-  // The paper trains and tests on one kind; the defaults train on up to the kind's obstacle count.
-  c.maps.maxObstacles = kind.obstacles;
-  c.maps.minObstacles = r.setting == "paper" || r.setting == "curriculum"
-                            ? kind.obstacles
-                            : std::min(c.maps.minObstacles, kind.obstacles);
-  c.evalObstacles = kind.obstacles;
+  if (!isGeneral(r)) {
+    // The paper trains and tests on one kind; the defaults train on up to the kind's obstacle count.
+    const Kind& kind = kindOf(r.kind);
+    c.maps.maxObstacles = kind.obstacles;
+    c.maps.minObstacles = r.setting == "paper" || r.setting == "curriculum"
+                              ? kind.obstacles
+                              : std::min(c.maps.minObstacles, kind.obstacles);
+    c.evalObstacles = kind.obstacles;
+  }
   c.evalMaps = o.evalMaps;
   c.evalEvery = o.evalEvery;
   c.checkpointEvery = std::max(1, c.episodes / 10);
@@ -102,12 +120,51 @@ std::string signature(const RunSpec& r, const Options& o, const fs::path& runs) 
   std::ostringstream s;
   s << "episodes=" << c.episodes << ";protocol=" << o.protocolMaps << ";test=" << o.testMaps
     << ";eval=" << o.evalMaps << "/" << o.evalEvery << ";replay=" << c.replay << ";seed=" << c.seed;
+  if (isGeneral(r)) s << ";family=" << o.familyMaps << "@" << learning::kGeneralTestSide;
   return s.str();
 }
 
-// Trains (or resumes) one run, evaluates it and writes NAME.result atomically.
-RunResult runOne(const RunSpec& spec, const Options& o, const fs::path& runs, std::mutex& printMutex) {
-  const Kind& kind = kindOf(spec.kind);
+// What a paper-world run does on its kind's protocol and test maps, and when its evaluations reached the
+// paper's improved success.
+std::map<std::string, double> kindFigures(const Kind& kind, const learning::TestedPolicy& policy,
+                                          const Options& o, const std::vector<learning::EpisodeLog>& log) {
+  const auto protocol = learning::protocolMaps(kind.obstacles, o.protocolMaps, kind.protocolSeed);
+  const auto test = learning::protocolMaps(kind.obstacles, o.testMaps, kind.testSeed);
+  const learning::RolloutOptions plain = learning::plainGreedy(), safe = learning::plannerSafeguards();
+  const learning::PolicyOutcome tp = learning::evaluatePolicy(test, policy.score, plain);
+  const learning::PolicyOutcome ts = learning::evaluatePolicy(test, policy.score, safe);
+  const double threshold = kind.paperScreened;
+  return {{"eval_first_at_threshold", static_cast<double>(learning::firstEvaluationAtLeast(log, threshold))},
+          {"eval_stays_at_threshold", static_cast<double>(learning::evaluationStaysAtLeast(log, threshold))},
+          {"protocol_plain", learning::evaluatePolicy(protocol, policy.score, plain).successRate()},
+          {"protocol_safeguards", learning::evaluatePolicy(protocol, policy.score, safe).successRate()},
+          {"test_plain", tp.successRate()},
+          {"test_plain_length_ratio", tp.medianLengthRatio()},
+          {"test_safeguards", ts.successRate()},
+          {"test_safeguards_length_ratio", ts.medianLengthRatio()}};
+}
+
+// What a finished run reached on its test maps, for the progress line.
+std::string progressLine(const RunSpec& spec, const RunResult& r, const Options& o) {
+  std::ostringstream s;
+  if (isGeneral(spec)) {
+    s << "with safeguards " << learning::percent(r.get("complex_safeguards")) << " % complex, "
+      << learning::percent(r.get("simple_safeguards")) << " % simple (" << o.testMaps << " maps each),";
+    for (maps::MapFamily f : maps::allMapFamilies())
+      s << " " << maps::mapFamilyName(f) << " "
+        << learning::percent(r.get(maps::mapFamilyName(f) + "_safeguards")) << " %";
+    s << " (" << o.familyMaps << " maps each)";
+  } else {
+    s << "plain greedy " << learning::percent(r.get("test_plain")) << " %, with safeguards "
+      << learning::percent(r.get("test_safeguards")) << " % on " << o.testMaps << " test maps";
+  }
+  return s.str();
+}
+
+// Trains (or resumes) one run, evaluates it (a general run on \p general) and writes NAME.result
+// atomically.
+RunResult runOne(const RunSpec& spec, const Options& o, const fs::path& runs,
+                 const learning::GeneralTestSets& general, std::mutex& printMutex) {
   const learning::TrainerConfig c = configFor(spec, o, runs);
   auto trainer = std::make_unique<learning::Trainer>(c);
   if (fs::exists(c.output + ".ckpt")) {
@@ -130,36 +187,24 @@ RunResult runOne(const RunSpec& spec, const Options& o, const fs::path& runs, st
   const learning::Model model = learning::loadModel(c.output);
   const learning::ObservationEncoder encoder(model.encoder);
   const learning::DqnAgent agent(model.network, c.agent);
-  const learning::ActionScorer score = learning::networkScorer(agent, encoder);
-  const auto protocol = learning::protocolMaps(kind.obstacles, o.protocolMaps, kind.protocolSeed);
-  const auto test = learning::protocolMaps(kind.obstacles, o.testMaps, kind.testSeed);
-  const learning::PolicyOutcome pp = learning::evaluatePolicy(protocol, score, learning::plainGreedy());
-  const learning::PolicyOutcome ps = learning::evaluatePolicy(protocol, score, learning::plannerSafeguards());
-  const learning::PolicyOutcome tp = learning::evaluatePolicy(test, score, learning::plainGreedy());
-  const learning::PolicyOutcome ts = learning::evaluatePolicy(test, score, learning::plannerSafeguards());
+  const learning::TestedPolicy policy = learning::modelPolicy(spec.name(), agent, encoder);
   const auto& log = trainer->log();
-  const double threshold = kind.paperScreened;
-  res.metrics = {
-      {"episodes", static_cast<double>(log.size())},
-      {"steps", static_cast<double>(trainer->environmentSteps())},
-      {"wall_time_s", log.empty() ? 0.0 : log.back().wallTime},
-      {"eval_best", std::stod(model.metadata.count("eval_success") ? model.metadata.at("eval_success")
-                                                                   : std::string("nan"))},
-      {"loss_converged_episode", static_cast<double>(learning::lossConvergenceEpisode(log))},
-      {"eval_first_at_threshold", static_cast<double>(learning::firstEvaluationAtLeast(log, threshold))},
-      {"eval_stays_at_threshold", static_cast<double>(learning::evaluationStaysAtLeast(log, threshold))},
-      {"protocol_plain", pp.successRate()},
-      {"protocol_safeguards", ps.successRate()},
-      {"test_plain", tp.successRate()},
-      {"test_plain_length_ratio", tp.medianLengthRatio()},
-      {"test_safeguards", ts.successRate()},
-      {"test_safeguards_length_ratio", ts.medianLengthRatio()}};
+  res.metrics = isGeneral(spec) ? learning::generalTestFigures(policy, general)
+                                : kindFigures(kindOf(spec.kind), policy, o, log);
+  res.metrics.insert(
+      {{"episodes", static_cast<double>(log.size())},
+       {"steps", static_cast<double>(trainer->environmentSteps())},
+       {"wall_time_s", log.empty() ? 0.0 : log.back().wallTime},
+       {"eval_best", std::stod(model.metadata.count("eval_success") ? model.metadata.at("eval_success")
+                                                                    : std::string("nan"))},
+       {"loss_converged_episode", static_cast<double>(learning::lossConvergenceEpisode(log))}});
   std::ostringstream text;
   text << std::setprecision(10) << "signature " << signature(spec, o, runs) << "\n";
   for (const auto& [k, v] : res.metrics) text << k << " " << v << "\n";
   maps::writeFileAtomically((runs / (spec.name() + ".result")).string(),
                             [&](std::ostream& out) { out << text.str(); });
-  fs::remove(c.output + ".ckpt");  // the replay buffer inside makes it tens of MB; the run is complete
+  fs::remove(c.output + ".ckpt");      // the replay buffer inside makes it tens of MB; the run is complete
+  fs::remove_all(c.output + ".maps");  // a general run's training pool, written as .bt
   return res;
 }
 
@@ -300,20 +345,26 @@ int reproduceCommand(const std::vector<std::string>& args) {
       "eval-maps", po::value<int>()->default_value(o.evalMaps),
       "evaluation maps during training (model selection; never the test maps)")(
       "eval-every", po::value<int>()->default_value(o.evalEvery), "episodes between evaluations")(
+      "family-maps", po::value<int>()->default_value(o.familyMaps),
+      "general setting: test maps per generated family (32 x 32, one query each)")(
       "kinds", po::value<std::string>()->default_value("complex,simple"), "map kinds")(
-      "settings", po::value<std::string>()->default_value("paper,curriculum,defaults"),
+      "settings", po::value<std::string>()->default_value(joinedList(o.settings)),
       "settings: paper (as written), curriculum (the project's first defaults: free start/goal pairs with a "
-      "distance curriculum, plain epsilon-greedy), defaults (the project's)")(
-      "ablation-seeds", po::value<int>()->default_value(o.ablationSeeds),
-      "seeds of each ablation arm of the defaults (screened replay, complex maps): key=code+action, cap=2, "
-      "double-dqn=off, no-progress-term (0: no ablations)")(
+      "distance curriculum, plain epsilon-greedy), defaults (the paper-world DQN), general (the shipped "
+      "general planner, TrainerConfig{}: trained on the map mixture, tested on both kinds and the generated "
+      "families)")("ablation-seeds", po::value<int>()->default_value(o.ablationSeeds),
+                   ("seeds of each ablation arm (screened replay): of the defaults on complex maps, " +
+                    armNames(learning::ablationArms()) + "; of the general setting, " +
+                    armNames(learning::generalAblationArms()) + " (0: no ablations)")
+                       .c_str())(
       "jobs",
       po::value<int>()->default_value(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))),
       "runs trained at once")(
       "shard", po::value<std::string>(),
       "i/n: train and evaluate only runs i, i+n, ... (no report; run once more without "
       "--shard to collect)")("quick", po::bool_switch(),
-                             "a reduced run for smoke tests: 2 seeds, 300 episodes, 100 test maps");
+                             "a reduced run for smoke tests: 2 seeds, 300 episodes, 100 test maps, 50 "
+                             "family maps, settings paper,curriculum,defaults");
   po::variables_map vm;
   if (!parse("reproduce",
              "[--output DIR] [--seeds K] [--settings LIST] [--ablation-seeds N] [--quick] [--shard i/n]",
@@ -327,6 +378,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
   o.testMaps = vm["test-maps"].as<int>();
   o.evalMaps = vm["eval-maps"].as<int>();
   o.evalEvery = vm["eval-every"].as<int>();
+  o.familyMaps = vm["family-maps"].as<int>();
   o.jobs = vm["jobs"].as<int>();
   o.ablationSeeds = vm["ablation-seeds"].as<int>();
   if (o.ablationSeeds < 0) throw UsageError("--ablation-seeds must be >= 0");
@@ -341,19 +393,26 @@ int reproduceCommand(const std::vector<std::string>& args) {
     if (!given("eval-maps")) o.evalMaps = 20;
     if (!given("eval-every")) o.evalEvery = 50;
     if (!given("ablation-seeds")) o.ablationSeeds = 1;
+    if (!given("family-maps")) o.familyMaps = 50;
+    // The general setting trains on the map mixture (minutes a run): only when asked for.
+    if (!given("settings")) o.settings = {"paper", "curriculum", "defaults"};
   }
   if (vm.count("shard")) o.shard = parseShard(vm["shard"].as<std::string>()), o.sharded = true;
   if (o.seeds < 1 || o.seeds > 1000) throw UsageError("--seeds must be in [1, 1000]");
   if (o.episodes < 1) throw UsageError("--episodes must be at least 1");
   if (o.paperEpisodes < 0) throw UsageError("--paper-episodes must be >= 0");
   if (o.protocolMaps < 1 || o.testMaps < 1) throw UsageError("--protocol-maps and --test-maps must be >= 1");
+  if (o.protocolMaps > 100000 || o.testMaps > 100000)
+    throw UsageError("--protocol-maps and --test-maps must be at most 100000");
+  if (o.familyMaps < 1 || o.familyMaps > 100000) throw UsageError("--family-maps must be in [1, 100000]");
   if (o.evalMaps < 1 || o.evalEvery < 1) throw UsageError("--eval-maps and --eval-every must be >= 1");
   if (o.jobs < 1) throw UsageError("--jobs must be at least 1");
   if (o.kinds.empty()) throw UsageError("--kinds: name at least one kind");
   for (const std::string& k : o.kinds) kindOf(k);
+  if (o.settings.empty()) throw UsageError("--settings: name at least one setting");
   for (const std::string& s : o.settings)
-    if (s != "paper" && s != "curriculum" && s != "defaults")
-      throw UsageError("--settings: unknown setting '" + s + "' (paper, curriculum, defaults)");
+    if (s != "paper" && s != "curriculum" && s != "defaults" && s != "general")
+      throw UsageError("--settings: unknown setting '" + s + "' (paper, curriculum, defaults, general)");
 
   const fs::path out = o.output, figures = out / "reproduce", runs = figures / "runs";
   fs::create_directories(runs);
@@ -367,6 +426,10 @@ int reproduceCommand(const std::vector<std::string>& args) {
   plan.ablationKinds = o.ablationKinds;
   const std::vector<RunSpec> specs = learning::scheduleRuns(plan);
   for (const RunSpec& s : specs) configFor(s, o, runs).validate();
+  const bool general = std::find(o.settings.begin(), o.settings.end(), "general") != o.settings.end();
+  // The general setting's test maps, shared (read only) by its runs and the controls.
+  const learning::GeneralTestSets generalTests =
+      general ? learning::generalTestSets(o.testMaps, o.familyMaps) : learning::GeneralTestSets{};
 
   std::vector<RunResult> results(specs.size());
   std::vector<char> have(specs.size(), 0);
@@ -390,17 +453,16 @@ int reproduceCommand(const std::vector<std::string>& args) {
     for (std::size_t k; (k = next++) < todo.size() && !stopRequested().load();) {
       const std::size_t i = todo[k];
       try {
-        results[i] = runOne(specs[i], o, runs, printMutex);
+        results[i] = runOne(specs[i], o, runs, generalTests, printMutex);
         if (stopRequested().load()) break;
         have[i] = 1;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard<std::mutex> lock(printMutex);
         const std::size_t n = ++done;
-        std::cerr << "[" << n << "/" << todo.size() << "] " << specs[i].name() << ": plain greedy "
-                  << learning::percent(results[i].get("test_plain")) << " %, with safeguards "
-                  << learning::percent(results[i].get("test_safeguards")) << " % on " << o.testMaps
-                  << " test maps (" << std::fixed << std::setprecision(0) << results[i].get("wall_time_s")
-                  << " s; ETA " << elapsed / n * (todo.size() - n) / 60.0 << " min)\n";
+        std::cerr << "[" << n << "/" << todo.size() << "] " << specs[i].name() << ": "
+                  << progressLine(specs[i], results[i], o) << " (" << std::fixed << std::setprecision(0)
+                  << results[i].get("wall_time_s") << " s; ETA " << elapsed / n * (todo.size() - n) / 60.0
+                  << " min)\n";
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(printMutex);
         errors.push_back(specs[i].name() + ": " + e.what());
@@ -433,14 +495,20 @@ int reproduceCommand(const std::vector<std::string>& args) {
   report.testMaps = o.testMaps;
   report.evalMaps = o.evalMaps;
   report.evalEvery = o.evalEvery;
+  report.familyMaps = o.familyMaps;
   for (const std::string setting : {"paper", "curriculum", "defaults"})
     report.episodes[setting] = configFor({setting, "complex", "uniform", 1}, o, runs).episodes;
+  report.episodes["general"] = configFor({"general", learning::kMixtureKind, "uniform", 1}, o, runs).episodes;
   for (std::size_t i = 0; i < specs.size(); ++i)
     if (have[i]) report.runs.push_back(results[i]);
   for (const std::string& kn : o.kinds)
     report.baselines[kn] = learning::gridGreedyBaseline(kindOf(kn), o.protocolMaps, o.testMaps);
+  if (general)
+    for (const learning::TestedPolicy& control : learning::controlPolicies())
+      report.generalControls.emplace_back(control.name, learning::generalTestFigures(control, generalTests));
   for (const std::string& setting : o.settings)
-    for (const std::string& kn : o.kinds) {
+    for (const std::string& kn :
+         setting == "general" ? std::vector<std::string>{learning::kMixtureKind} : o.kinds) {
       learning::ReportFigures& f = report.figures[{setting, kn}];
       std::map<std::string, std::vector<std::vector<double>>> curves;
       for (const RunResult& r : report.runs)
@@ -451,7 +519,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
         figure3((figures / f.lossFigure).string(),
                 "Figure 3 form: TD loss, " + kn + " maps, " + setting + " setting", curves);
       }
-      f.pathFigures = pathFigures(kindOf(kn), setting, o, runs, figures, 4);
+      if (setting != "general") f.pathFigures = pathFigures(kindOf(kn), setting, o, runs, figures, 4);
     }
   report.jobs = o.jobs;
   report.invocationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
+#include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
 namespace ompl_dqn::learning {
@@ -83,6 +84,44 @@ ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& enco
     agent.qValues(buffer->data(), canonical);
     scoresToWorld(frame, canonical, scores);
   };
+}
+
+RolloutOptions TestedPolicy::with(RolloutOptions options) const {
+  options.tieFrame = frame;
+  return options;
+}
+
+TestedPolicy modelPolicy(const std::string& name, const DqnAgent& agent, const ObservationEncoder& encoder) {
+  TestedPolicy p{name, networkScorer(agent, encoder), {}};
+  if (encoder.config().canonicalFrame)
+    p.frame = [&encoder](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
+                         const std::vector<std::uint16_t>& v) { return encoder.frame(g, a, t, v); };
+  return p;
+}
+
+std::vector<TestedPolicy> controlPolicies(int windowRadius) {
+  return {{"GridGreedy", greedyDistanceScores, {}},
+          {"GridWindow", WindowSearchScorer(windowRadius, 0.0), {}},
+          {"GridWindow penalty 0.5", WindowSearchScorer(windowRadius, 0.5), {}}};
+}
+
+std::vector<maps::RandomWorld> familyTestQueries(maps::MapFamily family, int side, int count,
+                                                 std::uint64_t seed) {
+  if (count < 0) throw std::invalid_argument("family test queries: count must be >= 0");
+  maps::Rng rng(seed + static_cast<std::uint64_t>(side) * 131 + static_cast<std::uint64_t>(family));
+  maps::MapFamilyOptions o;
+  o.width = o.height = side;
+  std::vector<maps::RandomWorld> worlds;
+  worlds.reserve(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    maps::RandomWorld w;
+    w.grid = maps::generateMapFamily(family, o, rng);
+    const maps::Query q = maps::drawQuery(w.grid, rng, side / 4.0);
+    w.start = q.start;
+    w.goal = q.goal;
+    worlds.push_back(std::move(w));
+  }
+  return worlds;
 }
 
 double pathLength(const std::vector<maps::Cell>& path) {

@@ -33,15 +33,27 @@ const std::vector<std::string>& runMetricNames() {
   return names;
 }
 
+const std::vector<std::string>& generalMetricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v{"complex_plain", "complex_safeguards", "simple_plain", "simple_safeguards"};
+    for (maps::MapFamily f : maps::allMapFamilies()) v.push_back(maps::mapFamilyName(f) + "_safeguards");
+    return v;
+  }();
+  return names;
+}
+
 std::string runsCsv(const std::vector<RunMetrics>& runs) {
+  std::vector<std::string> columns = runMetricNames();
+  if (std::any_of(runs.begin(), runs.end(), [](const RunMetrics& r) { return r.run.kind == kMixtureKind; }))
+    columns.insert(columns.end(), generalMetricNames().begin(), generalMetricNames().end());
   std::ostringstream csv;
   csv << "run,setting,kind,replay,seed";
-  for (const auto& k : runMetricNames()) csv << "," << k;
+  for (const auto& k : columns) csv << "," << k;
   csv << "\n";
   for (const RunMetrics& r : runs) {
     const ExperimentRun& s = r.run;
     csv << s.name() << "," << s.setting << "," << s.kind << "," << s.replay << "," << s.seed;
-    for (const auto& k : runMetricNames()) csv << "," << std::setprecision(8) << r.get(k);
+    for (const auto& k : columns) csv << "," << std::setprecision(8) << r.get(k);
     csv << "\n";
   }
   return csv.str();
@@ -65,6 +77,30 @@ GreedyBaseline gridGreedyBaseline(const MapKind& kind, int protocolMaps, int tes
   const ActionScorer g = greedyDistanceScores;
   return {evaluatePolicy(protocol, g, plainGreedy()), evaluatePolicy(protocol, g, plannerSafeguards()),
           evaluatePolicy(test, g, plainGreedy()), evaluatePolicy(test, g, plannerSafeguards())};
+}
+
+GeneralTestSets generalTestSets(int paperMaps, int familyMaps) {
+  const MapKind& complex = *findMapKind("complex");
+  const MapKind& simple = *findMapKind("simple");
+  GeneralTestSets sets{protocolMaps(complex.obstacles, paperMaps, complex.testSeed),
+                       protocolMaps(simple.obstacles, paperMaps, simple.testSeed),
+                       {}};
+  for (maps::MapFamily f : maps::allMapFamilies())
+    sets.families.emplace_back(maps::mapFamilyName(f), familyTestQueries(f, kGeneralTestSide, familyMaps));
+  return sets;
+}
+
+std::map<std::string, double> generalTestFigures(const TestedPolicy& policy, const GeneralTestSets& sets) {
+  const RolloutOptions plain = policy.with(plainGreedy()), safe = policy.with(plannerSafeguards());
+  std::map<std::string, double> figures;
+  for (const auto& [kind, worlds] :
+       {std::pair{"complex", &sets.complex}, std::pair{"simple", &sets.simple}}) {
+    figures[std::string(kind) + "_plain"] = evaluatePolicy(*worlds, policy.score, plain).successRate();
+    figures[std::string(kind) + "_safeguards"] = evaluatePolicy(*worlds, policy.score, safe).successRate();
+  }
+  for (const auto& [family, worlds] : sets.families)
+    figures[family + "_safeguards"] = evaluatePolicy(worlds, policy.score, safe).successRate();
+  return figures;
 }
 
 std::string percent(double rate, int digits) {
@@ -139,6 +175,16 @@ std::string describeDefaults() {
   return s.str();
 }
 
+// The options of \p config that differ from \p base, as `key`=value.
+std::string describeDifference(const TrainerConfig& config, const TrainerConfig& base) {
+  const auto from = describeConfig(base);
+  std::ostringstream s;
+  for (const auto& kv : describeConfig(config))
+    if (std::find(from.begin(), from.end(), kv) == from.end())
+      s << (s.tellp() > 0 ? ", " : "") << "`" << kv.first << "`=" << kv.second;
+  return s.str();
+}
+
 int episodesOf(const ReportInput& in, const std::string& setting) {
   const auto it = in.episodes.find(setting);
   return it == in.episodes.end() ? 0 : it->second;
@@ -187,6 +233,81 @@ void writeIntroduction(std::ostream& md, const ReportInput& in) {
      << describeDefaults() << ".\n\n";
 }
 
+// The general setting: one table, a row per (arm, replay) with each test figure over seeds, the paired
+// difference screened - uniform, and the controls' figures on the same maps.
+void writeGeneralSection(std::ostream& md, const ReportInput& in) {
+  const auto select = [&](const std::string& setting, const std::string& replay) {
+    Runs v;
+    for (const RunMetrics& r : in.runs)
+      if (r.run.setting == setting && r.run.kind == kMixtureKind && r.run.replay == replay) v.push_back(&r);
+    return v;
+  };
+  const TrainerConfig general;
+  const std::vector<std::string>& figures = generalMetricNames();
+  md << "## Setting: general\n\n"
+     << "The project's general planner: `TrainerConfig{}`, the configuration of the shipped model (`ompl_dqn "
+        "train` without options), "
+     << episodesOf(in, "general") << " episodes, seeds 1.." << in.plan.seeds
+     << ", both replays. It differs from the defaults setting in "
+     << describeDifference(general, TrainerConfig::paperWorlds()) << ". The kept network is chosen on "
+     << in.evalMaps << " validation queries from the training mixture (seed " << general.evalSeed
+     << ", every " << in.evalEvery << " episodes), never on a test map. ";
+  if (in.plan.hasGeneralAblations()) {
+    md << "Each arm (screened replay, " << in.plan.ablationSeeds << " seeds) changes one thing:";
+    for (const AblationArm& arm : generalAblationArms()) {
+      TrainerConfig c = general;
+      arm.vary(c);
+      md << (&arm == &generalAblationArms().front() ? " *" : "; *") << arm.name
+         << "*: " << describeDifference(c, general);
+    }
+    md << ". ";
+  }
+  md << "Tests: the paper protocol's " << in.testMaps
+     << " unseen test maps per kind (corner query; plain greedy "
+     << "and with the planner's safeguards) and " << in.familyMaps << " maps of every generated family at "
+     << kGeneralTestSide << " x " << kGeneralTestSide << " (seed " << kGeneralTestSeed
+     << ", one query each over free space at least " << kGeneralTestSide / 4
+     << " cells apart, with safeguards). The controls are deterministic: one figure each.\n\n";
+  md << "| Arm | Replay | Complex, plain (%) | Complex, safeguards (%) | Simple, plain (%) | Simple, "
+        "safeguards "
+        "(%) |";
+  for (std::size_t k = 4; k < figures.size(); ++k)
+    md << " " << figures[k].substr(0, figures[k].find('_')) << " " << kGeneralTestSide
+       << "², safeguards (%) |";
+  md << " Best validation success (%) | Training time (s) |\n|";
+  for (std::size_t k = 0; k < figures.size() + 4; ++k) md << "---|";
+  md << "\n";
+  const auto row = [&](const std::string& arm, const std::string& replay) {
+    const Runs rs = select(arm, replay);
+    if (rs.empty()) return;
+    md << "| " << arm << " | " << replay << " (" << rs.size() << " seeds) |";
+    for (const std::string& f : figures) md << " " << withInterval(over(rs, f)) << " |";
+    md << " " << withInterval(over(rs, "eval_best")) << " | "
+       << withInterval(over(rs, "wall_time_s", 0.0, INFINITY), false, 0) << " |\n";
+  };
+  row("general", "uniform");
+  row("general", "screened");
+  const Runs s = select("general", "screened"), u = select("general", "uniform");
+  if (!s.empty() && !u.empty()) {
+    md << "| general | **screened - uniform** (paired) |";
+    for (const std::string& f : figures) md << " " << withInterval(pairedDifference(s, u, f)) << " |";
+    md << " " << withInterval(pairedDifference(s, u, "eval_best")) << " | |\n";
+  }
+  for (const AblationArm& arm : generalAblationArms()) row(arm.name, "screened");
+  for (const auto& [name, values] : in.generalControls) {
+    md << "| " << name << " | (no learning) |";
+    for (const std::string& f : figures) {
+      const auto it = values.find(f);
+      md << " " << percent(it == values.end() ? NAN : it->second) << " |";
+    }
+    md << " | |\n";
+  }
+  md << "\n";
+  const auto f = in.figures.find({"general", kMixtureKind});
+  if (f != in.figures.end() && !f->second.lossFigure.empty())
+    md << "![Figure 3 form, general](reproduce/" << f->second.lossFigure << ")\n\n";
+}
+
 }  // namespace
 
 std::string resultsMarkdown(const ReportInput& in) {
@@ -203,6 +324,10 @@ std::string resultsMarkdown(const ReportInput& in) {
   std::ostringstream md;
   writeIntroduction(md, in);
   for (const std::string& setting : in.plan.settings) {
+    if (setting == "general") {
+      writeGeneralSection(md, in);
+      continue;
+    }
     md << "## Setting: " << setting << "\n\n";
     md << "| Kind | Replay | Plain greedy, " << in.protocolMaps << " maps (%) | Plain greedy, " << in.testMaps
        << " maps (%) | DQNPlanner, " << in.testMaps
@@ -261,7 +386,7 @@ std::string resultsMarkdown(const ReportInput& in) {
        << " maps (%) | DQNPlanner, " << in.testMaps
        << " maps (%) | Median length / optimal | Training time (s) |\n|---|---|---|---|---|---|\n";
     std::vector<std::string> arms{"defaults"};
-    arms.insert(arms.end(), ablationArms().begin(), ablationArms().end());
+    for (const AblationArm& arm : ablationArms()) arms.push_back(arm.name);
     for (const std::string& kn : in.plan.ablationKinds)
       for (const std::string& arm : arms) {
         const auto rs = select(arm, kn, "screened");

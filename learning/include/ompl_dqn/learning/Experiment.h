@@ -4,12 +4,14 @@
 /// set, intervals over seeds, and the convergence criteria read off a training log.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "ompl_dqn/learning/DqnAgent.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
 #include "ompl_dqn/learning/Rollout.h"
 #include "ompl_dqn/learning/Trainer.h"
+#include "ompl_dqn/maps/MapFamilies.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
 namespace ompl_dqn::learning {
@@ -48,6 +50,32 @@ RolloutOptions plannerSafeguards();
 /// \brief The scores DQNPlanner gives moves: the network's Q-values of the encoded state. \p agent and
 /// \p encoder must outlive the scorer; one scorer per thread.
 ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& encoder);
+
+/// \brief A policy under test: its move scores and, for a model in the canonical frame, the frame its ties
+/// break in (as DQNPlanner's).
+struct TestedPolicy {
+  std::string name;    ///< As the tables name it.
+  ActionScorer score;  ///< The scores (one TestedPolicy per thread: scorers keep buffers).
+  FrameFn frame;       ///< Tie frame (empty: the world's).
+  /// \brief \p options with this policy's tie frame.
+  RolloutOptions with(RolloutOptions options) const;
+};
+
+/// \brief The network as DQNPlanner rolls it out: networkScorer() and, when \p encoder uses the canonical
+/// frame, its frame for ties. \p agent and \p encoder must outlive the policy.
+TestedPolicy modelPolicy(const std::string& name, const DqnAgent& agent, const ObservationEncoder& encoder);
+
+/// \brief The non-learned controls: GridGreedy, GridWindow (a window of \p windowRadius) and GridWindow
+/// penalty 0.5 (the same with a visited-cell penalty of 0.5 in its search).
+std::vector<TestedPolicy> controlPolicies(int windowRadius = 4);
+
+/// \brief The test seed of the general planner's query sets (never a training or validation seed).
+inline constexpr std::uint64_t kGeneralTestSeed = 2025;
+
+/// \brief \p count maps of \p family at \p side x \p side with one query each over free space, at least
+/// side / 4 apart (maps::drawQuery), from an engine of \p seed, \p side and \p family.
+std::vector<maps::RandomWorld> familyTestQueries(maps::MapFamily family, int side, int count,
+                                                 std::uint64_t seed = kGeneralTestSeed);
 
 /// \brief Rolls \p policy out on every world (its start to its goal) under \p options. When \p paths is
 /// given, it receives every path, reached or not.

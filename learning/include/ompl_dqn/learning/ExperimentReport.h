@@ -27,8 +27,14 @@ struct RunMetrics {
 /// protocol_safeguards, test_plain, test_plain_length_ratio, test_safeguards, test_safeguards_length_ratio.
 const std::vector<std::string>& runMetricNames();
 
+/// \brief The general setting's test figures, the further columns of runs.csv when it holds general runs:
+/// complex_plain, complex_safeguards, simple_plain, simple_safeguards (the paper protocol's test maps), then
+/// FAMILY_safeguards for every generated family (maps::allMapFamilies order).
+const std::vector<std::string>& generalMetricNames();
+
 /// \brief runs.csv: a header "run,setting,kind,replay,seed,METRIC..." and one row a run, in the order given,
-/// values with 8 significant digits ("nan" when missing).
+/// values with 8 significant digits ("nan" when missing). The metrics are runMetricNames(), followed by
+/// generalMetricNames() when a run is of kMixtureKind.
 std::string runsCsv(const std::vector<RunMetrics>& runs);
 
 /// \brief \p rate as a percentage with \p digits decimals ("–" when it is not finite).
@@ -58,6 +64,26 @@ struct GreedyBaseline {
 /// and with the planner's safeguards.
 GreedyBaseline gridGreedyBaseline(const MapKind& kind, int protocolMaps, int testMaps);
 
+/// \brief What the general setting's runs and the controls are tested on, on seeds training never uses:
+/// the paper protocol's unseen test maps of both kinds (corner query) and generated maps of every family
+/// (one query each over free space, familyTestQueries with kGeneralTestSeed).
+struct GeneralTestSets {
+  std::vector<maps::RandomWorld> complex;  ///< The complex kind's test maps (MapKind::testSeed).
+  std::vector<maps::RandomWorld> simple;   ///< The simple kind's test maps.
+  /// \brief (family name, its queries), in maps::allMapFamilies order.
+  std::vector<std::pair<std::string, std::vector<maps::RandomWorld>>> families;
+};
+
+/// \brief The side of the general setting's family test maps, cells.
+inline constexpr int kGeneralTestSide = 32;
+
+/// \brief \p paperMaps test maps per kind and \p familyMaps queries per family at kGeneralTestSide.
+GeneralTestSets generalTestSets(int paperMaps, int familyMaps);
+
+/// \brief What \p policy does on \p sets, by generalMetricNames(): success plain greedy and with the
+/// planner's safeguards on each kind, with safeguards on each family.
+std::map<std::string, double> generalTestFigures(const TestedPolicy& policy, const GeneralTestSets& sets);
+
 /// \brief The figures drawn for one setting and kind (file names relative to OUTPUT/reproduce; empty: none).
 struct ReportFigures {
   std::string lossFigure;                ///< Figure 3 form: TD loss with a band over seeds.
@@ -72,9 +98,12 @@ struct ReportInput {
   int testMaps{1000};
   int evalMaps{100};
   int evalEvery{100};
-  std::map<std::string, int> episodes;  ///< Training episodes of each setting (paper, curriculum, defaults).
+  int familyMaps{300};                  ///< The general setting's queries per family.
+  std::map<std::string, int> episodes;  ///< Training episodes of each setting (paper, ..., general).
   std::vector<RunMetrics> runs;         ///< The measured runs, in schedule order.
-  std::map<std::string, GreedyBaseline> baselines;                       ///< By kind.
+  std::map<std::string, GreedyBaseline> baselines;  ///< By kind.
+  /// \brief The controls (controlPolicies()) on the general setting's test sets: (name, figures).
+  std::vector<std::pair<std::string, std::map<std::string, double>>> generalControls;
   std::map<std::pair<std::string, std::string>, ReportFigures> figures;  ///< By (setting, kind).
   int jobs{1};                                                           ///< Runs trained at once.
   double invocationSeconds{0};                                           ///< Wall time of this invocation.
@@ -82,8 +111,9 @@ struct ReportInput {
 
 /// \brief RESULTS.md: the protocol and the settings (the defaults listed from describeConfig), one table a
 /// setting (plain greedy and DQNPlanner success with 95 % intervals over seeds, the paired difference
-/// screened - uniform, GridGreedy, the paper's numbers) followed by its figures, the ablation table when the
-/// plan has ablations, and the training time.
+/// screened - uniform, GridGreedy, the paper's numbers) followed by its figures; the general setting's one
+/// table (each test figure per arm with 95 % intervals, the paired difference screened - uniform, the
+/// controls); the defaults' ablation table when the plan has ablations, and the training time.
 std::string resultsMarkdown(const ReportInput& input);
 
 }  // namespace ompl_dqn::learning
