@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -251,6 +253,7 @@ TEST(ExperimentReport, ResultsTableCellsFromHandMadeRuns) {
       "retrained.");
   EXPECT_EQ(md.find("## Ablations"), std::string::npos);  // the plan has no defaults setting
   EXPECT_EQ(md.find("## Setting: defaults"), std::string::npos);
+  EXPECT_EQ(md.find("## Setting: general"), std::string::npos);
   // The settings list is describeConfig's, without a run's seed and output.
   for (const auto& [k, v] : describeConfig(TrainerConfig::paperWorlds())) {
     const std::string item = "`" + k + "`=" + v;
@@ -274,4 +277,163 @@ TEST(ExperimentReport, AblationTableListsTheDefaultsThenEachArm) {
                        "| complex | no-progress-term (1 seeds) | 25.0 | – | – | 7 |\n\n"),
             std::string::npos)
       << table;
+}
+
+TEST(ExperimentSchedule, GeneralTrainsOncePerSeedAndReplayOnTheMixtureThenItsArms) {
+  using ompl_dqn::learning::scheduleRuns;
+  const auto runs = scheduleRuns(planOf({"general"}, 2, 1));
+  ASSERT_EQ(runs.size(), 4u + 3u);  // 2 replays x 2 seeds, not per kind; + 3 arms x 1 seed
+  EXPECT_EQ(runs[0].name(), "general_mixture_uniform_s1");
+  EXPECT_EQ(runs[1].name(), "general_mixture_uniform_s2");
+  EXPECT_EQ(runs[2].name(), "general_mixture_screened_s1");
+  EXPECT_EQ(runs[4].name(), "margin-weight_0_mixture_screened_s1");
+  EXPECT_EQ(runs[5].name(), "window-prior_off_mixture_screened_s1");
+  EXPECT_EQ(runs[6].name(), "canonical-frame_off_mixture_screened_s1");
+  EXPECT_EQ(scheduleRuns(planOf({"general"}, 2, 0)).size(), 4u);  // --ablation-seeds 0
+  // Each setting's arms follow it: 4 defaults + 4 defaults' arms + 2 general + 3 general arms.
+  EXPECT_EQ(scheduleRuns(planOf({"defaults", "general"}, 1, 1)).size(), 13u);
+  EXPECT_EQ(scheduleRuns(planOf({"paper", "curriculum", "defaults"}, 5)).size(), 72u);
+}
+
+TEST(AblationArms, EachArmChangesOneOptionOfTheSettingItVaries) {
+  // (arm, the one describeConfig entry it changes) against its setting's config.
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> expected{
+      {"margin-weight=0", {"margin_weight", "0"}},
+      {"window-prior=off", {"window_prior", "0"}},
+      {"canonical-frame=off", {"canonical_frame", "0"}}};
+  ASSERT_EQ(generalAblationArms().size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const AblationArm& arm = generalAblationArms()[i];
+    EXPECT_EQ(arm.name, expected[i].first);
+    TrainerConfig c;
+    arm.vary(c);
+    c.output = "arm.model";
+    EXPECT_NO_THROW(c.validate()) << arm.name;
+    const auto base = describeConfig(TrainerConfig{}), varied = describeConfig(c);
+    std::vector<std::pair<std::string, std::string>> changed;
+    for (const auto& kv : varied)
+      if (std::find(base.begin(), base.end(), kv) == base.end()) changed.push_back(kv);
+    EXPECT_EQ(changed, (std::vector<std::pair<std::string, std::string>>{expected[i].second})) << arm.name;
+  }
+  for (const AblationArm& arm : ablationArms()) {
+    TrainerConfig c = TrainerConfig::paperWorlds();
+    arm.vary(c);
+    const auto base = describeConfig(TrainerConfig::paperWorlds()), varied = describeConfig(c);
+    int changed = 0;
+    for (const auto& kv : varied) changed += std::find(base.begin(), base.end(), kv) == base.end();
+    EXPECT_EQ(changed, 1) << arm.name;
+  }
+  EXPECT_EQ(findAblationArm("cap=2"), &ablationArms()[1]);
+  EXPECT_EQ(findAblationArm("window-prior=off"), &generalAblationArms()[1]);
+  EXPECT_EQ(findAblationArm("general"), nullptr);
+}
+
+TEST(ExperimentReport, RunsCsvGainsTheGeneralColumnsWhenItHoldsGeneralRuns) {
+  RunMetrics paper{{"paper", "complex", "uniform", 1}, {{"test_plain", 0.5}}};
+  RunMetrics general{{"window-prior=off", kMixtureKind, "screened", 2}, {{"mazes_safeguards", 0.25}}};
+  EXPECT_EQ(generalMetricNames(),
+            (std::vector<std::string>{"complex_plain", "complex_safeguards", "simple_plain",
+                                      "simple_safeguards", "random_safeguards", "rooms_safeguards",
+                                      "mazes_safeguards", "corridors_safeguards", "offices_safeguards"}));
+  const std::string csv = runsCsv({paper, general});
+  std::istringstream in(csv);
+  std::string header, a, b;
+  std::getline(in, header);
+  std::getline(in, a);
+  std::getline(in, b);
+  EXPECT_NE(header.find(",test_safeguards_length_ratio,complex_plain,"), std::string::npos) << header;
+  EXPECT_EQ(header.substr(header.size() - std::string(",offices_safeguards").size()), ",offices_safeguards");
+  EXPECT_EQ(a.substr(a.size() - 9 * 4), std::string(",nan,nan,nan,nan,nan,nan,nan,nan,nan"));
+  EXPECT_EQ(b.rfind("window-prior_off_mixture_screened_s2,window-prior=off,mixture,screened,2,", 0), 0u);
+  EXPECT_EQ(b.substr(b.size() - 21), ",nan,nan,0.25,nan,nan");
+  EXPECT_EQ(runsCsv({paper}).find("complex_plain"),
+            std::string::npos);  // the paper comparison's columns only
+}
+
+TEST(GeneralTestSets, PaperTestMapsOfBothKindsAndQueriesOfEveryFamilyAt32) {
+  const GeneralTestSets sets = generalTestSets(3, 2);
+  const auto complex = protocolMaps(75, 3, findMapKind("complex")->testSeed);
+  ASSERT_EQ(sets.complex.size(), 3u);
+  ASSERT_EQ(sets.simple.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(sets.complex[i].grid.cells(), complex[i].grid.cells());
+  ASSERT_EQ(sets.families.size(), maps::allMapFamilies().size());
+  for (std::size_t f = 0; f < sets.families.size(); ++f) {
+    EXPECT_EQ(sets.families[f].first, maps::mapFamilyName(maps::allMapFamilies()[f]));
+    ASSERT_EQ(sets.families[f].second.size(), 2u);
+    for (const maps::RandomWorld& w : sets.families[f].second) {
+      EXPECT_EQ(w.grid.width(), kGeneralTestSide);
+      EXPECT_EQ(w.grid.height(), kGeneralTestSide);
+      EXPECT_TRUE(maps::GridSearch().astar(w.grid, w.start, w.goal).solved());
+      EXPECT_GE(std::max(std::abs(w.start.x - w.goal.x), std::abs(w.start.y - w.goal.y)),
+                kGeneralTestSide / 4);
+    }
+  }
+  // The same seed gives the same queries; another seed others.
+  const auto again = familyTestQueries(maps::MapFamily::Rooms, kGeneralTestSide, 2);
+  EXPECT_EQ(again[1].grid.cells(), sets.families[1].second[1].grid.cells());
+  EXPECT_EQ(again[1].start, sets.families[1].second[1].start);
+  EXPECT_NE(familyTestQueries(maps::MapFamily::Rooms, kGeneralTestSide, 2, 7)[0].grid.cells(),
+            again[0].grid.cells());
+}
+
+TEST(GeneralTestSets, FiguresOfAPolicyArePlainAndSafeguardedSuccessBySet) {
+  // complex: a wall with a gap (plain greedy walks into it, the safeguards go around); simple: an empty
+  // world; the families: mixes of the empty world and one whose goal is walled off (every policy fails).
+  maps::OccupancyGrid wall(5, 5, 1.0), closed(5, 5, 1.0);
+  for (int y = 0; y < 5; ++y) (y > 0 ? wall : closed).set({2, y}, maps::CellState::Occupied);
+  for (int y = 1; y < 5; ++y) closed.set({2, y}, maps::CellState::Occupied);
+  const maps::RandomWorld walled{wall, {0, 4}, {4, 4}, 1}, shut{closed, {0, 4}, {4, 4}, 1};
+  const maps::RandomWorld open{maps::OccupancyGrid(5, 5, 1.0), {0, 4}, {4, 0}, 0};
+  const GeneralTestSets sets{{walled},
+                             {open},
+                             {{"random", {shut}},
+                              {"rooms", {open}},
+                              {"mazes", {shut, open}},
+                              {"corridors", {open, open, open, shut}},
+                              {"offices", {shut, shut, shut, walled}}}};
+  const TestedPolicy greedy = controlPolicies()[0];
+  ASSERT_EQ(greedy.name, "GridGreedy");
+  const std::map<std::string, double> figures = generalTestFigures(greedy, sets);
+  const std::map<std::string, double> expected{
+      {"complex_plain", 0.0},     {"complex_safeguards", 1.0},    {"simple_plain", 1.0},
+      {"simple_safeguards", 1.0}, {"random_safeguards", 0.0},     {"rooms_safeguards", 1.0},
+      {"mazes_safeguards", 0.5},  {"corridors_safeguards", 0.75}, {"offices_safeguards", 0.25}};
+  EXPECT_EQ(figures, expected);
+}
+
+TEST(ExperimentReport, GeneralSectionHasEveryArmTheDifferenceAndTheControls) {
+  ReportInput in;
+  in.plan.settings = {"general"};
+  in.plan.seeds = 2;
+  in.plan.ablationSeeds = 1;
+  in.episodes = {{"general", 6000}};
+  const auto run = [](const std::string& arm, const std::string& replay, std::uint64_t seed, double complex,
+                      double time) {
+    return RunMetrics{{arm, kMixtureKind, replay, seed}, {{"complex_plain", complex}, {"wall_time_s", time}}};
+  };
+  in.runs = {run("general", "uniform", 1, 0.5, 10), run("general", "uniform", 2, 0.7, 20),
+             run("general", "screened", 1, 0.8, 10), run("general", "screened", 2, 0.8, 20),
+             run("window-prior=off", "screened", 1, 0.25, 7)};
+  in.generalControls = {{"GridGreedy", {{"complex_plain", 0.0}, {"offices_safeguards", 0.5}}}};
+  in.figures[{"general", kMixtureKind}] = {"figure3_general_mixture.png", {}};
+  const std::string md = resultsMarkdown(in);
+  const std::string none = " – | – | – | – | – | – | – | –";  // the 8 figures these runs lack
+  // 2 seeds: t(0.975, 1) = 12.706; rates clipped to [0, 1], differences to [-1, 1], times to [0, inf).
+  EXPECT_EQ(lineStarting(md, "| general | uniform"),
+            "| general | uniform (2 seeds) | 60.0 [0.0, 100.0] |" + none + " | – | 15 [0, 79] |");
+  EXPECT_EQ(lineStarting(md, "| general | screened"),
+            "| general | screened (2 seeds) | 80.0 [80.0, 80.0] |" + none + " | – | 15 [0, 79] |");
+  EXPECT_EQ(lineStarting(md, "| general | **screened - uniform**"),
+            "| general | **screened - uniform** (paired) | 20.0 [-100.0, 100.0] |" + none + " | – | |");
+  EXPECT_EQ(lineStarting(md, "| window-prior=off"),
+            "| window-prior=off | screened (1 seeds) | 25.0 |" + none + " | – | 7 |");
+  EXPECT_EQ(lineStarting(md, "| margin-weight=0"), "");  // no runs: no row
+  EXPECT_EQ(lineStarting(md, "| GridGreedy"),
+            "| GridGreedy | (no learning) | 0.0 | – | – | – | – | – | – | – | 50.0 | | |");
+  EXPECT_EQ(lineStarting(md, "![Figure 3 form, general]"),
+            "![Figure 3 form, general](reproduce/figure3_general_mixture.png)");
+  // The arms are described by what they change; the kind tables of the other settings are absent.
+  EXPECT_NE(md.find("*canonical-frame=off*: `canonical_frame`=0"), std::string::npos);
+  EXPECT_EQ(md.find("## Ablations"), std::string::npos);
+  EXPECT_EQ(md.find("| Kind |"), std::string::npos);
 }
