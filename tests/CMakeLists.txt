@@ -77,6 +77,9 @@ if(OMPL_DQN_BUILD_DEMOS)
   set_tests_properties(interrupt PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
   add_test(NAME reproduce_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/reproduce_test.sh $<TARGET_FILE:ompl_dqn>)
   set_tests_properties(reproduce_quick PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
+  add_test(NAME reproduce_general_setting_and_its_ablations
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/reproduce_general_test.sh $<TARGET_FILE:ompl_dqn>)
+  set_tests_properties(reproduce_general_setting_and_its_ablations PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
 endif()
 
 if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE)

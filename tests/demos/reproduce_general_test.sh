@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# A tiny `ompl_dqn reproduce --settings general` (1 seed, 1 ablation seed, 40 episodes, few test maps): the
+# general setting's section of RESULTS.md has a row for each replay, the paired difference, every ablation
+# arm and the three controls, each row as many cells as the header; runs.csv has the 5 runs with the general
+# columns; a second invocation retrains nothing. The numbers themselves are measurements and are not checked.
+set -u
+bin="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+tiny=(--settings general --seeds 1 --ablation-seeds 1 --episodes 40 --test-maps 20 --family-maps 10
+  --eval-maps 10 --eval-every 20 --jobs 2 --output "$tmp/r")
+
+"$bin" reproduce "${tiny[@]}" >"$tmp/out" 2>"$tmp/err" || { fail "reproduce --settings general"; cat "$tmp/err"; }
+md=$tmp/r/RESULTS.md
+[ -s "$md" ] || fail "no RESULTS.md"
+grep -q "^## Setting: general" "$md" || fail "no section for the general setting"
+grep -q "^## Setting: \(paper\|curriculum\|defaults\)" "$md" && fail "a setting that was not asked for has a section"
+for row in "general | uniform (1 seeds)" "general | screened (1 seeds)" "general | \*\*screened - uniform\*\* (paired)" \
+  "margin-weight=0 | screened (1 seeds)" "window-prior=off | screened (1 seeds)" \
+  "canonical-frame=off | screened (1 seeds)" "GridGreedy | (no learning)" "GridWindow | (no learning)" \
+  "GridWindow penalty 0.5 | (no learning)"; do
+  grep -q "^| $row |" "$md" || fail "no '$row' row"
+done
+# Every row of the general table has as many cells as its header, and a figure in each test column.
+awk -F'|' '/^## Setting: general/ {on = 1; next} /^## / {on = 0} on && /^\| Arm/ {n = NF; next}
+  on && /^\|---/ {next} on && /^\|/ {if (NF != n) {print "bad row: " $0; bad = 1}; if ($4 ~ /^ *$/) {print "empty: " $0; bad = 1}}
+  END {exit bad}' "$md" || fail "a general table row is malformed"
+for f in $(grep -o 'reproduce/[a-z0-9_]*\.png' "$md" | sort -u); do [ -s "$tmp/r/$f" ] || fail "missing $f"; done
+grep -q "reproduce/figure3_general_mixture.png" "$md" || fail "no loss figure for the general setting"
+
+csv=$tmp/r/reproduce/runs.csv
+rows=$(wc -l <"$csv")
+[ "$rows" = 6 ] || fail "runs.csv has $rows lines, expected 6 (a header, 2 replays, 3 arms)"
+head -1 "$csv" | grep -q ",complex_plain,complex_safeguards,simple_plain,simple_safeguards,random_safeguards,rooms_safeguards,mazes_safeguards,corridors_safeguards,offices_safeguards$" ||
+  fail "runs.csv lacks the general columns: $(head -1 "$csv")"
+for run in general_mixture_uniform_s1,general general_mixture_screened_s1,general \
+  margin-weight_0_mixture_screened_s1,margin-weight=0 window-prior_off_mixture_screened_s1,window-prior=off \
+  canonical-frame_off_mixture_screened_s1,canonical-frame=off; do
+  grep -q "^$run,mixture," "$csv" || fail "runs.csv has no row $run"
+done
+# A general run's paper-kind figures are measured: its complex_plain column is a number, not nan.
+awk -F, 'NR > 1 && ($19 == "nan" || $19 == "") {bad = 1} END {exit bad}' "$csv" || fail "a general run lacks complex_plain"
+ls "$tmp/r/reproduce/runs" | grep -q '\.maps$' && fail "a finished run left its training pool"
+
+"$bin" reproduce "${tiny[@]}" >"$tmp/out" 2>"$tmp/err" || { fail "second invocation"; cat "$tmp/err"; }
+grep -q " 0 to train" "$tmp/err" || { fail "the second invocation retrained"; cat "$tmp/err"; }
+
+# Bad options: one line, exit 2.
+for bad in "--settings general,bogus" "--family-maps 0" "--family-maps 100001"; do
+  # shellcheck disable=SC2086
+  "$bin" reproduce $bad --output "$tmp/bad" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  [ "$rc" = 2 ] || fail "reproduce $bad: exit $rc, expected 2"
+  [ "$(wc -l <"$tmp/err")" = 1 ] || fail "reproduce $bad: not one line: $(cat "$tmp/err")"
+done
+if [ "$fails" -ne 0 ]; then echo "$fails general reproduce checks failed"; exit 1; fi
+echo "all general reproduce checks passed"
