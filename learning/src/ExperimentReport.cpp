@@ -219,8 +219,13 @@ void writeIntroduction(std::ostream& md, const ReportInput& in) {
         "*Evaluation at paper's improved*: the first greedy evaluation (on the evaluation maps, of the kind) "
         "at "
         "or above the paper's improved success (70 % complex, 90 % simple), and the evaluation from which "
-        "every later one stays there; \"never\" counts seeds that did not get there.\n"
-     << "- **Settings.** *paper*: the paper as written (fixed corners, reward (1) alone, squared loss, no "
+        "every later one stays there; \"never\" counts seeds that did not get there.\n";
+  const auto& settings = in.plan.settings;
+  if (std::all_of(settings.begin(), settings.end(), [](const std::string& s) { return s == "general"; })) {
+    md << "\n";  // the general setting describes itself in its section
+    return;
+  }
+  md << "- **Settings.** *paper*: the paper as written (fixed corners, reward (1) alone, squared loss, no "
         "Double DQN, plain epsilon-greedy, one-step targets), "
      << episodesOf(in, "paper")
      << " episodes. *curriculum*: the project's first defaults (start/goal pairs drawn over free space with "

@@ -436,4 +436,5 @@ TEST(ExperimentReport, GeneralSectionHasEveryArmTheDifferenceAndTheControls) {
   EXPECT_NE(md.find("*canonical-frame=off*: `canonical_frame`=0"), std::string::npos);
   EXPECT_EQ(md.find("## Ablations"), std::string::npos);
   EXPECT_EQ(md.find("| Kind |"), std::string::npos);
+  EXPECT_EQ(md.find("**Settings.**"), std::string::npos);  // the paper-world settings are not described
 }
