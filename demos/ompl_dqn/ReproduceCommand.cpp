@@ -337,7 +337,8 @@ int reproduceCommand(const std::vector<std::string>& args) {
       "directory of RESULTS.md; figures and tables go to OUTPUT/reproduce, the trained runs to "
       "OUTPUT/reproduce/runs")("seeds", po::value<int>()->default_value(o.seeds),
                                "training seeds per arm (1..K, the same for both replays)")(
-      "episodes", po::value<int>()->default_value(d.episodes), "training episodes of the defaults setting")(
+      "episodes", po::value<int>()->default_value(d.episodes),
+      "training episodes of every setting (the paper's: --paper-episodes)")(
       "paper-episodes", po::value<int>()->default_value(0),
       "training episodes of the paper setting (0: --episodes)")(
       "protocol-maps", po::value<int>()->default_value(o.protocolMaps), "maps of the paper's test protocol")(
