@@ -1,15 +1,15 @@
 // ompl_dqn_targets: a model against the controls on the learned planner's targets (issue 11's T1, T2, T4),
-// outside the test suite because it reports figures. Test maps come from --seed (default 2025; never a
-// training or a validation seed; pick another one to choose between candidates, so the reported seed stays
-// unseen):
+// outside the test suite because it reports figures. Test maps come from --seed (never a training or a
+// validation seed):
 // - T1: N solvable paper worlds per kind (20 x 20, 75 and 40 obstacles), corner query: plain greedy and with
 //   the planner's safeguards (no fallback).
 // - T2/T4: N maps per generated family at each side, one query each over free space (drawQuery, at least
 //   side / 4 apart): success with safeguards, its spread over the 8 octants of the goal's direction, and with
 //   the fallback (weighted A*, w 1.5) the median and 95th-percentile length / optimal.
 // Run: build/bench/ompl_dqn_targets --model FILE[@SCALE] [--maps N] [--sides 32,64] [--seed S]
-// FILE@SCALE scales the network's last layer, the learned correction of a model with the window prior (0:
-// the prior alone, GridWindow penalty 0.5): a diagnostic of what the correction adds.
+// --seed S draws the test maps (default kGeneralTestSeed; choose between candidates on another seed than the
+// reported one). FILE@SCALE scales the network's last layer, the learned correction of a model with the
+// window prior (0: the prior alone, GridWindow penalty 0.5): a diagnostic of what the correction adds.
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,6 @@
 #include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/ModelFile.h"
-#include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/MapFamilies.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -32,18 +31,7 @@ using namespace ompl_dqn::learning;
 
 namespace {
 
-std::uint64_t testSeed = 2025;  // --seed
-
-struct Policy {
-  std::string name;
-  ActionScorer score;
-  FrameFn frame;
-};
-
-RolloutOptions with(RolloutOptions o, const Policy& p) {
-  o.tieFrame = p.frame;
-  return o;
-}
+std::uint64_t testSeed = kGeneralTestSeed;  // --seed
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -58,31 +46,15 @@ int octant(maps::Cell a, maps::Cell b) {
   return (std::clamp(k, 0, 7) + 4) % 8;
 }
 
-std::vector<maps::RandomWorld> familyQueries(maps::MapFamily family, int side, int count) {
-  maps::Rng rng(testSeed + static_cast<std::uint64_t>(side) * 131 + static_cast<std::uint64_t>(family));
-  maps::MapFamilyOptions o;
-  o.width = o.height = side;
-  std::vector<maps::RandomWorld> worlds;
-  for (int i = 0; i < count; ++i) {
-    maps::RandomWorld w;
-    w.grid = maps::generateMapFamily(family, o, rng);
-    const maps::Query q = maps::drawQuery(w.grid, rng, side / 4.0);
-    w.start = q.start;
-    w.goal = q.goal;
-    worlds.push_back(std::move(w));
-  }
-  return worlds;
-}
-
 // One row per policy on a query set: success with safeguards, its octant spread, and the complete mode's
 // median and 95th-percentile length / optimal.
 void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& worlds,
-               const std::vector<Policy>& policies) {
-  for (const Policy& p : policies) {
+               const std::vector<TestedPolicy>& policies) {
+  for (const TestedPolicy& p : policies) {
     int reached[8] = {0}, total[8] = {0}, successes = 0;
     for (const maps::RandomWorld& w : worlds) {
       const int o = octant(w.start, w.goal);
-      const bool ok = rollout(w.grid, w.start, w.goal, p.score, with(plannerSafeguards(), p)).reached;
+      const bool ok = rollout(w.grid, w.start, w.goal, p.score, p.with(plannerSafeguards())).reached;
       reached[o] += ok;
       ++total[o];
       successes += ok;
@@ -93,7 +65,7 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
         const double r = static_cast<double>(reached[o]) / total[o];
         lo = std::min(lo, r), hi = std::max(hi, r);
       }
-    RolloutOptions fb = with(plannerSafeguards(), p);
+    RolloutOptions fb = p.with(plannerSafeguards());
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
     std::printf("| %s | %s | %.1f %% | %.1f-%.1f %% | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
@@ -153,10 +125,10 @@ int main(int argc, char** argv) {
       const auto at = f.find('@');
       loaded.push_back(loadModel(f.substr(0, at)));
       if (at != std::string::npos) {
-        const float beta = std::strtof(f.c_str() + at + 1, nullptr);
+        const float scale = std::strtof(f.c_str() + at + 1, nullptr);
         auto& last = loaded.back().network.layers().back();
-        last.w *= beta;
-        last.b *= beta;
+        last.w *= scale;
+        last.b *= scale;
       }
     }
   } catch (const std::exception& e) {
@@ -165,18 +137,11 @@ int main(int argc, char** argv) {
   }
   encoders.reserve(loaded.size());
   agents.reserve(loaded.size());
-  std::vector<Policy> policies{{"GridGreedy", greedyDistanceScores, {}},
-                               {"GridWindow", WindowSearchScorer(4, 0.0), {}},
-                               {"GridWindow penalty 0.5", WindowSearchScorer(4, 0.5), {}}};
+  std::vector<TestedPolicy> policies = controlPolicies();
   for (std::size_t k = 0; k < loaded.size(); ++k) {
     encoders.emplace_back(loaded[k].encoder);
     agents.emplace_back(loaded[k].network, AgentConfig{});
-    const ObservationEncoder* e = &encoders.back();
-    FrameFn frame;
-    if (e->config().canonicalFrame)
-      frame = [e](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
-                  const std::vector<std::uint16_t>& v) { return e->frame(g, a, t, v); };
-    policies.push_back({models[k], networkScorer(agents.back(), encoders.back()), frame});
+    policies.push_back(modelPolicy(models[k], agents.back(), encoders.back()));
   }
 
   std::string command = "build/bench/ompl_dqn_targets";
@@ -191,9 +156,9 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|\n");
   for (const auto& [kind, obstacles] : {std::pair{"complex", 75}, std::pair{"simple", 40}}) {
     const std::vector<maps::RandomWorld> worlds = protocolMaps(obstacles, count, testSeed);
-    for (const Policy& p : policies) {
-      const PolicyOutcome plain = evaluatePolicy(worlds, p.score, with(plainGreedy(), p));
-      const PolicyOutcome safe = evaluatePolicy(worlds, p.score, with(plannerSafeguards(), p));
+    for (const TestedPolicy& p : policies) {
+      const PolicyOutcome plain = evaluatePolicy(worlds, p.score, p.with(plainGreedy()));
+      const PolicyOutcome safe = evaluatePolicy(worlds, p.score, p.with(plannerSafeguards()));
       std::printf("| %s | %s | %.1f %% | %.1f %% | %.3f |\n", kind, p.name.c_str(),
                   100.0 * plain.successRate(), 100.0 * safe.successRate(), safe.medianLengthRatio());
     }
@@ -204,7 +169,7 @@ int main(int argc, char** argv) {
   std::printf("%s", kQueryHeader);
   for (int side : sides)
     for (maps::MapFamily family : maps::allMapFamilies()) {
-      const std::vector<maps::RandomWorld> worlds = familyQueries(family, side, count);
+      const std::vector<maps::RandomWorld> worlds = familyTestQueries(family, side, count, testSeed);
       queryRows(maps::mapFamilyName(family) + " " + std::to_string(side), worlds, policies);
     }
 
