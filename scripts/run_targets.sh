@@ -7,8 +7,8 @@
 #   no_canonical  --canonical-frame off
 #   no_regret     --regret-weight 0 (TD and screened replay alone)
 #   margin        --regret-weight 0 --margin-weight 10 (DQfD's large-margin loss instead: the previous default)
-# then writes results/general/TARGETS.md with build/bench/ompl_dqn_targets on test seed SEED (2026; defaults
-# were chosen on seed 77). MAPS=N (1000) sets the test maps per set; REUSE=1 keeps arms already trained.
+# then writes results/general/TARGETS.md with build/bench/ompl_dqn_targets on test seed SEED (2026, the
+# tool's default; the defaults were chosen on seed 77). MAPS=N (1000) sets the test maps per set; REUSE=1 keeps arms already trained.
 # About 20 minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

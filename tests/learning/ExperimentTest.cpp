@@ -369,8 +369,9 @@ TEST(GeneralTestSets, PaperTestMapsOfBothKindsAndQueriesOfEveryFamilyAt32) {
       EXPECT_EQ(w.grid.width(), kGeneralTestSide);
       EXPECT_EQ(w.grid.height(), kGeneralTestSide);
       EXPECT_TRUE(maps::GridSearch().astar(w.grid, w.start, w.goal).solved());
-      EXPECT_GE(std::max(std::abs(w.start.x - w.goal.x), std::abs(w.start.y - w.goal.y)),
-                kGeneralTestSide / 4);
+      // drawQuery's distance is the octile one.
+      const int dx = std::abs(w.start.x - w.goal.x), dy = std::abs(w.start.y - w.goal.y);
+      EXPECT_GE(std::max(dx, dy) + (maps::kSqrt2 - 1.0) * std::min(dx, dy), kGeneralTestSide / 4.0);
     }
   }
   // The same seed gives the same queries; another seed others.
