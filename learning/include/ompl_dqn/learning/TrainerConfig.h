@@ -118,7 +118,7 @@ struct TrainerConfig {
   static TrainerConfig paper();
   /// \brief The DQN of the paper comparison (reproduce's curriculum and defaults settings, the project's
   /// defaults before the general planner): the paper's 20 x 20 random worlds, corner pairs, the world frame,
-  /// no window prior, no margin loss; the rest as the defaults.
+  /// no window prior, no exact-cost loss (regret or margin); the rest as the defaults.
   static TrainerConfig paperWorlds();
 };
 
