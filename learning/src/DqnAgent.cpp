@@ -20,6 +20,8 @@ void AgentConfig::validate() const {
   if (!(marginWeight >= 0.0 && marginWeight <= 1e3))
     throw std::invalid_argument("margin weight must be in [0, 1000]");
   if (!(margin > 0.0 && margin <= 1e3)) throw std::invalid_argument("margin must be in (0, 1000]");
+  if (!(labelVisitPenalty >= 0.0 && labelVisitPenalty <= 8.0))
+    throw std::invalid_argument("label visit penalty must be in [0, 8]");
   if (!(regretWeight >= 0.0 && regretWeight <= 1e3))
     throw std::invalid_argument("regret weight must be in [0, 1000]");
 }

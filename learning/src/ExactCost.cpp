@@ -51,4 +51,24 @@ MoveLabel OptimalMoveLabels::at(maps::Cell cell, int frame) const {
   return label;
 }
 
+MoveLabel OptimalMoveLabels::at(maps::Cell cell, int frame, const std::vector<std::uint16_t>& visits,
+                                double penalty) const {
+  MoveLabel label = at(cell, frame);
+  if (penalty == 0.0 || label.optimal == 0) return label;
+  double raised[kActions], best = kRegretCap;
+  for (int a = 0; a < kActions; ++a) {
+    const int w = worldAction(frame, a);
+    const int x = cell.x + maps::kMoveDx[w], y = cell.y + maps::kMoveDy[w];
+    const bool inside = x >= 0 && y >= 0 && x < grid_->width() && y < grid_->height();
+    raised[a] = label.regret[a] + (inside ? penalty * visits[grid_->index(x, y)] : 0.0);
+    best = std::min(best, raised[a]);
+  }
+  label.optimal = 0;
+  for (int a = 0; a < kActions; ++a) {
+    label.regret[a] = static_cast<float>(std::min(raised[a] - best, kRegretCap));
+    if (raised[a] <= best + 1e-9) label.optimal = static_cast<std::uint8_t>(label.optimal | (1u << a));
+  }
+  return label;
+}
+
 }  // namespace ompl_dqn::learning

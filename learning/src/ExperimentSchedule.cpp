@@ -34,6 +34,7 @@ const std::vector<AblationArm>& generalAblationArms() {
   static const std::vector<AblationArm> arms{
       {"regret-weight=0", [](TrainerConfig& c) { c.agent.regretWeight = 0.0; }},
       {"margin-loss", [](TrainerConfig& c) { c.agent.regretWeight = 0.0, c.agent.marginWeight = 10.0; }},
+      {"label-visit-penalty=0", [](TrainerConfig& c) { c.agent.labelVisitPenalty = 0.0; }},
       {"window-prior=off", [](TrainerConfig& c) { c.encoder.windowPrior = false; }},
       {"canonical-frame=off", [](TrainerConfig& c) { c.encoder.canonicalFrame = false; }}};
   return arms;

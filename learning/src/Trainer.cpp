@@ -144,7 +144,8 @@ EpisodeLog Trainer::runEpisode(const EpisodeSetting& setting) {
     const int a = s.agent.act(obs.data(), c.epsilon.value(s.progress.environmentSteps), c.epsilon.safeShare,
                               allowed, s.rng);
     const std::uint8_t code = screeningCode(grid, mdp.agent(), frame);
-    const MoveLabel label = labels ? labels->at(mdp.agent(), frame) : MoveLabel{};
+    const MoveLabel label =
+        labels ? labels->at(mdp.agent(), frame, mdp.visits(), c.agent.labelVisitPenalty) : MoveLabel{};
     const StepResult r = mdp.step(worldAction(frame, a));
     actions.push_back(worldAction(frame, a));
     const int nextFrame = s.encoder.encode(mdp, next.data());
@@ -172,7 +173,8 @@ EpisodeLog Trainer::runEpisode(const EpisodeSetting& setting) {
       polyakStep(s.progress.averaged, s.agent.online(), static_cast<float>(c.weightAverage));
   }
   if (c.hindsight && !row.success && mdp.agent() != setting.start)
-    storeHindsight(grid, setting.start, mdp.agent(), actions, c.mdp, c.nStep, s.encoder, s.store, labels);
+    storeHindsight(grid, setting.start, mdp.agent(), actions, c.mdp, c.nStep, s.encoder, s.store, labels,
+                   c.agent.labelVisitPenalty);
   row.steps = mdp.steps();
   row.meanLoss = tally.losses ? tally.lossSum / tally.losses : std::numeric_limits<double>::quiet_NaN();
   row.epsilon = c.epsilon.value(s.progress.environmentSteps);

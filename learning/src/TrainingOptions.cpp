@@ -388,6 +388,11 @@ std::vector<TrainingOption> makeTable() {
                    "weight of the regret loss: every move's score below the best optimal move's by its "
                    "exact cost regret in cells (same labels as the margin loss; 0: off)"));
   t.back().paper = "0";
+  t.push_back(real("label-visit-penalty", "label_visit_penalty", FIELD(agent.labelVisitPenalty), 0, 8, false,
+                   false, kLearner,
+                   "cells the exact-cost labels add per visit of a move's target cell, as the window prior's "
+                   "search does (0: labels ignore the visited cells)"));
+  t.back().paper = "0";
   t.push_back(real("epsilon-start", "epsilon_start", FIELD(epsilon.start), 0, 1, false, false, kLearner,
                    "initial exploration"));
   t.push_back(real("epsilon-end", "epsilon_end", FIELD(epsilon.end), 0, 1, false, false, kLearner,

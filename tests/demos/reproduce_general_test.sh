@@ -18,7 +18,7 @@ md=$tmp/r/RESULTS.md
 grep -q "^## Setting: general" "$md" || fail "no section for the general setting"
 grep -q "^## Setting: \(paper\|curriculum\|defaults\)" "$md" && fail "a setting that was not asked for has a section"
 for row in "general | uniform (1 seeds)" "general | screened (1 seeds)" "general | \*\*screened - uniform\*\* (paired)" \
-  "regret-weight=0 | screened (1 seeds)" "margin-loss | screened (1 seeds)" "window-prior=off | screened (1 seeds)" \
+  "regret-weight=0 | screened (1 seeds)" "margin-loss | screened (1 seeds)" "label-visit-penalty=0 | screened (1 seeds)" "window-prior=off | screened (1 seeds)" \
   "canonical-frame=off | screened (1 seeds)" "GridGreedy | (no learning)" "GridWindow | (no learning)" \
   "GridWindow penalty 0.5 | (no learning)"; do
   grep -q "^| $row |" "$md" || fail "no '$row' row"
@@ -32,11 +32,11 @@ grep -q "reproduce/figure3_general_mixture.png" "$md" || fail "no loss figure fo
 
 csv=$tmp/r/reproduce/runs.csv
 rows=$(wc -l <"$csv")
-[ "$rows" = 7 ] || fail "runs.csv has $rows lines, expected 7 (a header, 2 replays, 4 arms)"
+[ "$rows" = 8 ] || fail "runs.csv has $rows lines, expected 8 (a header, 2 replays, 5 arms)"
 head -1 "$csv" | grep -q ",complex_plain,complex_safeguards,simple_plain,simple_safeguards,random_safeguards,rooms_safeguards,mazes_safeguards,corridors_safeguards,offices_safeguards$" ||
   fail "runs.csv lacks the general columns: $(head -1 "$csv")"
 for run in general_mixture_uniform_s1,general general_mixture_screened_s1,general \
-  regret-weight_0_mixture_screened_s1,regret-weight=0 margin-loss_mixture_screened_s1,margin-loss window-prior_off_mixture_screened_s1,window-prior=off \
+  regret-weight_0_mixture_screened_s1,regret-weight=0 margin-loss_mixture_screened_s1,margin-loss label-visit-penalty_0_mixture_screened_s1,label-visit-penalty=0 window-prior_off_mixture_screened_s1,window-prior=off \
   canonical-frame_off_mixture_screened_s1,canonical-frame=off; do
   grep -q "^$run,mixture," "$csv" || fail "runs.csv has no row $run"
 done

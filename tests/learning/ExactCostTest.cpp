@@ -97,6 +97,35 @@ TEST(ExactCost, RegretsOfTheLabelAreEachMovesExtraCostCapped) {
   for (float r : goal.regret) EXPECT_EQ(r, 0.0f);
 }
 
+TEST(ExactCost, AVisitPenaltyRaisesTheRegretOfMovesIntoVisitedCells) {
+  // At (2, 3) SE and S tie (regret 0), E costs 4 - (2 + sqrt 2). With (2, 2), S's target, visited twice and a
+  // penalty of 0.5 a visit, S's regret becomes 1 and SE alone is optimal; the rest shift by nothing (SE stays
+  // the best at 0). Penalty 0 gives the plain label.
+  const maps::OccupancyGrid g = wallMap();
+  OptimalMoveLabels labels;
+  labels.reset(g, {3, 0});
+  std::vector<std::uint16_t> visits(static_cast<std::size_t>(g.width() * g.height()), 0);
+  visits[g.index(2, 2)] = 2;
+  const MoveLabel plain = labels.at({2, 3}, 0), charged = labels.at({2, 3}, 0, visits, 0.5);
+  EXPECT_EQ(plain.optimal, (1u << 3) | (1u << 4));
+  EXPECT_EQ(charged.optimal, 1u << 3);
+  EXPECT_FLOAT_EQ(charged.regret[3], 0.0f);
+  EXPECT_FLOAT_EQ(charged.regret[4], 1.0f);
+  EXPECT_FLOAT_EQ(charged.regret[2], plain.regret[2]);
+  const MoveLabel none = labels.at({2, 3}, 0, visits, 0.0);
+  EXPECT_EQ(none.optimal, plain.optimal);
+  for (int a = 0; a < kActions; ++a) EXPECT_EQ(none.regret[a], plain.regret[a]);
+  // The best penalised move is the new 0. From (2, 0) next to the goal: E (onto the goal, regret 0) visited
+  // 4 times costs 2; N to (2, 1) and NE to (3, 1) cost sqrt 2 more than E unpenalised, unvisited: they lead.
+  visits.assign(visits.size(), 0);
+  visits[g.index(3, 0)] = 4;
+  const MoveLabel near = labels.at({2, 0}, 0, visits, 0.5);
+  EXPECT_EQ(near.optimal, (1u << 0) | (1u << 1));
+  EXPECT_FLOAT_EQ(near.regret[1], 0.0f);
+  EXPECT_FLOAT_EQ(near.regret[0], 0.0f);
+  EXPECT_FLOAT_EQ(near.regret[2], float(2.0 - kS2));
+}
+
 TEST(ExactCost, LabelsEqualDijkstrasOptimalLengthsOnRandomWorlds) {
   maps::Rng rng(11);
   maps::GridSearch search;

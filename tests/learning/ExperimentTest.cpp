@@ -282,17 +282,18 @@ TEST(ExperimentReport, AblationTableListsTheDefaultsThenEachArm) {
 TEST(ExperimentSchedule, GeneralTrainsOncePerSeedAndReplayOnTheMixtureThenItsArms) {
   using ompl_dqn::learning::scheduleRuns;
   const auto runs = scheduleRuns(planOf({"general"}, 2, 1));
-  ASSERT_EQ(runs.size(), 4u + 4u);  // 2 replays x 2 seeds, not per kind; + 4 arms x 1 seed
+  ASSERT_EQ(runs.size(), 4u + 5u);  // 2 replays x 2 seeds, not per kind; + 5 arms x 1 seed
   EXPECT_EQ(runs[0].name(), "general_mixture_uniform_s1");
   EXPECT_EQ(runs[1].name(), "general_mixture_uniform_s2");
   EXPECT_EQ(runs[2].name(), "general_mixture_screened_s1");
   EXPECT_EQ(runs[4].name(), "regret-weight_0_mixture_screened_s1");
   EXPECT_EQ(runs[5].name(), "margin-loss_mixture_screened_s1");
-  EXPECT_EQ(runs[6].name(), "window-prior_off_mixture_screened_s1");
-  EXPECT_EQ(runs[7].name(), "canonical-frame_off_mixture_screened_s1");
+  EXPECT_EQ(runs[6].name(), "label-visit-penalty_0_mixture_screened_s1");
+  EXPECT_EQ(runs[7].name(), "window-prior_off_mixture_screened_s1");
+  EXPECT_EQ(runs[8].name(), "canonical-frame_off_mixture_screened_s1");
   EXPECT_EQ(scheduleRuns(planOf({"general"}, 2, 0)).size(), 4u);  // --ablation-seeds 0
-  // Each setting's arms follow it: 4 defaults + 4 defaults' arms + 2 general + 4 general arms.
-  EXPECT_EQ(scheduleRuns(planOf({"defaults", "general"}, 1, 1)).size(), 14u);
+  // Each setting's arms follow it: 4 defaults + 4 defaults' arms + 2 general + 5 general arms.
+  EXPECT_EQ(scheduleRuns(planOf({"defaults", "general"}, 1, 1)).size(), 15u);
   EXPECT_EQ(scheduleRuns(planOf({"paper", "curriculum", "defaults"}, 5)).size(), 72u);
 }
 
@@ -303,6 +304,7 @@ TEST(AblationArms, EachArmChangesOnlyWhatItNamesOfTheSettingItVaries) {
   const std::vector<std::pair<std::string, Entries>> expected{
       {"regret-weight=0", {{"regret_weight", "0"}}},
       {"margin-loss", {{"margin_weight", "10"}, {"regret_weight", "0"}}},
+      {"label-visit-penalty=0", {{"label_visit_penalty", "0"}}},
       {"window-prior=off", {{"window_prior", "0"}}},
       {"canonical-frame=off", {{"canonical_frame", "0"}}}};
   ASSERT_EQ(generalAblationArms().size(), expected.size());
@@ -329,7 +331,7 @@ TEST(AblationArms, EachArmChangesOnlyWhatItNamesOfTheSettingItVaries) {
     EXPECT_EQ(changed, 1) << arm.name;
   }
   EXPECT_EQ(findAblationArm("cap=2"), &ablationArms()[1]);
-  EXPECT_EQ(findAblationArm("window-prior=off"), &generalAblationArms()[2]);
+  EXPECT_EQ(findAblationArm("window-prior=off"), &generalAblationArms()[3]);
   EXPECT_EQ(findAblationArm("general"), nullptr);
 }
 

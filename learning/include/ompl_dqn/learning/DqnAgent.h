@@ -42,6 +42,9 @@ struct AgentConfig {
   /// \brief Weight of the regret loss (regretLoss()): every action's score below the best optimal one's by
   /// its exact-cost regret, on every labelled transition (0: off).
   double regretWeight{0.0};
+  /// \brief The exact-cost labels' visited-cell penalty (cells per visit of a move's target cell, as the
+  /// window prior's search charges; 0: the labels ignore the visited cells).
+  double labelVisitPenalty{0.0};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
 };

@@ -40,6 +40,10 @@ class OptimalMoveLabels {
   /// as the frame makes the set, and each frame action's regret (moveCosts() minus the cell's cost-to-go,
   /// at most kRegretCap; all kRegretCap where the goal cannot be reached, all 0 at the goal).
   MoveLabel at(maps::Cell cell, int frame) const;
+  /// \brief As at(), with \p penalty x the visits (\p visits, row-major over the grid) of each move's target
+  /// cell added to its regret, then the regrets shifted so that the best move's is 0 again; the optimal moves
+  /// are the best ones so penalised. \p penalty 0 gives at().
+  MoveLabel at(maps::Cell cell, int frame, const std::vector<std::uint16_t>& visits, double penalty) const;
 
  private:
   const maps::OccupancyGrid* grid_{nullptr};

@@ -69,8 +69,8 @@ TestedPolicy modelPolicy(const std::string& name, const DqnAgent& agent, const O
 /// penalty 0.5 (the same with a visited-cell penalty of 0.5 in its search).
 std::vector<TestedPolicy> controlPolicies(int windowRadius = 4);
 
-/// \brief The test seed of the general planner's query sets (never a training or validation seed; 2025 until the
-/// regret loss, whose choice was made on seed 77).
+/// \brief The test seed of the general planner's query sets (never a training or validation seed; 2025 until
+/// the regret loss, whose choice was made on seed 77).
 inline constexpr std::uint64_t kGeneralTestSeed = 2026;
 
 /// \brief \p count maps of \p family at \p side x \p side with one query each over free space, at least

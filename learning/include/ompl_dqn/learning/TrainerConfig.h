@@ -49,11 +49,14 @@ inline EncoderConfig generalEncoder() {
 }
 
 /// \brief The general planner's learner: DQN with the regret loss towards the grid's exact move costs
-/// (weight 10; chosen on evaluation maps, seed 77, against the large-margin loss at weight 10, which it beat
-/// on every map set: results/general/TARGETS.md lists both).
+/// (weight 10), whose labels charge visited cells as the window prior does (0.5 a visit). Both chosen on
+/// evaluation maps (ompl_dqn_targets --seed 77): the regret loss beat the large-margin loss at weight 10 on
+/// every map set; the visit penalty raised validation from 0.75 to 0.87 and beat the labels without it on 9
+/// of 13 sets. results/general/TARGETS.md lists each ablated.
 inline AgentConfig generalAgent() {
   AgentConfig a;
   a.regretWeight = 10.0;
+  a.labelVisitPenalty = kPriorVisitedPenalty;
   return a;
 }
 
