@@ -75,11 +75,17 @@ if(OMPL_DQN_BUILD_DEMOS)
                    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
   set_tests_properties(crafted_checkpoints_refused_on_resume PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
   set_tests_properties(interrupt PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
+  # Under the sanitizers (10-20 x slower) the two reproduce tests train and test at a smaller scale: the same
+  # runs, files and tables, fewer episodes and maps (REPRODUCE_TEST_SCALE=small in their scripts).
+  set(reproduce_env "${OMPL_DQN_TEST_ENV}")
+  if(OMPL_DQN_SANITIZE)
+    list(APPEND reproduce_env "REPRODUCE_TEST_SCALE=small")
+  endif()
   add_test(NAME reproduce_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/reproduce_test.sh $<TARGET_FILE:ompl_dqn>)
-  set_tests_properties(reproduce_quick PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
+  set_tests_properties(reproduce_quick PROPERTIES ENVIRONMENT "${reproduce_env}")
   add_test(NAME reproduce_general_setting_and_its_ablations
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/reproduce_general_test.sh $<TARGET_FILE:ompl_dqn>)
-  set_tests_properties(reproduce_general_setting_and_its_ablations PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
+  set_tests_properties(reproduce_general_setting_and_its_ablations PROPERTIES ENVIRONMENT "${reproduce_env}")
 endif()
 
 if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE)

@@ -3,6 +3,7 @@
 # general setting's section of RESULTS.md has a row for each replay, the paired difference, every ablation
 # arm and the three controls, each row as many cells as the header; runs.csv has the 5 runs with the general
 # columns; a second invocation retrains nothing. The numbers themselves are measurements and are not checked.
+# REPRODUCE_TEST_SCALE=small (the sanitized build): the same runs on fewer episodes and maps.
 set -u
 bin="$1"
 tmp=$(mktemp -d)
@@ -11,6 +12,8 @@ fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 tiny=(--settings general --seeds 1 --ablation-seeds 1 --episodes 40 --test-maps 20 --family-maps 10
   --eval-maps 10 --eval-every 20 --jobs 2 --output "$tmp/r")
+[ "${REPRODUCE_TEST_SCALE:-}" = small ] && tiny=(--settings general --seeds 1 --ablation-seeds 1 --episodes 10
+  --test-maps 5 --family-maps 3 --eval-maps 3 --eval-every 10 --jobs 2 --output "$tmp/r")
 
 "$bin" reproduce "${tiny[@]}" >"$tmp/out" 2>"$tmp/err" || { fail "reproduce --settings general"; cat "$tmp/err"; }
 md=$tmp/r/RESULTS.md

@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # `ompl_dqn reproduce --quick` in two shards, then the collecting run: every file is written, the shards'
 # runs are reused (nothing retrained), and each table in RESULTS.md is well formed. The numbers themselves are
-# measurements and are not checked here.
+# measurements and are not checked here. REPRODUCE_TEST_SCALE=small (the sanitized build) trains and tests
+# the same runs on fewer episodes and maps.
 set -u
 bin="$1"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+scale=()
+[ "${REPRODUCE_TEST_SCALE:-}" = small ] && scale=(--episodes 60 --test-maps 20 --eval-maps 10 --eval-every 30)
 
 for shard in 0/2 1/2; do
-  "$bin" reproduce --quick --shard "$shard" --output "$tmp/r" >"$tmp/out" 2>"$tmp/err" || { fail "shard $shard"; cat "$tmp/err"; }
+  "$bin" reproduce --quick "${scale[@]}" --shard "$shard" --output "$tmp/r" >"$tmp/out" 2>"$tmp/err" || { fail "shard $shard"; cat "$tmp/err"; }
 done
 [ ! -e "$tmp/r/RESULTS.md" ] || fail "a shard wrote RESULTS.md"
-"$bin" reproduce --quick --output "$tmp/r" >"$tmp/out" 2>"$tmp/err" || { fail "collecting run"; cat "$tmp/err"; }
+"$bin" reproduce --quick "${scale[@]}" --output "$tmp/r" >"$tmp/out" 2>"$tmp/err" || { fail "collecting run"; cat "$tmp/err"; }
 grep -q " 0 to train" "$tmp/err" || { fail "the collecting run retrained shards' runs"; cat "$tmp/err"; }
 
 md=$tmp/r/RESULTS.md
