@@ -36,7 +36,9 @@ const std::vector<AblationArm>& generalAblationArms() {
       {"margin-loss", [](TrainerConfig& c) { c.agent.regretWeight = 0.0, c.agent.marginWeight = 10.0; }},
       {"label-visit-penalty=0", [](TrainerConfig& c) { c.agent.labelVisitPenalty = 0.0; }},
       {"window-prior=off", [](TrainerConfig& c) { c.encoder.windowPrior = false; }},
-      {"canonical-frame=off", [](TrainerConfig& c) { c.encoder.canonicalFrame = false; }}};
+      {"canonical-frame=off", [](TrainerConfig& c) { c.encoder.canonicalFrame = false; }},
+      {"step-cost=0.01", [](TrainerConfig& c) { c.mdp.stepCost = 0.01; }},
+      {"coarse-radius=2", [](TrainerConfig& c) { c.encoder.coarseRadius = 2; }}};
   return arms;
 }
 

@@ -13,6 +13,7 @@ void MdpConfig::validate() const {
   if (!(gamma > 0.0 && gamma <= 1.0)) throw std::invalid_argument("gamma must be in (0, 1]");
   if (!(progressScale >= 0.0) || !std::isfinite(progressScale))
     throw std::invalid_argument("progress scale must be >= 0");
+  if (!(stepCost >= 0.0 && stepCost <= 1.0)) throw std::invalid_argument("step cost must be in [0, 1]");
 }
 
 namespace {
@@ -61,6 +62,7 @@ StepResult GridMdp::step(int a) {
     r.terminal = r.collided = true;
   } else {
     agent_ = {from.x + maps::kMoveDx[a], from.y + maps::kMoveDy[a]};
+    r.stepCost = config_.stepCost * (maps::kMoveDx[a] != 0 && maps::kMoveDy[a] != 0 ? std::sqrt(2.0) : 1.0);
     std::uint16_t& v = visits_[grid_->index(agent_.x, agent_.y)];
     if (v < 65535) ++v;
     if (agent_ == goal_) {
@@ -69,6 +71,7 @@ StepResult GridMdp::step(int a) {
     } else {
       r.reward = shapedDistanceReward(agent_);
     }
+    r.reward -= r.stepCost;
   }
   if (config_.progressTerm) {
     // Phi is taken at the agent's actual cell after the move: 0 at the goal, and after a collision the cell

@@ -417,6 +417,9 @@ std::vector<TrainingOption> makeTable() {
   t.back().paper = "off";
   t.push_back(real("progress-scale", "progress_scale", FIELD(mdp.progressScale), 0, kBig, false, false,
                    kEnvironment, "k of the potential -k b / c"));
+  t.push_back(real("step-cost", "step_cost", FIELD(mdp.stepCost), 0, 1, false, false, kEnvironment,
+                   "reward paid per cell of path length by every move that does not collide (0: none)"));
+  t.back().paper = "0";
   t.push_back(choice(
       "potential", "", kEnvironment,
       "b of the potential: euclidean (as the crow flies) or geodesic (along the grid, training only)",

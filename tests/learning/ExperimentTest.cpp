@@ -282,7 +282,7 @@ TEST(ExperimentReport, AblationTableListsTheDefaultsThenEachArm) {
 TEST(ExperimentSchedule, GeneralTrainsOncePerSeedAndReplayOnTheMixtureThenItsArms) {
   using ompl_dqn::learning::scheduleRuns;
   const auto runs = scheduleRuns(planOf({"general"}, 2, 1));
-  ASSERT_EQ(runs.size(), 4u + 5u);  // 2 replays x 2 seeds, not per kind; + 5 arms x 1 seed
+  ASSERT_EQ(runs.size(), 4u + 7u);  // 2 replays x 2 seeds, not per kind; + 7 arms x 1 seed
   EXPECT_EQ(runs[0].name(), "general_mixture_uniform_s1");
   EXPECT_EQ(runs[1].name(), "general_mixture_uniform_s2");
   EXPECT_EQ(runs[2].name(), "general_mixture_screened_s1");
@@ -290,10 +290,12 @@ TEST(ExperimentSchedule, GeneralTrainsOncePerSeedAndReplayOnTheMixtureThenItsArm
   EXPECT_EQ(runs[5].name(), "margin-loss_mixture_screened_s1");
   EXPECT_EQ(runs[6].name(), "label-visit-penalty_0_mixture_screened_s1");
   EXPECT_EQ(runs[7].name(), "window-prior_off_mixture_screened_s1");
+  EXPECT_EQ(runs[9].name(), "step-cost_0.01_mixture_screened_s1");
+  EXPECT_EQ(runs[10].name(), "coarse-radius_2_mixture_screened_s1");
   EXPECT_EQ(runs[8].name(), "canonical-frame_off_mixture_screened_s1");
   EXPECT_EQ(scheduleRuns(planOf({"general"}, 2, 0)).size(), 4u);  // --ablation-seeds 0
-  // Each setting's arms follow it: 4 defaults + 4 defaults' arms + 2 general + 5 general arms.
-  EXPECT_EQ(scheduleRuns(planOf({"defaults", "general"}, 1, 1)).size(), 15u);
+  // Each setting's arms follow it: 4 defaults + 4 defaults' arms + 2 general + 7 general arms.
+  EXPECT_EQ(scheduleRuns(planOf({"defaults", "general"}, 1, 1)).size(), 17u);
   EXPECT_EQ(scheduleRuns(planOf({"paper", "curriculum", "defaults"}, 5)).size(), 72u);
 }
 
@@ -306,7 +308,9 @@ TEST(AblationArms, EachArmChangesOnlyWhatItNamesOfTheSettingItVaries) {
       {"margin-loss", {{"margin_weight", "10"}, {"regret_weight", "0"}}},
       {"label-visit-penalty=0", {{"label_visit_penalty", "0"}}},
       {"window-prior=off", {{"window_prior", "0"}}},
-      {"canonical-frame=off", {{"canonical_frame", "0"}}}};
+      {"canonical-frame=off", {{"canonical_frame", "0"}}},
+      {"step-cost=0.01", {{"step_cost", "0.01"}}},
+      {"coarse-radius=2", {{"coarse_radius", "2"}}}};
   ASSERT_EQ(generalAblationArms().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const AblationArm& arm = generalAblationArms()[i];

@@ -102,6 +102,33 @@ TEST(GridMdp, ProgressTermIsPotentialBased) {
   }
 }
 
+TEST(GridMdp, AStepCostChargesEachMoveItsLengthButNotACollision) {
+  maps::OccupancyGrid g(5, 5);
+  g.set(2, 2, maps::CellState::Occupied);
+  learning::MdpConfig c = plain();
+  c.stepCost = 0.1;
+  GridMdp m(g, {0, 0}, {4, 0}, c);  // c = 4
+  StepResult r = m.step(N);         // to (0, 1), straight: a = 1, b = sqrt(17)
+  EXPECT_NEAR(r.reward, 1.0 - (1.0 + std::sqrt(17.0)) / 4.0 - 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(r.stepCost, 0.1);
+  r = m.step(SE);  // to (1, 0), diagonal: on the start-goal line, (1) is 0
+  EXPECT_NEAR(r.reward, -0.1 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(r.stepCost, 0.1 * std::sqrt(2.0), 1e-12);
+  m.step(E);
+  m.step(E);
+  r = m.step(E);  // the goal: +1 less the move's cost
+  EXPECT_NEAR(r.reward, 0.9, 1e-12);
+  GridMdp blocked(g, {2, 1}, {4, 0}, c);
+  r = blocked.step(N);  // into (2, 2): -1, no step cost
+  EXPECT_TRUE(r.collided);
+  EXPECT_DOUBLE_EQ(r.reward, -1.0);
+  EXPECT_DOUBLE_EQ(r.stepCost, 0.0);
+  c.stepCost = 1.5;
+  EXPECT_THROW(GridMdp(g, {0, 0}, {4, 0}, c), std::invalid_argument);
+  c.stepCost = -0.1;
+  EXPECT_THROW(GridMdp(g, {0, 0}, {4, 0}, c), std::invalid_argument);
+}
+
 TEST(GridMdp, RejectsBadEndpointsAndOptions) {
   maps::OccupancyGrid g(3, 3);
   g.set(1, 1, maps::CellState::Occupied);

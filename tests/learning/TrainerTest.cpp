@@ -182,10 +182,11 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_EQ(p.agent.labelVisitPenalty, 0.0);
   EXPECT_FALSE(p.encoder.canonicalFrame);
   EXPECT_FALSE(p.encoder.windowPrior);
+  EXPECT_EQ(p.mdp.stepCost, 0.0);
   EXPECT_EQ(p.maps.mapSet, "paper");
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 17);
+  EXPECT_EQ(paperOptions, 18);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
@@ -202,7 +203,7 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("distance_scale"), "32");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 56u);
+  EXPECT_EQ(d.size(), 57u);
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {

@@ -25,6 +25,10 @@ struct MdpConfig {
   /// \brief Measure b of the potential along the grid (the optimal path length to the goal) instead of as the
   /// crow flies. Still potential-based; it only needs the map at training time, never at test time.
   bool geodesicPotential{false};
+  /// \brief A cost per unit of path length: every move that does not collide pays stepCost times its length
+  /// (1 for a straight move, sqrt 2 for a diagonal) on top of reward (1), so that shorter paths earn more.
+  /// 0 (the paper's): none.
+  double stepCost{0.0};
   /// \brief Discount used by the progress term (the learner's gamma).
   double gamma{0.97};
   /// \brief Throws std::invalid_argument naming the option.
@@ -35,6 +39,7 @@ struct MdpConfig {
 struct StepResult {
   double reward{0.0};       ///< Reward (1), plus the progress term when enabled.
   double progress{0.0};     ///< The progress term alone (0 when disabled).
+  double stepCost{0.0};     ///< The step cost paid (already in reward; 0 when disabled or on a collision).
   bool terminal{false};     ///< Goal reached or collision: the target does not bootstrap.
   bool truncated{false};    ///< Step limit reached: the episode ends, the target bootstraps.
   bool reachedGoal{false};  ///< The move entered the goal cell.
