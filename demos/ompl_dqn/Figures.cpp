@@ -222,18 +222,19 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
                           const std::vector<plugin::RunRecord>& runs,
                           const std::vector<std::string>& planners) {
   const int n = static_cast<int>(planners.size());
-  const double panelW = std::max(320, 70 * n), panelH = 300, left = 70, top = 50, bottom = 90, gap = 90;
+  const double panelW = std::max(320, 70 * n), panelH = 300, left = 70, top = 66, bottom = 90, gap = 90;
   const int W = static_cast<int>(left + 2 * panelW + gap + 20), H = static_cast<int>(top + panelH + bottom);
   Canvas canvas(W, H, title);
   cairo_t* cr = canvas.cr();
 
-  std::vector<std::vector<double>> times(n);
+  std::vector<std::vector<double>> times(n), solveTimes(n);
   std::vector<double> success(n, 0.0);
   std::vector<int> count(n, 0);
   for (const auto& r : runs)
     for (int i = 0; i < n; ++i)
       if (r.planner == planners[i]) {
         times[i].push_back(std::max(r.time, 1e-6) * 1e3);
+        solveTimes[i].push_back(std::max(r.solveTime, 1e-6) * 1e3);
         success[i] += r.success;
         ++count[i];
       }
@@ -282,12 +283,13 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
     text(cr, x0 + slot * (i + 0.5), top + panelH * (1 - rate) - 4, s.str(), 0.5, 10);
   }
 
-  // Panel 2: time box plots on a log axis.
+  // Panel 2: time box plots on a log axis, OMPL's clock (pale, left) beside the planner's solve (right).
   x0 = left + panelW + gap;
   slot = axes(x0, "time per run (ms, log)");
   double lo = 1e9, hi = 1e-9;
-  for (const auto& t : times)
-    for (double v : t) lo = std::min(lo, v), hi = std::max(hi, v);
+  for (const auto* series : {&times, &solveTimes})
+    for (const auto& t : *series)
+      for (double v : t) lo = std::min(lo, v), hi = std::max(hi, v);
   if (lo > hi) lo = 1e-3, hi = 1.0;
   const double dlo = std::floor(std::log10(lo)), dhi = std::max(dlo + 1, std::ceil(std::log10(hi)));
   const auto ymap = [&](double v) { return top + panelH * (1 - (std::log10(v) - dlo) / (dhi - dlo)); };
@@ -302,13 +304,11 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
     s << std::pow(10.0, d);
     text(cr, x0 - 6, y + 4, s.str(), 1.0, 10);
   }
-  for (int i = 0; i < n; ++i) {
-    if (times[i].empty()) continue;
-    const double q1 = quantile(times[i], 0.25), q2 = quantile(times[i], 0.5), q3 = quantile(times[i], 0.75);
-    const double w0 = quantile(times[i], 0.0), w1 = quantile(times[i], 1.0);
-    const double cx = x0 + slot * (i + 0.5), bw = slot * 0.5;
-    const maps::Colour c = seriesColour(i);
-    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  const auto box = [&](const std::vector<double>& t, double cx, double bw, const maps::Colour& c, double pale) {
+    if (t.empty()) return;
+    const double q1 = quantile(t, 0.25), q2 = quantile(t, 0.5), q3 = quantile(t, 0.75);
+    const double w0 = quantile(t, 0.0), w1 = quantile(t, 1.0);
+    cairo_set_source_rgb(cr, c.r + (1 - c.r) * pale, c.g + (1 - c.g) * pale, c.b + (1 - c.b) * pale);
     cairo_rectangle(cr, cx - bw / 2, ymap(q3), bw, std::max(1.0, ymap(q1) - ymap(q3)));
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
@@ -322,7 +322,13 @@ void writeBenchmarkFigure(const std::string& file, const std::string& title,
     cairo_move_to(cr, cx - bw / 2, ymap(q2));
     cairo_line_to(cr, cx + bw / 2, ymap(q2));
     cairo_stroke(cr);
+  };
+  for (int i = 0; i < n; ++i) {
+    const double cx = x0 + slot * (i + 0.5), bw = slot * 0.3;
+    box(times[i], cx - bw * 0.55, bw, seriesColour(i), 0.6);
+    box(solveTimes[i], cx + bw * 0.55, bw, seriesColour(i), 0.0);
   }
+  text(cr, x0 + panelW, top - 22, "pale, left: OMPL's time; right: the planner's own solve", 1.0, 10);
   text(cr, x0 + panelW, top - 8, "box: quartiles, line: median, whiskers: min-max", 1.0, 10);
 
   canvas.save(file);

@@ -23,6 +23,7 @@
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 #include "ompl_dqn/plugin/PlannerFactory.h"
+#include "ompl_dqn/plugin/SolveTimer.h"
 
 namespace ompl_dqn::plugin {
 
@@ -157,7 +158,7 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
         if (!p->params().setParam(key, value))
           throw std::invalid_argument("benchmark: planner '" + name + "' has no parameter '" + key +
                                       "' that takes '" + value + "'");
-    b.addPlanner(p);
+    b.addPlanner(std::make_shared<SolveTimer>(p));
   }
 
   // Run i of every planner solves query i / runsPerQuery.
@@ -176,6 +177,7 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
     const std::size_t q = currentQuery[planner.get()];
     run["query INTEGER"] = std::to_string(q);
+    run["solve time REAL"] = std::to_string(static_cast<const SolveTimer&>(*planner).lastSolveSeconds());
     run["optimal length REAL"] = std::isfinite(optimal[q]) ? std::to_string(optimal[q]) : "inf";
     const bool exact = flag(run, "solved BOOLEAN") && !flag(run, "approximate solution BOOLEAN");
     const double len = real(run, "solution length REAL", std::numeric_limits<double>::quiet_NaN());
@@ -219,6 +221,7 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
       const bool exact = r.solved && !flag(run, "approximate solution BOOLEAN");
       r.strictlyCorrect = flag(run, "correct solution strict BOOLEAN");
       r.time = real(run, "time REAL", config.timeLimit);
+      r.solveTime = real(run, "solve time REAL", r.time);
       r.length = real(run, "solution length REAL", std::numeric_limits<double>::quiet_NaN());
       r.optimal = optimal[std::min(r.query, optimal.size() - 1)];
       r.success = exact && r.strictlyCorrect && std::isfinite(r.optimal);
@@ -236,11 +239,12 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
   for (const std::string& name : planners) {
     PlannerSummary s;
     s.planner = name;
-    std::vector<double> times, lengths, ratios, expansions;
+    std::vector<double> times, solveTimes, lengths, ratios, expansions;
     for (const RunRecord& r : runs) {
       if (r.planner != name) continue;
       ++s.runs;
       times.push_back(r.time);
+      solveTimes.push_back(r.solveTime);
       if (std::isfinite(r.expansions)) expansions.push_back(r.expansions);
       s.fallbackRuns += r.fallbackUsed;
       const bool exact = r.solved && std::isfinite(r.length);
@@ -252,6 +256,7 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
       if (std::isfinite(r.optimal) && r.optimal > 0.0) ratios.push_back(r.length / r.optimal);
     }
     s.medianTime = median(times);
+    s.medianSolveTime = median(solveTimes);
     s.medianLength = median(lengths);
     s.medianRatio = median(ratios);
     s.p95Ratio = percentile95(ratios);
@@ -266,15 +271,18 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
 std::string summaryMarkdown(const std::string& title, const std::vector<PlannerSummary>& summaries) {
   std::ostringstream md;
   md << "### " << title << "\n\n"
-     << "| planner | runs | success | median time (ms) | median length (m) | length / optimal | 95th pct | "
-        "incorrect paths | solutions of unsolvable queries |\n"
-     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+     << "| planner | runs | success | median time (ms) | median solve time (ms) | median length (m) | "
+        "length / optimal | 95th pct | incorrect paths | solutions of unsolvable queries |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const PlannerSummary& s : summaries)
     md << "| " << s.planner << " | " << s.runs << " | " << percent(s.successes, s.runs) << " | "
-       << fixed(1e3 * s.medianTime, 3) << " | " << fixed(s.medianLength, 2) << " | "
+       << fixed(1e3 * s.medianTime, 3) << " | " << fixed(1e3 * s.medianSolveTime, 3) << " | "
+       << fixed(s.medianLength, 2) << " | "
        << fixed(s.medianRatio, 3) << " | " << fixed(s.p95Ratio, 3) << " | " << s.incorrectPaths << " | "
        << s.falseSolutions << " |\n";
-  md << "\nSuccess: an exact solution, accepted by OMPL's `correct solution strict` check, of a query the "
+  md << "\nTime: OMPL's `time REAL`, the benchmark harness's clock around the run (it includes starting and "
+        "joining the termination-condition thread); solve time: the planner's own solve() (`solve time REAL`). "
+        "Success: an exact solution, accepted by OMPL's `correct solution strict` check, of a query the "
         "grid proves solvable. Length / optimal: median over successes of the solution length over the "
         "grid-optimal (8-connected, no corner cutting) length; 95th pct: its 95th percentile (nearest rank). "
         "Incorrect paths: exact solutions OMPL's strict check rejects. Solutions of unsolvable queries: "

@@ -80,6 +80,14 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM runs"), 18);
   EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM plannerConfigs"), 3);
   EXPECT_EQ(countRows(db, "SELECT COUNT(DISTINCT query) FROM runs"), 3);
+  // Every run carries the planner's own solve time beside OMPL's time.
+  EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM runs WHERE solve_time > 0"), 18);
+  for (const auto& run : r.runs) EXPECT_GT(run.solveTime, 0.0) << run.planner;
+  for (const auto& s : r.summaries) EXPECT_GT(s.medianSolveTime, 0.0) << s.planner;
+  // The wrapped planners' parameters reach the log: RRTConnect's range is among its settings.
+  EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM plannerConfigs WHERE name = 'geometric_RRTConnect' AND "
+                          "settings LIKE '%range%'"),
+            1);
 }
 
 TEST(GridBenchmark, RejectsMixedExtentsAndUnknownPlanners) {

@@ -72,7 +72,10 @@ struct RunRecord {
   bool success{false};          ///< Exact, strictly correct solution of a solvable query.
   bool solved{false};           ///< OMPL's "solved" (may be approximate).
   bool strictlyCorrect{false};  ///< OMPL's "correct solution strict".
-  double time{0.0};             ///< Seconds.
+  double time{0.0};             ///< Seconds, OMPL's "time REAL": the harness's clock around the run.
+  /// \brief Seconds inside the planner's own solve() ("solve time REAL", SolveTimer): without the
+  /// termination-condition thread the harness starts and joins around every run.
+  double solveTime{0.0};
   double length{0.0};           ///< Solution length in metres (when solved).
   double optimal{0.0};          ///< Grid-optimal length in metres (infinity when unsolvable).
   /// \brief Cells the planner expanded ("expansions INTEGER" of its PlannerData: GridAStar's search, a
@@ -88,7 +91,8 @@ struct PlannerSummary {
   std::size_t successes{0};       ///< Successful runs (RunRecord::success).
   std::size_t incorrectPaths{0};  ///< Exact solutions that OMPL did not find strictly correct.
   std::size_t falseSolutions{0};  ///< Exact solutions of queries the grid proves unsolvable.
-  double medianTime{0.0};         ///< Median time over all runs, seconds.
+  double medianTime{0.0};         ///< Median time over all runs, seconds (OMPL's clock).
+  double medianSolveTime{0.0};    ///< Median solve time over all runs, seconds (the planner's own).
   double medianLength{0.0};       ///< Median length over successes, metres (NaN when none).
   double medianRatio{0.0};        ///< Median length / optimum over successes (NaN when none).
   double p95Ratio{0.0};           ///< 95th percentile (nearest rank) of length / optimum over successes.
@@ -107,8 +111,9 @@ struct GridBenchmarkResult {
 };
 
 /// \brief Runs the experiment: one OMPL Benchmark whose runs walk through the queries (the pre-run event
-/// installs query i / runsPerQuery for run i), so that one log holds the whole map set. Each run also
-/// records "query INTEGER", "optimal length REAL" (metres) and "length ratio REAL" in the log.
+/// installs query i / runsPerQuery for run i), so that one log holds the whole map set. Every planner runs
+/// inside a SolveTimer. Each run also records "query INTEGER", "optimal length REAL" (metres), "length ratio
+/// REAL" and "solve time REAL" (seconds inside the planner's solve(), beside OMPL's "time REAL") in the log.
 GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const PathCallback& onPath = {});
 
 /// \brief Summaries of \p runs for \p planners (in that order).
