@@ -51,7 +51,8 @@ ompl_dqn_test(test_plugin
   plugin/RolloutPlannersTest.cpp
   plugin/RunProgramTest.cpp
   plugin/ShippedModelTest.cpp
-  plugin/SolveTimerTest.cpp)
+  plugin/SolveTimerTest.cpp
+  plugin/PlannerFactoryTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
 target_compile_definitions(test_plugin PRIVATE OMPL_DQN_SOURCE_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
 

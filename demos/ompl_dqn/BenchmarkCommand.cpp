@@ -149,11 +149,6 @@ struct Experiment {
   std::map<std::string, std::map<std::string, std::string>> parameters;
 };
 
-std::string lowerCase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 void addExperimentPlanner(const std::string& file, const std::string& name, const std::string& value,
                           Experiment& x) {
   std::map<std::string, std::string> params;
@@ -171,11 +166,13 @@ void addExperimentPlanner(const std::string& file, const std::string& name, cons
     params.erase("model");
   } else {
     // TYPE or TYPE_SUFFIX: a second instance of a type under its own name (gridwindow_penalty = ...).
-    for (const auto& n : plugin::plannerNames()) {
-      const std::string type = lowerCase(n);
-      if (lower == type || lower.rfind(type + "_", 0) == 0) x.types[name] = n;
-    }
-    if (!x.types.count(name)) throw maps::FormatError(file, "unknown planner '" + name + "' in [planner]");
+    std::optional<std::string> type = plugin::canonicalPlannerName(name);
+    for (std::size_t u = name.find('_'); !type && u != std::string::npos; u = name.find('_', u + 1))
+      type = plugin::canonicalPlannerName(name.substr(0, u));
+    if (!type)
+      throw maps::FormatError(file, "unknown planner '" + name + "' in [planner] (known: " +
+                                        plugin::knownPlannerList() + ", or dqn with a model)");
+    x.types[name] = *type;
   }
   if (std::find(x.planners.begin(), x.planners.end(), name) != x.planners.end())
     throw maps::FormatError(file, "planner '" + name + "' is listed twice in [planner]");
@@ -246,7 +243,7 @@ void checkOutputPrefix(const std::string& prefix) {
 
 int benchmarkCommand(const std::vector<std::string>& args) {
   std::string plannerList;
-  for (const auto& p : plugin::plannerNames()) plannerList += (plannerList.empty() ? "" : ",") + p;
+  for (const auto& p : plugin::defaultBenchmarkPlanners()) plannerList += (plannerList.empty() ? "" : ",") + p;
   po::options_description maps("Map set (one of --map, --random or --family)");
   maps.add_options()("map", po::value<std::string>(), "a map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
       "scen", po::value<std::string>(), "MovingAI .scen: take start and goal from its lines");

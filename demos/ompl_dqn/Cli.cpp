@@ -1,5 +1,7 @@
 #include "Cli.h"
 
+#include <algorithm>
+#include <cctype>
 #include <fcntl.h>
 #include <ompl/util/Console.h>
 #include <unistd.h>
@@ -119,6 +121,11 @@ maps::Cell parseCell(const std::string& option, const std::string& text) {
   if (!(s >> x >> comma >> y) || comma != ',' || !(s >> std::ws).eof())
     throw UsageError("--" + option + " expects X,Y (cell column and row), got '" + text + "'");
   return {x, y};
+}
+
+std::string lowerCase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
 }
 
 std::vector<std::string> splitCommaList(const std::string& text) {

@@ -48,6 +48,9 @@ maps::Cell parseCell(const std::string& option, const std::string& text);
 /// "a,b,,c" -> {a, b, c}: the items of a comma-separated option value, empty ones dropped.
 std::vector<std::string> splitCommaList(const std::string& text);
 
+/// \brief \p s in lower case (ASCII).
+std::string lowerCase(std::string s);
+
 /// "i/n" with 0 <= i < n; throws UsageError.
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 

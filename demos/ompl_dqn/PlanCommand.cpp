@@ -69,12 +69,14 @@ int planCommand(const std::vector<std::string>& args) {
     return 0;
   if (vm.count("map") == vm.count("random")) throw UsageError("give exactly one of --map FILE or --random N");
   if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
-  const std::string plannerName = vm["planner"].as<std::string>();
-  const std::vector<std::string> known = plugin::plannerNames();
-  if (plannerName != "DQN" && std::find(known.begin(), known.end(), plannerName) == known.end()) {
-    std::string list = "DQN";
-    for (const std::string& n : known) list += ", " + n;
-    throw UsageError("--planner: unknown planner '" + plannerName + "' (known: " + list + ")");
+  std::string plannerName = vm["planner"].as<std::string>();
+  if (lowerCase(plannerName) == "dqn") {
+    plannerName = "DQN";
+  } else if (const auto canonical = plugin::canonicalPlannerName(plannerName)) {
+    plannerName = *canonical;
+  } else {
+    throw UsageError("--planner: unknown planner '" + plannerName + "' (known: DQN, " +
+                     plugin::knownPlannerList() + "; names are matched case-insensitively)");
   }
   const std::string fallback = vm["fallback"].as<std::string>();
   if (fallback != "none" && fallback != "search") throw UsageError("--fallback must be none or search");

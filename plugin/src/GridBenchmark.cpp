@@ -56,17 +56,15 @@ void GridBenchmarkConfig::validate() const {
     if (!q.grid->inBounds(q.start) || !q.grid->inBounds(q.goal))
       throw std::invalid_argument("benchmark: start or goal outside the map in query '" + q.label + "'");
   }
-  const auto names = plannerNames();
   const auto lower = [](std::string s) {
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
     return s;
   };
   for (const auto& [model, file] : models)
-    for (const std::string& n : names)
-      if (lower(n) == lower(model) || lower(n) == lower(model + "_plain"))
-        throw std::invalid_argument("benchmark: the model name '" + model + "' collides with the planner '" +
-                                    n +
-                                    "' (names are compared case-insensitively): give the model another name");
+    if (const auto planner = canonicalPlannerName(model))
+      throw std::invalid_argument("benchmark: the model name '" + model + "' collides with the planner '" +
+                                  *planner +
+                                  "' (names are compared case-insensitively): give the model another name");
   for (std::size_t i = 0; i < planners.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (lower(planners[i]) == lower(planners[j]))
@@ -75,8 +73,9 @@ void GridBenchmarkConfig::validate() const {
   for (const std::string& p : planners) {
     const auto t = types.find(p);
     const std::string& type = t == types.end() ? p : t->second;
-    if (std::find(names.begin(), names.end(), type) == names.end() && modelOf(p).empty())
-      throw std::invalid_argument("benchmark: unknown planner '" + type + "'");
+    if (!canonicalPlannerName(type) && modelOf(p).empty())
+      throw std::invalid_argument("benchmark: unknown planner '" + type + "' (known: " + knownPlannerList() +
+                                  "; a learned planner is named by its model)");
   }
 }
 

@@ -8,8 +8,9 @@
 /// SolveTimer measures only the wrapped planner's solve(ptc) with a steady clock, so that planners that
 /// finish in microseconds can be compared by what they do.
 
-#include <chrono>
 #include <ompl/base/Planner.h>
+
+#include <chrono>
 
 namespace ompl_dqn::plugin {
 
