@@ -4,12 +4,13 @@
 
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/ModelFile.h"
+#include "CheckedParam.h"
 
 namespace ompl_dqn::plugin {
 
 DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name)
     : RolloutPlanner(si, name) {
-  declareParam<std::string>("model", this, &DQNPlanner::setModel, &DQNPlanner::getModel);
+  declareCheckedParam<std::string>(params_, "model", this, &DQNPlanner::setModel, &DQNPlanner::getModel);
 }
 
 void DQNPlanner::setModel(const std::string& file) {

@@ -2,6 +2,7 @@
 
 #include "ompl_dqn/plugin/GridAStar.h"
 #include "ompl_dqn/plugin/GridDijkstra.h"
+#include "CheckedParam.h"
 
 namespace ompl_dqn::plugin {
 
@@ -9,7 +10,8 @@ GridDijkstra::GridDijkstra(const ompl::base::SpaceInformationPtr& si)
     : GridSearchPlanner(si, "GridDijkstra", 0.0) {}
 
 GridAStar::GridAStar(const ompl::base::SpaceInformationPtr& si) : GridSearchPlanner(si, "GridAStar", 1.0) {
-  declareParam<double>("weight", this, &GridAStar::setWeight, &GridAStar::getWeight, "1.:0.1:10.");
+  declareCheckedParam<double>(params_, "weight", this, &GridAStar::setWeight, &GridAStar::getWeight,
+                              "1.:0.1:10.");
 }
 
 void GridAStar::setWeight(double weight) {

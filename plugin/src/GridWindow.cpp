@@ -3,14 +3,15 @@
 #include <ompl/util/Exception.h>
 
 #include <stdexcept>
+#include "CheckedParam.h"
 
 namespace ompl_dqn::plugin {
 
 GridWindow::GridWindow(const ompl::base::SpaceInformationPtr& si)
     : RolloutPlanner(si, "GridWindow"), window_(radius_, penalty_) {
-  declareParam<int>("radius", this, &GridWindow::setRadius, &GridWindow::getRadius, "1:1:32");
-  declareParam<double>("visited_penalty", this, &GridWindow::setVisitedPenalty,
-                       &GridWindow::getVisitedPenalty, "0.:0.1:100.");
+  declareCheckedParam<int>(params_, "radius", this, &GridWindow::setRadius, &GridWindow::getRadius, "1:1:32");
+  declareCheckedParam<double>(params_, "visited_penalty", this, &GridWindow::setVisitedPenalty,
+                              &GridWindow::getVisitedPenalty, "0.:0.1:100.");
 }
 
 void GridWindow::setRadius(int radius) { rebuild(radius, penalty_); }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "CheckedParam.h"
 #include "QueryEndpoints.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 
@@ -20,20 +21,20 @@ RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::str
   specs_.approximateSolutions = true;
   specs_.optimizingPaths = false;
   specs_.directed = false;
-  declareParam<int>("max_steps", this, &RolloutPlanner::setMaxSteps, &RolloutPlanner::getMaxSteps,
-                    "0:1:1000000");
-  declareParam<bool>("mask_invalid", this, &RolloutPlanner::setMaskInvalid, &RolloutPlanner::getMaskInvalid,
-                     "0,1");
-  declareParam<bool>("avoid_revisits", this, &RolloutPlanner::setAvoidRevisits,
-                     &RolloutPlanner::getAvoidRevisits, "0,1");
-  declareParam<std::string>("fallback", this, &RolloutPlanner::setFallback, &RolloutPlanner::getFallback,
-                            "none,search");
-  declareParam<double>("fallback_weight", this, &RolloutPlanner::setFallbackWeight,
-                       &RolloutPlanner::getFallbackWeight, "1.:0.1:10.");
-  declareParam<double>("detour_limit", this, &RolloutPlanner::setDetourLimit, &RolloutPlanner::getDetourLimit,
-                       "0.:0.1:100.");
-  declareParam<double>("cell_size", this, &RolloutPlanner::setCellSize, &RolloutPlanner::getCellSize,
-                       "0.:0.01:100.");
+  declareCheckedParam<int>(params_, "max_steps", this, &RolloutPlanner::setMaxSteps,
+                           &RolloutPlanner::getMaxSteps, "0:1:1000000");
+  declareCheckedParam<bool>(params_, "mask_invalid", this, &RolloutPlanner::setMaskInvalid,
+                            &RolloutPlanner::getMaskInvalid, "0,1");
+  declareCheckedParam<bool>(params_, "avoid_revisits", this, &RolloutPlanner::setAvoidRevisits,
+                            &RolloutPlanner::getAvoidRevisits, "0,1");
+  declareCheckedParam<std::string>(params_, "fallback", this, &RolloutPlanner::setFallback,
+                                   &RolloutPlanner::getFallback, "none,search");
+  declareCheckedParam<double>(params_, "fallback_weight", this, &RolloutPlanner::setFallbackWeight,
+                              &RolloutPlanner::getFallbackWeight, "1.:0.1:10.");
+  declareCheckedParam<double>(params_, "detour_limit", this, &RolloutPlanner::setDetourLimit,
+                              &RolloutPlanner::getDetourLimit, "0.:0.1:100.");
+  declareCheckedParam<double>(params_, "cell_size", this, &RolloutPlanner::setCellSize,
+                              &RolloutPlanner::getCellSize, "0.:0.01:100.");
 }
 
 void RolloutPlanner::setMaxSteps(int steps) {

@@ -111,8 +111,9 @@ TEST(GridPlanners, PlannerDataAndParameters) {
   EXPECT_TRUE(planner->params().hasParam("weight"));
   EXPECT_TRUE(planner->params().setParam("weight", "2.5"));
   EXPECT_DOUBLE_EQ(planner->getWeight(), 2.5);
-  EXPECT_THROW(planner->params().setParam("weight", "0.5"), ompl::Exception);
+  EXPECT_FALSE(planner->params().setParam("weight", "0.5"));  // OMPL's convention: false, no exception
   EXPECT_DOUBLE_EQ(planner->getWeight(), 2.5);
+  EXPECT_THROW(planner->setWeight(0.5), ompl::Exception);
 }
 
 TEST(GridPlanners, SetupRejectsForeignValidityCheckers) {

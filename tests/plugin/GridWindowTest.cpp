@@ -22,8 +22,8 @@ TEST(GridWindow, IsInTheFactoryWithItsParameters) {
   EXPECT_EQ(p->params().getParam("radius")->getValue(), "4");
   EXPECT_TRUE(p->params().setParam("radius", "3"));
   EXPECT_TRUE(p->params().setParam("visited_penalty", "0.5"));
-  EXPECT_THROW(p->params().setParam("radius", "0"), ompl::Exception);
-  EXPECT_THROW(p->params().setParam("visited_penalty", "-1"), ompl::Exception);
+  EXPECT_FALSE(p->params().setParam("radius", "0"));
+  EXPECT_FALSE(p->params().setParam("visited_penalty", "-1"));
   EXPECT_EQ(p->params().getParam("radius")->getValue(), "3");
   EXPECT_TRUE(p->params().hasParam("fallback"));
   ss->setPlanner(p);

@@ -153,6 +153,15 @@ TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
   EXPECT_THROW(planner->setModel(dir.write("bad.model", "not a model")), ompl::Exception);
   EXPECT_TRUE(planner->params().setParam("model", dir.file("tiny.model")));
   EXPECT_TRUE(planner->params().setParam("fallback", "search"));
+  // OMPL's ParamSet convention: a bad value makes setParam return false and leaves the parameter as it was;
+  // nothing is thrown (the C++ setters still throw for direct callers).
+  EXPECT_FALSE(planner->params().setParam("fallback", "bogus"));
+  EXPECT_EQ(planner->getFallback(), "search");
+  EXPECT_FALSE(planner->params().setParam("fallback_weight", "0.5"));
+  EXPECT_FALSE(planner->params().setParam("max_steps", "many"));
+  EXPECT_FALSE(planner->params().setParam("model", dir.file("missing.model")));
+  EXPECT_FALSE(planner->params().setParam("cell_size", "-1"));
+  EXPECT_THROW(planner->setFallback("bogus"), ompl::Exception);
   ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(ss->getSolutionPath().check());
   ss->clear();  // keeps the model
