@@ -379,6 +379,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   } else {
     const std::string file = vm["map"].as<std::string>();
     maps::LoadedMap m = maps::loadMap(file, projectionFrom(vm));
+    reportProjection(file, m);
     auto grid = std::make_shared<const maps::OccupancyGrid>(std::move(m.grid));
     const std::string name = std::filesystem::path(file).filename().string();
     if (endpoints) {

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -123,6 +124,26 @@ maps::Cell parseCell(const std::string& option, const std::string& text) {
   return {x, y};
 }
 
+void reportProjection(const std::string& file, const maps::LoadedMap& map) {
+  if (!map.band) return;
+  const maps::ZBandUsed& b = *map.band;
+  std::ostringstream m;
+  m.precision(4);
+  if (b.floorDetected)
+    m << file << ": floor found at z = " << b.floorTop << " m; z band [" << b.zmin << ", " << b.zmax
+      << ") m (--zmin/--zmax to choose another)";
+  else if (std::isinf(b.zmin) && std::isinf(b.zmax))
+    m << file << ": no floor found; projected over the whole height (--zmin/--zmax to choose a band)";
+  else
+    m << file << ": z band [" << b.zmin << ", " << b.zmax << ") m";
+  std::cerr << m.str() << "\n";
+  if (b.known > 0 && static_cast<double>(b.free) < 0.05 * static_cast<double>(b.known))
+    std::cerr << file << ": warning: only " << b.free << " of the " << b.known
+              << " observed cells are free in this band: the floor or the ceiling may fill it (try --zmin/--zmax)\n";
+  else if (b.known == 0)
+    std::cerr << file << ": warning: no observed cell in this band\n";
+}
+
 std::string lowerCase(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
@@ -151,9 +172,13 @@ po::options_description projectionOptions() {
   o.add_options()(
       "max-cells", po::value<long long>()->default_value(static_cast<long long>(maps::kDefaultMaxGridCells)),
       ("largest grid any map reader allocates, cells, in [1, 2^31]; larger maps are refused before "
-       "they are read (default 2^24: 4096 x 4096)"))("zmin", po::value<double>(),
-                                                     "lower end of the z band, metres (default: no limit)")(
-      "zmax", po::value<double>(), "upper end of the z band, metres, exclusive (default: no limit)")(
+       "they are read (default 2^24: 4096 x 4096)"))(
+      "zmin", po::value<double>(),
+      "lower end of the z band, metres (default: the top of the floor found in the map, or no limit when it "
+      "has none)")("zmax", po::value<double>(),
+                   "upper end of the z band, metres, exclusive (default: the floor's top + --robot-height)")(
+      "robot-height", po::value<double>()->default_value(1.0),
+      "without --zmin/--zmax: the band reaches this far above the detected floor, metres")(
       "unknown-free", po::bool_switch(), "treat never-observed cells as free (default: obstacles)")(
       "inflate", po::value<double>()->default_value(0.0), "inflate obstacles by this robot radius, metres");
   return o;
@@ -163,12 +188,14 @@ maps::OctoMapProjection projectionFrom(const po::variables_map& vm) {
   maps::OctoMapProjection p;
   if (vm.count("zmin")) p.zmin = vm["zmin"].as<double>();
   if (vm.count("zmax")) p.zmax = vm["zmax"].as<double>();
+  p.detectFloor = !vm.count("zmin") && !vm.count("zmax");
+  p.robotHeight = vm["robot-height"].as<double>();
   p.unknownAsFree = vm["unknown-free"].as<bool>();
   p.inflateRadius = vm["inflate"].as<double>();
   try {
     p.validate();
   } catch (const maps::InvalidArgument& e) {
-    throw UsageError(std::string("--zmin/--zmax/--inflate: ") + e.what());
+    throw UsageError(std::string("--zmin/--zmax/--robot-height/--inflate: ") + e.what());
   }
   const long long cells = vm["max-cells"].as<long long>();
   if (cells < 1 || cells > static_cast<long long>(maps::kMaxGridCellsCeiling))

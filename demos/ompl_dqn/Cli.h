@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ompl_dqn/maps/OccupancyGrid.h"
+#include "ompl_dqn/maps/MapFile.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 
 namespace ompl_dqn::cli {
@@ -47,6 +48,11 @@ maps::Cell parseCell(const std::string& option, const std::string& text);
 
 /// "a,b,,c" -> {a, b, c}: the items of a comma-separated option value, empty ones dropped.
 std::vector<std::string> splitCommaList(const std::string& text);
+
+/// \brief Prints on stderr the z band an OctoMap \p map of \p file was projected with (and whether it came from
+/// a detected floor), and a warning when less than 5 % of its observed cells are free; nothing for other
+/// formats.
+void reportProjection(const std::string& file, const maps::LoadedMap& map);
 
 /// \brief \p s in lower case (ASCII).
 std::string lowerCase(std::string s);

@@ -29,6 +29,7 @@ int convertCommand(const std::vector<std::string>& args) {
     throw UsageError("OUTPUT must end in .yaml (PGM+YAML) or .png, got '" + output + "'");
   checkOutputFile("OUTPUT", output);
   const maps::LoadedMap m = maps::loadMap(input, projectionFrom(vm));
+  reportProjection(input, m);
   if (ext == ".png") {
     maps::RenderOptions r;
     r.cellPixels = static_cast<int>(vm["cell-pixels"].as<long long>());

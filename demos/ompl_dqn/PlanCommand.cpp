@@ -114,6 +114,7 @@ int planCommand(const std::vector<std::string>& args) {
             std::to_string(static_cast<std::uint64_t>(vm["seed"].as<long long>()));
   } else {
     maps::LoadedMap m = maps::loadMap(vm["map"].as<std::string>(), projectionFrom(vm));
+    reportProjection(vm["map"].as<std::string>(), m);
     grid = std::make_shared<maps::OccupancyGrid>(std::move(m.grid));
     start = m.start;
     goal = m.goal;

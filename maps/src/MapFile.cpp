@@ -20,7 +20,9 @@ LoadedMap loadMap(const std::string& file, const OctoMapProjection& projection) 
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   LoadedMap m;
   if (ext == ".bt" || ext == ".ot") {
-    m.grid = readOctoMap(file, projection);
+    ZBandUsed band;
+    m.grid = readOctoMap(file, projection, &band);
+    m.band = band;
     return m;  // projection already applied unknown handling and inflation
   }
   if (ext == ".yaml" || ext == ".yml") {

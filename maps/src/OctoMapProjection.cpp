@@ -32,6 +32,41 @@ void OctoMapProjection::validate() const {
     m << "inflation radius must be in [0, " << kMaxInflateRadius << "] m, got " << inflateRadius;
     throw InvalidArgument(m.str());
   }
+  if (!(robotHeight > 0.0 && robotHeight <= kMaxInflateRadius)) {
+    std::ostringstream m;
+    m << "robot height must be in (0, " << kMaxInflateRadius << "] m, got " << robotHeight;
+    throw InvalidArgument(m.str());
+  }
+}
+
+double detectFloorTop(const std::vector<LeafSlab>& leaves, double resolution, double minz, double maxz,
+                      double footprint) {
+  if (!(resolution > 0.0) || !(maxz > minz)) return std::numeric_limits<double>::quiet_NaN();
+  // A tree is at most 2^16 voxels high: the layer count is bounded before the histograms are allocated.
+  const double layersReal = std::ceil((maxz - minz) / resolution - 1e-6);
+  if (!(layersReal >= 1.0 && layersReal <= 65536.0)) return std::numeric_limits<double>::quiet_NaN();
+  const auto layers = static_cast<std::size_t>(layersReal);
+  std::vector<double> occupiedArea(layers, 0.0), knownArea(layers, 0.0);
+  for (const LeafSlab& l : leaves) {
+    const double n = l.size / resolution;
+    const long k0 = std::lround((l.zBottom - minz) / resolution);
+    const long k1 = k0 + std::lround(n);
+    for (long k = std::max(0L, k0); k < std::min(static_cast<long>(layers), k1); ++k) {
+      knownArea[static_cast<std::size_t>(k)] += n * n;
+      if (l.occupied) occupiedArea[static_cast<std::size_t>(k)] += n * n;
+    }
+  }
+  const auto floorLike = [&](std::size_t k) {
+    return occupiedArea[k] >= 0.5 * knownArea[k] && occupiedArea[k] >= 0.05 * footprint;
+  };
+  for (std::size_t k = 0; k < layers; ++k) {
+    if (!floorLike(k)) continue;
+    const std::size_t thickest = k + static_cast<std::size_t>(std::floor(0.3 / resolution + 1e-9));
+    std::size_t top = k;
+    while (top + 1 < layers && top + 1 <= thickest && floorLike(top + 1)) ++top;
+    return minz + static_cast<double>(top + 1) * resolution;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 namespace {
@@ -68,7 +103,7 @@ class CaptureOctoMapMessages {
 // Projects the leaves of any occupancy tree. Cells align with the tree's voxels: the grid's origin is the
 // lower corner of the tree's metric bounding box.
 template <typename Tree>
-OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapProjection& p) {
+OccupancyGrid project(const Tree& tree, const std::string& file, OctoMapProjection p, ZBandUsed* used) {
   if (tree.size() == 0) throw FormatError(file, "the tree is empty");
   const double res = tree.getResolution();
   double minx, miny, minz, maxx, maxy, maxz;
@@ -81,6 +116,21 @@ OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapPr
   checkGridSize(file, std::round(w), std::round(h), 12);
   checkPhysicalRange(file, res, {minx, miny}, std::round(w), std::round(h));
   const int width = static_cast<int>(std::lround(w)), height = static_cast<int>(std::lround(h));
+  ZBandUsed band;
+  if (p.detectFloor && std::isinf(p.zmin) && std::isinf(p.zmax)) {
+    std::vector<LeafSlab> leaves;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+      leaves.push_back({it.getZ() - it.getSize() / 2.0, it.getSize(), tree.isNodeOccupied(*it)});
+    const double top = detectFloorTop(leaves, res, minz, maxz, static_cast<double>(width) * height);
+    if (std::isfinite(top)) {
+      p.zmin = top;
+      p.zmax = top + p.robotHeight;
+      band.floorDetected = true;
+      band.floorTop = top;
+    }
+  }
+  band.zmin = p.zmin;
+  band.zmax = p.zmax;
   OccupancyGrid grid(width, height, res, {minx, miny}, CellState::Unknown);
   std::vector<std::uint8_t> occupied(grid.size(), 0), seen(grid.size(), 0);
   const double eps = 1e-6 * res;
@@ -100,9 +150,13 @@ OccupancyGrid project(const Tree& tree, const std::string& file, const OctoMapPr
       }
   }
   const CellState unknown = p.unknownAsFree ? CellState::Free : CellState::Unknown;
-  for (std::size_t i = 0; i < grid.size(); ++i)
+  for (std::size_t i = 0; i < grid.size(); ++i) {
     grid.set(grid.cellOf(i), occupied[i] ? CellState::Occupied : seen[i] ? CellState::Free : unknown);
+    band.known += seen[i];
+    band.free += seen[i] && !occupied[i];
+  }
   inflate(grid, p.inflateRadius);
+  if (used) *used = band;
   return grid;
 }
 
@@ -219,23 +273,23 @@ void readTreeData(const std::string& file, const std::string& bytes, const TreeH
 
 template <typename Tree>
 OccupancyGrid readBinaryTree(const std::string& file, const std::string& bytes, const TreeHeader& header,
-                             const OctoMapProjection& projection) {
+                             const OctoMapProjection& projection, ZBandUsed* used) {
   Tree tree(header.resolution);
   readTreeData(file, bytes, header, tree, [](Tree& t, std::istream& in) { t.readBinaryData(in); });
-  return project(tree, file, projection);
+  return project(tree, file, projection, used);
 }
 
 template <typename Tree>
 OccupancyGrid readFullTree(const std::string& file, const std::string& bytes, const TreeHeader& header,
-                           const OctoMapProjection& projection) {
+                           const OctoMapProjection& projection, ZBandUsed* used) {
   Tree tree(header.resolution);
   readTreeData(file, bytes, header, tree, [](Tree& t, std::istream& in) { t.readData(in); });
-  return project(tree, file, projection);
+  return project(tree, file, projection, used);
 }
 
 }  // namespace
 
-OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection) {
+OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection, ZBandUsed* used) {
   projection.validate();
   const std::string ext = std::filesystem::path(file).extension().string();
   if (ext != ".bt" && ext != ".ot") throw InvalidArgument(file + ": OctoMap files end in .bt or .ot");
@@ -254,7 +308,7 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
                         "holds a " + quoteExcerpt(header.id) + " binary tree; binary trees are OcTrees");
     if (header.dataStart < bytes.size() && !walkBinaryTree(bytes, end, 0))
       throw FormatError(file, end, false, "truncated or corrupt binary tree data");
-    return readBinaryTree<octomap::OcTree>(file, bytes, header, projection);
+    return readBinaryTree<octomap::OcTree>(file, bytes, header, projection, used);
   }
   // The header names the tree type ("id ColorOcTree"); refuse non-occupancy trees before OctoMap reads.
   const std::string& id = header.id;
@@ -264,9 +318,9 @@ OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& proj
   const std::size_t payload = id == "OcTree" ? 4 : id == "ColorOcTree" ? 7 : 8;
   if (header.dataStart < bytes.size() && !walkFullTree(bytes, end, payload, 0))
     throw FormatError(file, end, false, "truncated or corrupt tree data");
-  if (id == "OcTree") return readFullTree<octomap::OcTree>(file, bytes, header, projection);
-  if (id == "ColorOcTree") return readFullTree<octomap::ColorOcTree>(file, bytes, header, projection);
-  return readFullTree<octomap::OcTreeStamped>(file, bytes, header, projection);
+  if (id == "OcTree") return readFullTree<octomap::OcTree>(file, bytes, header, projection, used);
+  if (id == "ColorOcTree") return readFullTree<octomap::ColorOcTree>(file, bytes, header, projection, used);
+  return readFullTree<octomap::OcTreeStamped>(file, bytes, header, projection, used);
 }
 
 void writeOctoMap(const OccupancyGrid& grid, const std::string& file, const OctoMapExport& options) {

@@ -2,6 +2,7 @@
 #include <octomap/CountingOcTree.h>
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -139,4 +140,63 @@ TEST(OctoMapProjection, BadInputIsNamed) {
   bad.zmin = 1.0;
   bad.zmax = 0.0;
   EXPECT_THROW(readOctoMap(whole, bad), InvalidArgument);
+}
+
+TEST(OctoMapProjection, TheFloorIsTheLowestMostlyOccupiedLayerAndMayBeThick) {
+  // Resolution 0.1 from z = 0; a footprint of 100 cells. Layer 0: 80 cells occupied, 10 free (the floor);
+  // layer 1: 60 occupied, 20 free (still floor: a thick floor); layer 2: 10 occupied, 90 free (walls).
+  std::vector<LeafSlab> leaves;
+  for (int i = 0; i < 80; ++i) leaves.push_back({0.0, 0.1, true});
+  for (int i = 0; i < 10; ++i) leaves.push_back({0.0, 0.1, false});
+  for (int i = 0; i < 60; ++i) leaves.push_back({0.1, 0.1, true});
+  for (int i = 0; i < 20; ++i) leaves.push_back({0.1, 0.1, false});
+  for (int i = 0; i < 10; ++i) leaves.push_back({0.2, 0.1, true});
+  for (int i = 0; i < 90; ++i) leaves.push_back({0.2, 0.1, false});
+  EXPECT_NEAR(detectFloorTop(leaves, 0.1, 0.0, 0.3, 100), 0.2, 1e-12);
+  // One leaf of side 0.2 counts 4 cells in each of its 2 layers: alone it is the floor of a 40-cell map.
+  EXPECT_NEAR(detectFloorTop({{-0.2, 0.2, true}}, 0.1, -0.2, 0.0, 40), 0.0, 1e-12);
+  // ... but covers less than 5 % of a 100-cell footprint: no floor.
+  EXPECT_TRUE(std::isnan(detectFloorTop({{-0.2, 0.2, true}}, 0.1, -0.2, 0.0, 100)));
+  // Obstacle columns on free space (20 % of every layer occupied) have no floor.
+  std::vector<LeafSlab> columns;
+  for (int z = 0; z < 5; ++z)
+    for (int i = 0; i < 100; ++i) columns.push_back({0.1 * z, 0.1, i < 20});
+  EXPECT_TRUE(std::isnan(detectFloorTop(columns, 0.1, 0.0, 0.5, 100)));
+  EXPECT_TRUE(std::isnan(detectFloorTop({}, 0.1, 0.0, 0.5, 100)));
+}
+
+TEST(OctoMapProjection, DetectedFloorBandOnGeb079AndNoneOnGeneratedColumns) {
+  // geb079's floor is the voxel layer just below z = 0: the band becomes [0, robotHeight).
+  OctoMapProjection p;
+  p.detectFloor = true;
+  p.robotHeight = 1.0;
+  ZBandUsed used;
+  const OccupancyGrid g = readOctoMap(findGeb079(), p, &used);
+  EXPECT_TRUE(used.floorDetected);
+  EXPECT_NEAR(used.floorTop, 0.0, 1e-6);
+  EXPECT_NEAR(used.zmin, 0.0, 1e-6);
+  EXPECT_NEAR(used.zmax, 1.0, 1e-6);
+  OctoMapProjection fixed;
+  fixed.zmin = used.zmin;
+  fixed.zmax = used.zmax;
+  EXPECT_EQ(g, readOctoMap(findGeb079(), fixed));
+  EXPECT_EQ(used.free, g.count(CellState::Free));
+  EXPECT_EQ(used.known, g.count(CellState::Free) + g.count(CellState::Occupied));
+  // Without a floor (the project's own .bt maps: obstacle columns), the whole height, as without detection.
+  TempDir dir;
+  Rng rng(11);
+  const RandomWorld w = generateRandomWorld(complexWorld(), rng);
+  writeOctoMap(w.grid, dir.file("w.bt"));
+  EXPECT_EQ(readOctoMap(dir.file("w.bt"), p, &used), w.grid);
+  EXPECT_FALSE(used.floorDetected);
+  EXPECT_TRUE(std::isinf(used.zmin) && std::isinf(used.zmax));
+  // A given band is kept: detection only fills in a missing one.
+  OctoMapProjection given = p;
+  given.zmin = 0.2;
+  given.zmax = 1.5;
+  readOctoMap(findGeb079(), given, &used);
+  EXPECT_FALSE(used.floorDetected);
+  EXPECT_DOUBLE_EQ(used.zmin, 0.2);
+  given.robotHeight = 0.0;
+  EXPECT_THROW(readOctoMap(findGeb079(), given), InvalidArgument);
 }

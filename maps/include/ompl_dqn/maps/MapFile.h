@@ -15,6 +15,7 @@ struct LoadedMap {
   OccupancyGrid grid;         ///< The map.
   std::optional<Cell> start;  ///< Start from the file (OMPL grid text only).
   std::optional<Cell> goal;   ///< Goal from the file (OMPL grid text only).
+  std::optional<ZBandUsed> band;  ///< The z band an OctoMap was projected with (OctoMaps only).
 };
 
 /// \brief Reads \p file by extension: `.bt`/`.ot` (OctoMap, projected with \p projection), `.yaml`/`.yml`

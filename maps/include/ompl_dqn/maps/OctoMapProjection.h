@@ -4,8 +4,10 @@
 ///
 /// OctoMap types stay out of this header: maps links OctoMap privately.
 
+#include <cstddef>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "ompl_dqn/maps/OccupancyGrid.h"
 
@@ -24,10 +26,40 @@ struct OctoMapProjection {
   bool unknownAsFree{false};
   /// \brief Robot radius in metres by which obstacles are inflated (0: none).
   double inflateRadius{0.0};
+  /// \brief When neither zmin nor zmax is set (both infinite): find the floor in the tree and use the band
+  /// [top of the floor, top of the floor + robotHeight) (detectFloorBand()); a tree without a floor is
+  /// projected over its whole height. Off by default; the command line turns it on unless --zmin/--zmax
+  /// are given.
+  bool detectFloor{false};
+  /// \brief Height of the robot above the floor, metres, for detectFloor (in (0, kMaxInflateRadius]).
+  double robotHeight{1.0};
   /// \brief Throws InvalidArgument when zmin >= zmax, inflateRadius is outside [0, kMaxInflateRadius] or a
   /// value is NaN.
   void validate() const;
 };
+
+/// \brief The z band a projection used, as readOctoMap() reports it.
+struct ZBandUsed {
+  double zmin{-std::numeric_limits<double>::infinity()};  ///< Lower end, metres (inclusive).
+  double zmax{std::numeric_limits<double>::infinity()};   ///< Upper end, metres (exclusive).
+  bool floorDetected{false};  ///< The band came from a detected floor (OctoMapProjection::detectFloor).
+  double floorTop{0.0};       ///< The floor's top, metres (when floorDetected).
+  std::size_t known{0};       ///< Cells of the grid observed in the band (free or occupied) before inflation.
+  std::size_t free{0};        ///< Of them, free.
+};
+
+/// \brief The floor of an occupancy tree, from its leaves (given as (z of the bottom, size, occupied)) in
+/// voxel layers of \p resolution above \p minz: the lowest layer where occupied voxels cover at least half
+/// of the layer's observed area and at least 5 % of \p footprint cells, extended upwards through the layers
+/// just above it that qualify too (a thick or uneven floor, at most 0.3 m). Returns the floor's top in
+/// metres, or NaN when no layer qualifies (a map without a floor, e.g. obstacle columns on free space).
+struct LeafSlab {
+  double zBottom;  ///< z of the leaf's bottom face, metres.
+  double size;     ///< Edge of the leaf, metres.
+  bool occupied;   ///< Occupied or free.
+};
+double detectFloorTop(const std::vector<LeafSlab>& leaves, double resolution, double minz, double maxz,
+                      double footprint);
 
 /// \brief Reads an OctoMap `.bt` (binary OcTree) or `.ot` (any tree; must be an OcTree) file and projects it.
 ///
@@ -35,7 +67,9 @@ struct OctoMapProjection {
 /// occupied leaf whose z extent overlaps [zmin, zmax) covers it, Free if only free leaves do, Unknown
 /// otherwise (then made Free when unknownAsFree), and finally inflated by inflateRadius.
 /// Throws FileError / FormatError naming the file on any fault.
-OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection = {});
+/// When \p used is given, it receives the band used and the observed and free cell counts.
+OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection = {},
+                          ZBandUsed* used = nullptr);
 
 /// \brief How a grid is written as an OctoMap tree.
 struct OctoMapExport {
