@@ -36,8 +36,10 @@ int inspectCommand(const std::vector<std::string>& args) {
             << ", distance scale " << e.distanceScale << ": " << learning::ObservationEncoder(e).size()
             << " inputs\n  network:";
   for (int s : m.network.sizes()) std::cout << " " << s;
-  std::cout << " (" << weights << " weights)\n  weights_crc32: " << std::hex << std::setw(8)
-            << std::setfill('0') << crc.checksum() << std::dec << "\n";
+  std::cout << " (" << weights << " weights), head "
+            << (m.network.dueling() ? "dueling (a value and 8 advantages)" : "plain")
+            << "\n  weights_crc32: " << std::hex << std::setw(8) << std::setfill('0') << crc.checksum()
+            << std::dec << "\n";
   // Metadata is text from the file: printed escaped (no terminal escape sequences, NULs or line breaks).
   for (const auto& [k, v] : m.metadata)
     std::cout << "  " << maps::escapeExcerpt(k, 80) << ": " << maps::escapeExcerpt(v, 2000) << "\n";

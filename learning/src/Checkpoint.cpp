@@ -151,9 +151,14 @@ void loadCheckpoint(const std::string& file, const std::string& fingerprint, Dqn
   if (!(std::isfinite(p.wallTime) && p.wallTime >= 0.0)) r.fail("bad wall time");
   if (r.pos() != bytes.size() - 4) r.fail("trailing data after the checkpoint");
 
-  // The residual input is the encoder's, not the file's: every network keeps the agent's.
+  // The head and the residual input are the options', not the file's (the fingerprint holds them): every
+  // network keeps the agent's.
+  const bool dueling = agent.online().dueling();
   const int skip = agent.online().inputSkip();
-  for (Mlp* net : {&online, &target, &p.best, &p.averaged}) net->setInputSkip(skip);
+  for (Mlp* net : {&online, &target, &p.best, &p.averaged}) {
+    net->setDueling(dueling);
+    net->setInputSkip(skip);
+  }
   agent.onlineMutable() = std::move(online);
   agent.targetMutable() = std::move(target);
   agent.setUpdates(updates);

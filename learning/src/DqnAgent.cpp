@@ -44,21 +44,24 @@ void EpsilonSchedule::validate() const {
 }
 
 namespace {
-std::vector<int> layerSizes(int in, const std::vector<int>& hidden) {
+std::vector<int> layerSizes(int in, const std::vector<int>& hidden, bool dueling) {
   std::vector<int> s{in};
   s.insert(s.end(), hidden.begin(), hidden.end());
-  s.push_back(kActions);
+  s.push_back(dueling ? kActions + 1 : kActions);  // the dueling head: a value and 8 advantages
   return s;
 }
-Mlp withSkip(Mlp net, int inputSkip) {
+Mlp withHead(Mlp net, bool dueling, int inputSkip) {
+  net.setDueling(dueling);
   net.setInputSkip(inputSkip);
   return net;
 }
 }  // namespace
 
 DqnAgent::DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng, int inputSkip)
-    : DqnAgent((config.validate(), withSkip(Mlp(layerSizes(observationSize, config.hidden), rng), inputSkip)),
-               config) {}
+    : DqnAgent(
+          (config.validate(), withHead(Mlp(layerSizes(observationSize, config.hidden, config.dueling), rng),
+                                       config.dueling, inputSkip)),
+          config) {}
 
 DqnAgent::DqnAgent(Mlp online, const AgentConfig& config)
     : config_(config), online_(std::move(online)), target_(online_), adam_(online_, config.adam) {
@@ -128,6 +131,11 @@ void DqnAgent::qValues(const float* observation, float* q) const {
     out += layers[k].b;
     if (k + 1 < layers.size()) out = out.cwiseMax(0.0f);
     in = &out;
+  }
+  if (online_.dueling()) {
+    Matrix& aggregated = h_[layers.size() % 2];
+    online_.aggregate(*in, aggregated);
+    in = &aggregated;
   }
   const int skip = online_.inputSkip();
   for (int a = 0; a < kActions; ++a) q[a] = (*in)(a, 0) + (skip >= 0 ? observation[skip + a] : 0.0f);

@@ -38,7 +38,8 @@ const std::vector<AblationArm>& generalAblationArms() {
       {"window-prior=off", [](TrainerConfig& c) { c.encoder.windowPrior = false; }},
       {"canonical-frame=off", [](TrainerConfig& c) { c.encoder.canonicalFrame = false; }},
       {"step-cost=0.01", [](TrainerConfig& c) { c.mdp.stepCost = 0.01; }},
-      {"coarse-radius=2", [](TrainerConfig& c) { c.encoder.coarseRadius = 2; }}};
+      {"coarse-radius=2", [](TrainerConfig& c) { c.encoder.coarseRadius = 2; }},
+      {"dueling=on", [](TrainerConfig& c) { c.agent.dueling = true; }}};
   return arms;
 }
 

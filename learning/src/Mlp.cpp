@@ -44,6 +44,18 @@ std::vector<int> MlpT<S>::sizes() const {
 }
 
 template <typename S>
+void MlpT<S>::aggregate(const Matrix& last, Matrix& out) const {
+  if (!dueling_) {
+    out = last;
+    return;
+  }
+  const Eigen::Index n = last.rows() - 1;
+  out = last.bottomRows(n);
+  const Eigen::Matrix<S, 1, Eigen::Dynamic> shift = last.row(0) - out.colwise().mean();
+  out.rowwise() += shift;
+}
+
+template <typename S>
 const typename MlpT<S>::Matrix& MlpT<S>::forward(const Matrix& x) {
   activations_.resize(layers_.size() + 1);
   activations_[0] = x;
@@ -53,8 +65,14 @@ const typename MlpT<S>::Matrix& MlpT<S>::forward(const Matrix& x) {
     out.colwise() += layers_[k].b;
     if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
   }
-  if (inputSkip_ >= 0) activations_.back() += x.middleRows(inputSkip_, outputSize());
-  return activations_.back();
+  // backward() never reads the last activation, so the outputs may be built in place of it.
+  Matrix* q = &activations_.back();
+  if (dueling_) {
+    aggregate(activations_.back(), output_);
+    q = &output_;
+  }
+  if (inputSkip_ >= 0) *q += x.middleRows(inputSkip_, outputSize());
+  return *q;
 }
 
 template <typename S>
@@ -64,6 +82,10 @@ typename MlpT<S>::Matrix MlpT<S>::predict(const Matrix& x) const {
     out.noalias() = layers_[k].w * a;
     out.colwise() += layers_[k].b;
     if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
+    a.swap(out);
+  }
+  if (dueling_) {
+    aggregate(a, out);
     a.swap(out);
   }
   if (inputSkip_ >= 0) a += x.middleRows(inputSkip_, outputSize());
@@ -78,10 +100,29 @@ void MlpT<S>::setInputSkip(int offset) {
 }
 
 template <typename S>
+void MlpT<S>::setDueling(bool on) {
+  if (on && (layers_.empty() || layers_.back().w.rows() < 2))
+    throw std::invalid_argument("a dueling head needs a value and at least one advantage in the last layer");
+  const bool before = dueling_;
+  dueling_ = on;
+  if (inputSkip_ >= 0 && inputSkip_ + outputSize() > inputSize()) {
+    dueling_ = before;
+    throw std::invalid_argument("the residual input does not fit the network's input");
+  }
+}
+
+template <typename S>
 void MlpT<S>::backward(const Matrix& gradOutput, Gradients& grads) {
   if (activations_.size() != layers_.size() + 1) throw std::logic_error("Mlp::backward before forward");
   if (grads.size() != layers_.size()) grads = zeroGradients();
-  delta_ = gradOutput;
+  if (dueling_) {
+    // The aggregation's transpose: dL/dV = sum_a dL/dQ_a, dL/dA_a = dL/dQ_a - mean_b dL/dQ_b.
+    delta_.resize(gradOutput.rows() + 1, gradOutput.cols());
+    delta_.row(0) = gradOutput.colwise().sum();
+    delta_.bottomRows(gradOutput.rows()) = gradOutput.rowwise() - gradOutput.colwise().mean();
+  } else {
+    delta_ = gradOutput;
+  }
   for (std::size_t k = layers_.size(); k-- > 0;) {
     grads[k].w.noalias() = delta_ * activations_[k].transpose();
     grads[k].b = delta_.rowwise().sum();

@@ -13,7 +13,9 @@ namespace ompl_dqn::learning {
 
 namespace {
 constexpr char kMagic[9] = "OMPLDQNm";
-}
+// The network head byte (version 5 on).
+constexpr std::uint8_t kPlainHead = 0, kDuelingHead = 1;
+}  // namespace
 
 std::string detail::readWholeFile(const std::string& file) {
   try {
@@ -32,6 +34,7 @@ void saveModel(const Model& model, const std::string& file) {
   w.pod(static_cast<std::int32_t>(model.encoder.coarseBlock));
   w.pod(static_cast<std::uint8_t>(model.encoder.canonicalFrame));
   w.pod(static_cast<std::uint8_t>(model.encoder.windowPrior));
+  w.pod(model.network.dueling() ? kDuelingHead : kPlainHead);
   w.network(model.network);
   w.pod(static_cast<std::uint32_t>(model.metadata.size()));
   for (const auto& [k, v] : model.metadata) {
@@ -71,10 +74,20 @@ Model loadModel(const std::string& file) {
   } catch (const std::invalid_argument& e) {
     r.fail(std::string("bad encoder configuration: ") + e.what());
   }
+  const std::uint8_t networkHead = version >= 5 ? r.pod<std::uint8_t>("network head") : kPlainHead;
+  if (networkHead != kPlainHead && networkHead != kDuelingHead)
+    r.fail("unknown network head " + std::to_string(networkHead) + " (0: plain, 1: dueling)");
   m.network = r.network();
   if (m.network.inputSize() != m.encoder.size())
     r.fail("network input " + std::to_string(m.network.inputSize()) + " does not match the encoder's " +
            std::to_string(m.encoder.size()));
+  const int lastRows = static_cast<int>(m.network.layers().back().w.rows());
+  if (networkHead == kDuelingHead) {
+    if (lastRows != kActions + 1)
+      r.fail("a dueling network's last layer must have 9 rows (a value and 8 advantages), it has " +
+             std::to_string(lastRows));
+    m.network.setDueling(true);
+  }
   if (m.network.outputSize() != kActions) r.fail("network must have 8 outputs");
   m.network.setInputSkip(m.encoder.priorOffset());
   for (std::size_t k = 0; k < m.network.layers().size(); ++k) {

@@ -373,6 +373,10 @@ std::vector<TrainingOption> makeTable() {
                       "updates between target syncs (M)"));
   t.push_back(flag("double-dqn", "double_dqn", FIELD(agent.doubleDqn), kLearner, "Double DQN targets"));
   t.back().paper = "off";
+  t.push_back(flag("dueling", "dueling", FIELD(agent.dueling), kLearner,
+                   "dueling head (Wang et al., 2016): the last hidden layer feeds a value and 8 advantages, "
+                   "Q = V + A - mean(A)"));
+  t.back().paper = "off";
   t.push_back(real("advantage-learning", "advantage_learning", FIELD(agent.advantageLearning), 0, 1, false,
                    true, kLearner, "alpha of advantage learning, which widens action gaps (0: plain DQN)"));
   t.back().paper = "0";

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A tiny `ompl_dqn reproduce --settings general` (1 seed, 1 ablation seed, 40 episodes, few test maps): the
 # general setting's section of RESULTS.md has a row for each replay, the paired difference, every ablation
-# arm and the three controls, each row as many cells as the header; runs.csv has the 5 runs with the general
+# arm and the three controls, each row as many cells as the header; runs.csv has the 10 runs with the general
 # columns; a second invocation retrains nothing. The numbers themselves are measurements and are not checked.
 # REPRODUCE_TEST_SCALE=small (the sanitized build): the same runs on fewer episodes and maps.
 set -u
@@ -22,7 +22,7 @@ grep -q "^## Setting: general" "$md" || fail "no section for the general setting
 grep -q "^## Setting: \(paper\|curriculum\|defaults\)" "$md" && fail "a setting that was not asked for has a section"
 for row in "general | uniform (1 seeds)" "general | screened (1 seeds)" "general | \*\*screened - uniform\*\* (paired)" \
   "regret-weight=0 | screened (1 seeds)" "margin-loss | screened (1 seeds)" "label-visit-penalty=0 | screened (1 seeds)" "window-prior=off | screened (1 seeds)" \
-  "canonical-frame=off | screened (1 seeds)" "step-cost=0.01 | screened (1 seeds)" "coarse-radius=2 | screened (1 seeds)" "GridGreedy | (no learning)" "GridWindow | (no learning)" \
+  "canonical-frame=off | screened (1 seeds)" "step-cost=0.01 | screened (1 seeds)" "coarse-radius=2 | screened (1 seeds)" "dueling=on | screened (1 seeds)" "GridGreedy | (no learning)" "GridWindow | (no learning)" \
   "GridWindow penalty 0.5 | (no learning)"; do
   grep -q "^| $row |" "$md" || fail "no '$row' row"
 done
@@ -35,13 +35,13 @@ grep -q "reproduce/figure3_general_mixture.png" "$md" || fail "no loss figure fo
 
 csv=$tmp/r/reproduce/runs.csv
 rows=$(wc -l <"$csv")
-[ "$rows" = 10 ] || fail "runs.csv has $rows lines, expected 10 (a header, 2 replays, 7 arms)"
+[ "$rows" = 11 ] || fail "runs.csv has $rows lines, expected 11 (a header, 2 replays, 8 arms)"
 head -1 "$csv" | grep -q ",complex_plain,complex_safeguards,simple_plain,simple_safeguards,random_safeguards,rooms_safeguards,mazes_safeguards,corridors_safeguards,offices_safeguards$" ||
   fail "runs.csv lacks the general columns: $(head -1 "$csv")"
 for run in general_mixture_uniform_s1,general general_mixture_screened_s1,general \
   regret-weight_0_mixture_screened_s1,regret-weight=0 margin-loss_mixture_screened_s1,margin-loss label-visit-penalty_0_mixture_screened_s1,label-visit-penalty=0 window-prior_off_mixture_screened_s1,window-prior=off \
   canonical-frame_off_mixture_screened_s1,canonical-frame=off step-cost_0.01_mixture_screened_s1,step-cost=0.01 \
-  coarse-radius_2_mixture_screened_s1,coarse-radius=2; do
+  coarse-radius_2_mixture_screened_s1,coarse-radius=2 dueling_on_mixture_screened_s1,dueling=on; do
   grep -q "^$run,mixture," "$csv" || fail "runs.csv has no row $run"
 done
 # A general run's paper-kind figures are measured: its complex_plain column is a number, not nan.

@@ -115,10 +115,81 @@ TEST(ModelFile, AHugeLayerClaimIsRefusedBeforeItIsAllocated) {
   TempDir dir;
   saveModel(sample(), dir.file("m.model"));
   const std::string good = bytesOf(dir.file("m.model"));
-  // Encoder (23 bytes), then the layer count and the first layer's rows and columns.
+  // Encoder (23 bytes), the network head (1 byte), then the layer count and the first layer's rows and
+  // columns.
   std::string payload = good.substr(20, good.size() - 24);
   const std::uint32_t side = 65536;
-  std::memcpy(&payload[27], &side, 4);
-  std::memcpy(&payload[31], &side, 4);
+  std::memcpy(&payload[28], &side, 4);
+  std::memcpy(&payload[32], &side, 4);
   expectRejected(dir.write("huge.model", framed(good, payload)), "truncated while reading weights");
+}
+
+namespace {
+
+// A dueling model with the window prior (so the residual input is restored on load too).
+Model duelingSample() {
+  std::mt19937_64 rng(4);
+  Model m;
+  m.encoder.radius = 2;
+  m.encoder.windowPrior = true;
+  m.network = Mlp({m.encoder.size(), 16, 9}, rng);
+  m.network.setDueling(true);
+  m.network.setInputSkip(m.encoder.priorOffset());
+  m.metadata["dueling"] = "1";
+  return m;
+}
+
+constexpr std::size_t kHeadByte = 20 + 23;  // after the header and the encoder
+
+}  // namespace
+
+TEST(ModelFile, ADuelingModelRoundTripsWithIdenticalQValues) {
+  TempDir dir;
+  const Model m = duelingSample();
+  saveModel(m, dir.file("d.model"));
+  const Model back = loadModel(dir.file("d.model"));
+  EXPECT_TRUE(back.network.dueling());
+  EXPECT_EQ(back.network.outputSize(), 8);
+  EXPECT_EQ(back.network.inputSkip(), m.encoder.priorOffset());
+  EXPECT_EQ(back.network.sizes(), m.network.sizes());
+  const Matrix x = Matrix::Random(m.encoder.size(), 16);
+  EXPECT_TRUE((back.network.predict(x).array() == m.network.predict(x).array()).all());
+  // A plain model stays plain.
+  saveModel(sample(), dir.file("p.model"));
+  EXPECT_FALSE(loadModel(dir.file("p.model")).network.dueling());
+  EXPECT_EQ(bytesOf(dir.file("d.model"))[kHeadByte], 1);
+  EXPECT_EQ(bytesOf(dir.file("p.model"))[kHeadByte], 0);
+}
+
+TEST(ModelFile, ADuelingClaimWithAWrongLastLayerOrAnUnknownHeadIsRefused) {
+  TempDir dir;
+  std::mt19937_64 rng(4);
+  Model m = sample();
+  m.network = Mlp({m.encoder.size(), 16, 8}, rng);
+  m.network.setDueling(true);  // 7 actions from 8 rows
+  saveModel(m, dir.file("short.model"));
+  expectRejected(dir.file("short.model"), "dueling network's last layer must have 9 rows");
+  expectRejected(dir.file("short.model"), "it has 8");
+  saveModel(sample(), dir.file("m.model"));
+  std::string payload = bytesOf(dir.file("m.model"));
+  const std::string good = payload;
+  payload = payload.substr(20, payload.size() - 24);
+  payload[kHeadByte - 20] = 1;  // a plain network's 8 rows claimed dueling
+  expectRejected(dir.write("claim.model", framed(good, payload)), "must have 9 rows");
+  payload[kHeadByte - 20] = 2;
+  expectRejected(dir.write("head.model", framed(good, payload)), "unknown network head 2");
+}
+
+TEST(ModelFile, AVersion4FileLoadsWithThePlainHead) {
+  TempDir dir;
+  const Model m = sample();
+  saveModel(m, dir.file("m.model"));
+  std::string good = bytesOf(dir.file("m.model"));
+  std::string payload = good.substr(20, good.size() - 24);
+  payload.erase(kHeadByte - 20, 1);  // version 4 had no head byte
+  good[8] = 4;
+  const Model back = loadModel(dir.write("v4.model", framed(good, payload)));
+  EXPECT_FALSE(back.network.dueling());
+  const Matrix x = Matrix::Random(m.encoder.size(), 4);
+  EXPECT_TRUE((back.network.predict(x).array() == m.network.predict(x).array()).all());
 }

@@ -34,13 +34,11 @@ void expectCentralDifferences(MatD q, const Loss& loss) {
 }
 }  // namespace
 
-TEST(Mlp, GradientsMatchCentralDifferencesInDoublePrecision) {
-  std::mt19937_64 rng(5);
-  MlpT<double> net = Mlp({6, 7, 5, 8}, rng).cast<double>();
-  MatD x = MatD::Random(6, 4);
-  const std::vector<int> actions{0, 3, 7, 3};
-  VecD y(4);
-  y << 0.5, -2.0, 3.0, 0.1;  // large errors reach the Huber's linear part
+namespace {
+
+// The network's parameter gradients (backward() after a TD loss) against central differences of the loss.
+void expectNetworkGradientsMatchCentralDifferences(MlpT<double>& net, const MatD& x,
+                                                   const std::vector<int>& actions, const VecD& y) {
   for (TdLoss kind : {TdLoss::Squared, TdLoss::Huber}) {
     MatD gq;
     const MatD& q = net.forward(x);
@@ -72,6 +70,143 @@ TEST(Mlp, GradientsMatchCentralDifferencesInDoublePrecision) {
     }
     EXPECT_LT(worst, 1e-7) << (kind == TdLoss::Huber ? "huber" : "squared");
   }
+}
+
+}  // namespace
+
+TEST(Mlp, GradientsMatchCentralDifferencesInDoublePrecision) {
+  std::mt19937_64 rng(5);
+  MlpT<double> net = Mlp({6, 7, 5, 8}, rng).cast<double>();
+  MatD x = MatD::Random(6, 4);
+  VecD y(4);
+  y << 0.5, -2.0, 3.0, 0.1;  // large errors reach the Huber's linear part
+  expectNetworkGradientsMatchCentralDifferences(net, x, {0, 3, 7, 3}, y);
+}
+
+namespace {
+
+// A 2-2-3 dueling network: hidden h = ReLU(W0 x + b0), last layer (V, A1, A2, A3) = W1 h + b1.
+MlpT<double> tinyDueling() {
+  DenseLayerT<double> hidden{MatD(2, 2), VecD(2)}, head{MatD(4, 2), VecD(4)};
+  hidden.w << 1.0, -1.0, 0.5, 2.0;
+  hidden.b << 0.0, -1.0;
+  head.w << 1.0, 1.0,  // V
+      2.0, 0.0,        // A1
+      0.0, 1.0,        // A2
+      1.0, -1.0;       // A3
+  head.b << 0.5, 0.0, -1.0, 0.0;
+  MlpT<double> net({hidden, head});
+  net.setDueling(true);
+  return net;
+}
+
+}  // namespace
+
+TEST(DuelingHead, HandComputedOutputsOfATinyNetwork) {
+  MlpT<double> net = tinyDueling();
+  EXPECT_TRUE(net.dueling());
+  EXPECT_EQ(net.outputSize(), 3);  // the actions, not the head's 4 rows
+  EXPECT_EQ(net.sizes(), (std::vector<int>{2, 2, 4}));
+  MatD x(2, 2);
+  x << 2.0, -1.0,  //
+      1.0, 1.0;
+  // Column 0: h = ReLU(2 - 1, 1 + 2 - 1) = (1, 2); V = 3.5, A = (2, 1, -1), mean 2/3: Q = 3.5 + A - 2/3.
+  // Column 1: h = ReLU(-2, -0.5 + 2 - 1) = (0, 0.5); V = 1, A = (0, -0.5, -0.5), mean -1/3: Q = 1 + A + 1/3.
+  MatD expected(3, 2);
+  expected << 29.0 / 6, 4.0 / 3,  //
+      23.0 / 6, 5.0 / 6,          //
+      11.0 / 6, 5.0 / 6;
+  const MatD forward = net.forward(x), predicted = net.predict(x);
+  EXPECT_LT((forward - expected).cwiseAbs().maxCoeff(), 1e-12) << forward;
+  EXPECT_LT((predicted - expected).cwiseAbs().maxCoeff(), 1e-12) << predicted;
+  // Without the head the same weights give the raw (V, A) rows.
+  net.setDueling(false);
+  MatD raw(4, 2);
+  raw << 3.5, 1.0,  //
+      2.0, 0.0,     //
+      1.0, -0.5,    //
+      -1.0, -0.5;
+  EXPECT_LT((net.predict(x) - raw).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(DuelingHead, TheResidualInputIsAddedAfterTheAggregation) {
+  // The tiny network with three more inputs, unused by the layers and added to the outputs.
+  MlpT<double> tiny = tinyDueling();
+  auto layers = tiny.layers();
+  MatD w = MatD::Zero(2, 5);
+  w.leftCols(2) = layers[0].w;
+  layers[0].w = w;
+  MlpT<double> net(layers);
+  net.setDueling(true);
+  net.setInputSkip(2);
+  MatD x(5, 1);
+  x << 2.0, 1.0, 0.25, 0.0, -1.0;
+  VecD expected(3);
+  expected << 29.0 / 6 + 0.25, 23.0 / 6, 11.0 / 6 - 1.0;
+  EXPECT_LT((net.predict(x) - expected).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((net.forward(x) - expected).cwiseAbs().maxCoeff(), 1e-12);
+  // The head reads 1 + outputSize() rows: a head on one row, or one whose outputs outgrow the skip, is
+  // refused.
+  MlpT<double> one({DenseLayerT<double>{MatD::Zero(1, 2), VecD::Zero(1)}});
+  EXPECT_THROW(one.setDueling(true), std::invalid_argument);
+  MlpT<double> fits({DenseLayerT<double>{MatD::Zero(4, 5), VecD::Zero(4)}});
+  fits.setDueling(true);
+  fits.setInputSkip(2);  // 3 outputs from input 2 on fit 5 inputs; 4 would not
+  EXPECT_THROW(fits.setDueling(false), std::invalid_argument);
+  EXPECT_TRUE(fits.dueling());
+}
+
+TEST(DuelingHead, TheAdvantagesAreCentredSoTheOutputsMeanIsTheValue) {
+  std::mt19937_64 rng(8);
+  MlpT<double> net = Mlp({6, 10, 9}, rng).cast<double>();
+  net.setDueling(true);
+  const MatD x = MatD::Random(6, 7);
+  const MatD q = net.predict(x);
+  ASSERT_EQ(q.rows(), 8);
+  MlpT<double> raw = net;
+  raw.setDueling(false);
+  const MatD v = raw.predict(x).row(0);
+  for (Eigen::Index j = 0; j < x.cols(); ++j)
+    EXPECT_NEAR((q.col(j).array() - v(0, j)).sum(), 0.0, 1e-12) << "column " << j;
+  // The value stream shifts every action alike: the greedy action is the advantages' argmax.
+  MlpT<double> shifted = net;
+  shifted.layers().back().b(0) += 3.0;
+  EXPECT_LT((shifted.predict(x) - q - MatD::Constant(8, 7, 3.0)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(DuelingHead, TheAggregationsTransposeIsTheGradientOfTheHeadsRows) {
+  // One layer with zero weights: its biases are the head's rows (V, A), so backward()'s bias gradient is
+  // dL/d(V, A), the aggregation's transpose applied to dL/dQ, here of L = |Q - t|^2 / 2.
+  MlpT<double> net({DenseLayerT<double>{MatD::Zero(9, 3), VecD::Zero(9)}});
+  net.setDueling(true);
+  const MatD x = MatD::Random(3, 1);
+  VecD t(8);
+  t << 0.5, -1.0, 2.0, 0.0, 0.25, -0.75, 1.5, 3.0;
+  MatD head(9, 1);
+  head << 0.3, -1.2, 0.7, 2.0, -0.4, 0.0, 1.1, -2.2, 0.9;
+  expectCentralDifferences(head, [&](const MatD& rows, MatD& grad) {
+    net.layers()[0].b = rows.col(0);
+    const MatD d = net.forward(x) - t;
+    MlpT<double>::Gradients g;
+    net.backward(d, g);
+    grad.col(0) += g[0].b;
+    return 0.5 * d.squaredNorm();
+  });
+}
+
+TEST(DuelingHead, GradientsMatchCentralDifferencesInDoublePrecision) {
+  std::mt19937_64 rng(6);
+  MlpT<double> net = Mlp({12, 7, 5, 9}, rng).cast<double>();
+  net.setDueling(true);
+  net.setInputSkip(4);
+  MatD x = MatD::Random(12, 4);
+  VecD y(4);
+  y << 0.5, -2.0, 3.0, 0.1;
+  expectNetworkGradientsMatchCentralDifferences(net, x, {0, 3, 7, 3}, y);
+  const MlpT<float> back = net.cast<float>();  // cast keeps the head and the skip
+  EXPECT_TRUE(back.dueling());
+  EXPECT_EQ(back.inputSkip(), 4);
+  EXPECT_EQ(back.outputSize(), 8);
 }
 
 TEST(TdLoss, GradientWithRespectToQMatchesCentralDifferences) {
@@ -173,10 +308,11 @@ TEST(GradientClip, ScalesToTheLimit) {
 }
 
 TEST(DqnAgent, SameSeedSameWeightsDifferentSeedDifferentWeights) {
-  const auto run = [](std::uint64_t seed) {
+  const auto run = [](std::uint64_t seed, bool dueling = false) {
     std::mt19937_64 rng(seed);
     AgentConfig c;
     c.hidden = {16, 16};
+    c.dueling = dueling;
     c.targetSync = 7;
     DqnAgent agent(10, c, rng);
     TransitionStore store(100, 10);
@@ -201,21 +337,40 @@ TEST(DqnAgent, SameSeedSameWeightsDifferentSeedDifferentWeights) {
     EXPECT_TRUE((a.layers()[k].b.array() == b.layers()[k].b.array()).all());
   }
   EXPECT_FALSE((a.layers()[0].w.array() == c.layers()[0].w.array()).all());
+  // The dueling head trains as deterministically, and its updates move both streams.
+  const Mlp d = run(11, true), e = run(11, true);
+  ASSERT_TRUE(d.dueling());
+  for (std::size_t k = 0; k < d.layers().size(); ++k) {
+    EXPECT_TRUE((d.layers()[k].w.array() == e.layers()[k].w.array()).all());
+    EXPECT_TRUE((d.layers()[k].b.array() == e.layers()[k].b.array()).all());
+  }
+  EXPECT_NE(d.layers().back().b(0), 0.0f);                        // the value's bias (zero at the start)
+  EXPECT_GT(d.layers().back().b.tail(8).cwiseAbs().sum(), 0.0f);  // the advantages'
 }
 
 TEST(DqnAgent, GreedyActionIsTheArgmaxOfTheBatchForward) {
-  std::mt19937_64 rng(2);
-  DqnAgent agent(20, AgentConfig{}, rng);
-  Matrix x = Matrix::Random(20, 30);
-  const Matrix q = agent.online().predict(x);
-  for (int j = 0; j < 30; ++j) {
-    Eigen::Index best;
-    q.col(j).maxCoeff(&best);
-    EXPECT_EQ(agent.greedyAction(x.col(j).data()), best);
-    float single[8];
-    agent.qValues(x.col(j).data(), single);
-    for (int a = 0; a < 8; ++a) EXPECT_NEAR(single[a], q(a, j), 1e-5);
-  }
+  // The rollout's single-sample pass (qValues) against the batch pass, plain and dueling, with and without
+  // the residual input.
+  for (const bool dueling : {false, true})
+    for (const int skip : {-1, 12}) {
+      std::mt19937_64 rng(2);
+      AgentConfig config;
+      config.dueling = dueling;
+      DqnAgent agent(20, config, rng, skip);
+      ASSERT_EQ(agent.online().dueling(), dueling);
+      ASSERT_EQ(agent.online().layers().back().w.rows(), dueling ? 9 : 8);
+      ASSERT_EQ(agent.online().outputSize(), 8);
+      Matrix x = Matrix::Random(20, 30);
+      const Matrix q = agent.online().predict(x);
+      for (int j = 0; j < 30; ++j) {
+        Eigen::Index best;
+        q.col(j).maxCoeff(&best);
+        EXPECT_EQ(agent.greedyAction(x.col(j).data()), best);
+        float single[8];
+        agent.qValues(x.col(j).data(), single);
+        for (int a = 0; a < 8; ++a) EXPECT_NEAR(single[a], q(a, j), 1e-5) << dueling << " " << skip;
+      }
+    }
 }
 
 TEST(LargeMarginLoss, HandComputedValuesAndGradients) {

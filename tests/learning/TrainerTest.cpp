@@ -93,6 +93,36 @@ TEST(Trainer, ResumeFromACheckpointGivesTheUninterruptedModel) {
   }
 }
 
+TEST(Trainer, ADuelingRunResumesAsItselfAndSavesItsHead) {
+  TempDir dir;
+  TrainerConfig c = small(dir, "d.model");
+  c.episodes = 30;
+  c.agent.dueling = true;
+  Trainer whole(c);
+  whole.run();
+  c.output = dir.file("parts.model");
+  {
+    Trainer first(c);
+    std::atomic<bool> stop{false};
+    first.run(&stop, [&](const EpisodeLog& row, const TrainerConfig&) {
+      if (row.episode == 25) stop = true;
+    });
+  }
+  Trainer second(c);
+  second.resume();
+  EXPECT_TRUE(second.agent().online().dueling());
+  EXPECT_TRUE(second.agent().target().dueling());
+  second.run();
+  EXPECT_TRUE(sameWeights(whole.agent().online(), second.agent().online()));
+  const Model m = loadModel(dir.file("d.model"));
+  EXPECT_TRUE(m.network.dueling());
+  EXPECT_EQ(m.metadata.at("dueling"), "1");
+  // A plain run does not resume from the dueling run's checkpoint.
+  TrainerConfig plain = c;
+  plain.agent.dueling = false;
+  EXPECT_THROW(Trainer(plain).resume(), ModelFileError);
+}
+
 TEST(Trainer, ResumeRejectsOtherOptionsAndCorruptCheckpoints) {
   TempDir dir;
   TrainerConfig c = small(dir, "r.model");
@@ -175,6 +205,7 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_FALSE(p.mdp.progressTerm);
   EXPECT_EQ(p.agent.loss, TdLoss::Squared);
   EXPECT_FALSE(p.agent.doubleDqn);
+  EXPECT_FALSE(p.agent.dueling);
   EXPECT_FALSE(p.hindsight);
   EXPECT_EQ(p.nStep, 1);
   EXPECT_EQ(p.agent.marginWeight, 0.0);
@@ -186,7 +217,7 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_EQ(p.maps.mapSet, "paper");
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 18);
+  EXPECT_EQ(paperOptions, 19);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
@@ -203,7 +234,7 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("distance_scale"), "32");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 57u);
+  EXPECT_EQ(d.size(), 58u);
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {

@@ -30,6 +30,9 @@ struct AgentConfig {
   double gradientClip{10.0};          ///< Global gradient-norm limit (0: none).
   int targetSync{2000};               ///< Updates between hard target syncs (the paper's M).
   bool doubleDqn{true};               ///< Select the next action with the online network.
+  /// \brief A fresh agent's network ends in a dueling head (Mlp::setDueling; Wang et al., 2016): a value and
+  /// 8 advantages, Q = V + A - mean(A). An agent around trained weights takes the network's own head.
+  bool dueling{false};
   /// \brief Advantage learning (Bellemare et al., 2016, "Increasing the action gap"): the target of Q(s, a)
   /// is lowered by alpha (max_b Q_target(s, b) - Q_target(s, a)). It keeps the optimal policy and widens the
   /// gaps between actions, which reward (1) makes a few hundredths wide far from the goal (0: plain DQN).
@@ -189,7 +192,8 @@ class DqnAgent {
   /// >= 0 its networks add the 8 inputs from there on to their outputs (Mlp::setInputSkip: the encoder's
   /// window prior, ObservationEncoder::priorOffset()).
   DqnAgent(int observationSize, const AgentConfig& config, std::mt19937_64& rng, int inputSkip = -1);
-  /// \brief An agent around trained weights (target = online).
+  /// \brief An agent around trained weights (target = online); the network's head (Mlp::dueling()) is its
+  /// own, whatever config.dueling says.
   DqnAgent(Mlp online, const AgentConfig& config);
 
   /// \brief One gradient step on the transitions \p indices of \p store; syncs the target every targetSync.

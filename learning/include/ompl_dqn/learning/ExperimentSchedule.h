@@ -57,8 +57,9 @@ const std::vector<AblationArm>& ablationArms();
 
 /// \brief The arms of the general setting (TrainerConfig{}, screened replay): regret-weight=0 (no exact-cost
 /// supervision: TD alone), margin-loss (DQfD's large-margin loss, weight 10, in place of the regret loss),
-/// label-visit-penalty=0 (labels blind to the visited cells), window-prior=off, canonical-frame=off. An arm
-/// is one line of this table.
+/// label-visit-penalty=0 (labels blind to the visited cells), window-prior=off, canonical-frame=off,
+/// step-cost=0.01, coarse-radius=2, dueling=on (the dueling head, AgentConfig::dueling). An arm is one line of
+/// this table.
 const std::vector<AblationArm>& generalAblationArms();
 
 /// \brief The arm named \p name of either table, or nullptr.

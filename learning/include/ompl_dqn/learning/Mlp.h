@@ -1,6 +1,7 @@
 #pragma once
 /// \file Mlp.h
-/// \brief A multilayer perceptron on Eigen (float): ReLU hidden layers, a linear output layer, batch-wise.
+/// \brief A multilayer perceptron on Eigen (float): ReLU hidden layers, a linear output layer (optionally a
+/// dueling head), batch-wise.
 
 #include <Eigen/Core>
 #include <random>
@@ -17,6 +18,13 @@ struct DenseLayerT {
 
 /// \brief MLP with sizes {in, h1, ..., out}: ReLU after every layer but the last. Instantiated for float (the
 /// learner) and double (gradient checks).
+///
+/// With the dueling head (setDueling(); Wang et al., 2016, "Dueling network architectures for deep
+/// reinforcement learning", equation (9)) the last layer's rows are a state value V (row 0) and one advantage
+/// A_a per output (rows 1..n), and a fixed aggregation maps them to the outputs Q_a = V + A_a - mean_b A_b.
+/// The two streams share the whole trunk (each is one linear map of the last hidden layer, with no hidden
+/// layer of its own): the aggregating form of Wang et al.'s head on a shared trunk. forward() and predict()
+/// apply the aggregation, backward() its transpose; the residual input skip is added after it.
 template <typename S>
 class MlpT {
  public:
@@ -40,16 +48,27 @@ class MlpT {
     std::vector<DenseLayerT<T>> l;
     for (const auto& x : layers_) l.push_back({x.w.template cast<T>(), x.b.template cast<T>()});
     MlpT<T> out(std::move(l));
+    out.setDueling(dueling_);
     out.setInputSkip(inputSkip_);
     return out;
   }
 
-  /// \brief Layer sizes, input first.
+  /// \brief Layer sizes as stored, input first (with the dueling head the last is outputSize() + 1: the value
+  /// and the advantages).
   std::vector<int> sizes() const;
   /// \brief Input size.
   int inputSize() const { return static_cast<int>(layers_.front().w.cols()); }
-  /// \brief Output size.
-  int outputSize() const { return static_cast<int>(layers_.back().w.rows()); }
+  /// \brief Output size: the number of outputs of forward() and predict() (the actions' values).
+  int outputSize() const { return static_cast<int>(layers_.back().w.rows()) - (dueling_ ? 1 : 0); }
+  /// \brief Switches the dueling head on or off: the last layer's rows are then read as (V, A_1..A_n) and
+  /// aggregated to n outputs (see the class comment). Not a parameter: the weights stay as they are. Throws
+  /// std::invalid_argument when the last layer has fewer than 2 rows or the residual input no longer fits.
+  void setDueling(bool on);
+  /// \brief Whether the last layer is a dueling head.
+  bool dueling() const { return dueling_; }
+  /// \brief The outputs from the last layer's values \p last (one column per sample), before the residual
+  /// input: Q = V + A - mean(A) a column with the dueling head, \p last itself without it.
+  void aggregate(const Matrix& last, Matrix& out) const;
   /// \brief A residual input: the outputSize() inputs from index \p offset on are added to the outputs
   /// (outputs = layers(x) + x[offset, offset + out)), a prior the layers learn a correction of; -1: none.
   /// Not a parameter: the gradients are the layers'. Throws std::invalid_argument when the range does not
@@ -76,8 +95,10 @@ class MlpT {
  private:
   std::vector<DenseLayer> layers_;
   int inputSkip_{-1};
+  bool dueling_{false};
   std::vector<Matrix>
       activations_;  // activations_[0] = input, [k] = output of layer k-1 (after ReLU if hidden)
+  Matrix output_;    // the dueling head's aggregated outputs (without the head: activations_.back())
   Matrix delta_, next_;
 };
 

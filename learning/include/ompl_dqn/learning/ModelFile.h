@@ -21,13 +21,15 @@ class ModelFileError : public std::runtime_error {
 /// \brief A trained policy: what DQNPlanner needs.
 struct Model {
   EncoderConfig encoder;                        ///< How observations are made.
-  Mlp network;                                  ///< Q-network: observation -> 8 action values.
+  Mlp network;                                  ///< Q-network: observation -> 8 action values (its head too).
   std::map<std::string, std::string> metadata;  ///< Training options and results, as text.
 };
 
 /// \brief Current format version.
-inline constexpr std::uint32_t kModelVersion = 4;  // 2: coarse view; 3: canonical frame; 4: window prior
-/// \brief Oldest version read (version 2 files load with canonicalFrame = false).
+inline constexpr std::uint32_t kModelVersion = 5;  // 2: coarse view; 3: canonical frame; 4: window prior;
+                                                   // 5: network head (plain or dueling)
+/// \brief Oldest version read (version 2 files load with canonicalFrame = false, versions before 4 with
+/// windowPrior = false, before 5 with the plain head).
 inline constexpr std::uint32_t kOldestModelVersion = 2;
 
 /// \brief The loader's limits: layers of a network, and rows or columns of one layer.
