@@ -1,4 +1,5 @@
-// The learner's hot paths: one training update, one greedy action, one batch draw (uniform vs screened).
+// The learner's hot paths: one training update, one greedy action, one batch draw (uniform vs screened); the
+// update, the greedy action and the batch forward with the plain and the dueling head.
 #include <benchmark/benchmark.h>
 
 #include "ompl_dqn/learning/DqnAgent.h"
@@ -42,6 +43,7 @@ void update(benchmark::State& state) {
   std::mt19937_64 rng(2);
   AgentConfig c;
   c.doubleDqn = state.range(0) != 0;
+  c.dueling = state.range(1) != 0;
   DqnAgent agent(store.observationSize(), c, rng);
   UniformReplay replay;
   std::vector<std::vector<std::size_t>> batches(64);
@@ -50,10 +52,17 @@ void update(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(agent.update(store, batches[i++ % batches.size()]).loss);
 }
 
+// Arg: 0 the plain head, 1 the dueling head.
+AgentConfig withHead(const benchmark::State& state) {
+  AgentConfig c;
+  c.dueling = state.range(0) != 0;
+  return c;
+}
+
 void greedyAction(benchmark::State& state) {
   const ObservationEncoder enc;
   std::mt19937_64 rng(3);
-  DqnAgent agent(enc.size(), AgentConfig{}, rng);
+  DqnAgent agent(enc.size(), withHead(state), rng);
   maps::Rng wr(4);
   const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
   const GridMdp m(w.grid, w.start, w.goal);
@@ -100,7 +109,7 @@ void windowScores(benchmark::State& state) {
 void forwardBatch(benchmark::State& state) {
   const ObservationEncoder enc;
   std::mt19937_64 rng(3);
-  DqnAgent agent(enc.size(), AgentConfig{}, rng);
+  DqnAgent agent(enc.size(), withHead(state), rng);
   const Matrix x = Matrix::Random(enc.size(), 64);
   for (auto _ : state) benchmark::DoNotOptimize(agent.online().predict(x).data());
 }
@@ -124,10 +133,22 @@ void sample(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(update)->Name("DqnUpdate/batch64_165-128-128-8")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+// Args: Double DQN, dueling head.
+BENCHMARK(update)
+    ->Name("DqnUpdate/batch64_165-128-128-8")
+    ->ArgNames({"double", "dueling"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(encode)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(windowScores)->Name("WindowSearchScorer/radius4");
-BENCHMARK(forwardBatch)->Name("Forward/batch64_165-128-128-8")->Unit(benchmark::kMicrosecond);
-BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax");
+BENCHMARK(forwardBatch)
+    ->Name("Forward/batch64_165-128-128-8")
+    ->ArgName("dueling")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax")->ArgName("dueling")->Arg(0)->Arg(1);
 BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");
 BENCHMARK(sample<true>)->Name("Sample/screened_batch64");
