@@ -265,6 +265,16 @@ expect 1 "inspect a truncated model" -- "$bin" inspect "$tmp/cut.model"
 expect_err_line "cut.model"
 expect 0 "inspect a model" -- "$bin" inspect "$tmp/m.model"
 grep -q "weights_crc32: " "$tmp/out" || { echo "FAIL: inspect shows no weights CRC"; fails=$((fails + 1)); }
+grep -q "), head plain$" "$tmp/out" || { echo "FAIL: inspect shows no plain head"; cat "$tmp/out"; fails=$((fails + 1)); }
+# --dueling: recorded in the model, shown by inspect, planned with; a bad value is one line, exit 2.
+expect 0 "a tiny dueling run" -- "$bin" train --episodes 10 "${tiny[@]}" --dueling on --output "$tmp/d.model"
+expect 0 "inspect a dueling model" -- "$bin" inspect "$tmp/d.model"
+grep -q " 9 ([0-9]* weights), head dueling (a value and 8 advantages)$" "$tmp/out" ||
+  { echo "FAIL: inspect shows no dueling head"; cat "$tmp/out"; fails=$((fails + 1)); }
+grep -qx "  dueling: 1" "$tmp/out" || { echo "FAIL: the model does not record --dueling"; fails=$((fails + 1)); }
+expect 0 "plan with a dueling model" -- "$bin" plan --model "$tmp/d.model" --random 40 --seed 3
+expect 2 "train with a bad --dueling" -- "$bin" train "${tiny[@]}" --dueling maybe --output "$tmp/bad.model"
+expect_err_line "--dueling must be on or off"
 expect 2 "plan with an unknown planner" -- "$bin" plan --planner Warp --random 40
 expect 2 "plan with a bad start" -- "$bin" plan --planner GridAStar --random 40 --start 1
 expect 1 "plan on a malformed map" -- "$bin" plan --planner GridAStar --map "$tmp/bad.map" --start 0,0 --goal 1,1
