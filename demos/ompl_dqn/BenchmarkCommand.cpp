@@ -383,6 +383,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     auto grid = std::make_shared<const maps::OccupancyGrid>(std::move(m.grid));
     const std::string name = std::filesystem::path(file).filename().string();
     if (endpoints) {
+      checkEndpoints(*grid, endpoints->first, endpoints->second, file);
       queries.push_back({grid, endpoints->first, endpoints->second, name});
     } else if (vm.count("scen")) {
       const auto scen = maps::readMovingAIScenarios(vm["scen"].as<std::string>());
@@ -391,9 +392,12 @@ int benchmarkCommand(const std::vector<std::string>& args) {
         if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
           throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true,
                                   "scenario map size differs from the map's");
+        checkEndpoints(*grid, scen[i].start, scen[i].goal,
+                       vm["scen"].as<std::string>() + " line " + std::to_string(i + 2));
         queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
       }
     } else if (m.start && m.goal) {
+      checkEndpoints(*grid, *m.start, *m.goal, file);
       queries.push_back({grid, *m.start, *m.goal, name});
     } else {
       const double minDistance = vm.count("min-distance") ? vm["min-distance"].as<double>()

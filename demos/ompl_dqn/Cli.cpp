@@ -124,6 +124,26 @@ maps::Cell parseCell(const std::string& option, const std::string& text) {
   return {x, y};
 }
 
+void checkEndpoints(const maps::OccupancyGrid& grid, const maps::Cell& start, const maps::Cell& goal,
+                    const std::string& where) {
+  for (const auto& [name, c] : {std::pair<const char*, maps::Cell>{"start", start}, {"goal", goal}}) {
+    std::ostringstream m;
+    m << where << ": the " << name << " cell (" << c.x << ", " << c.y << ")";
+    if (!grid.inBounds(c)) {
+      m << " is outside the map (" << grid.width() << " x " << grid.height() << " cells, x and y from 0)";
+      throw std::runtime_error(m.str());
+    }
+    const maps::CellState state = grid.at(c);
+    if (state == maps::CellState::Free) continue;
+    m.precision(6);
+    m << ", at (" << grid.origin().x + (c.x + 0.5) * grid.resolution() << ", "
+      << grid.origin().y + (c.y + 0.5) * grid.resolution() << ") m, is "
+      << (state == maps::CellState::Occupied ? "occupied"
+                                             : "unknown (never observed; --unknown-free treats it as free)");
+    throw std::runtime_error(m.str());
+  }
+}
+
 void reportProjection(const std::string& file, const maps::LoadedMap& map) {
   if (!map.band) return;
   const maps::ZBandUsed& b = *map.band;

@@ -49,6 +49,11 @@ maps::Cell parseCell(const std::string& option, const std::string& text);
 /// "a,b,,c" -> {a, b, c}: the items of a comma-separated option value, empty ones dropped.
 std::vector<std::string> splitCommaList(const std::string& text);
 
+/// \brief Throws std::runtime_error (exit 1) naming \p where, the endpoint, its cell, its centre in metres
+/// and its state when the start or the goal is outside \p grid or not free.
+void checkEndpoints(const maps::OccupancyGrid& grid, const maps::Cell& start, const maps::Cell& goal,
+                    const std::string& where);
+
 /// \brief Prints on stderr the z band an OctoMap \p map of \p file was projected with (and whether it came from
 /// a detected floor), and a warning when less than 5 % of its observed cells are free; nothing for other
 /// formats.

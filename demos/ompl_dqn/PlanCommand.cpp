@@ -125,6 +125,7 @@ int planCommand(const std::vector<std::string>& args) {
     goal = parseCell("goal", vm["goal"].as<std::string>());
   }
   if (!start || !goal) throw UsageError("this map names no start and goal: give --start X,Y --goal X,Y");
+  checkEndpoints(*grid, *start, *goal, vm.count("map") ? vm["map"].as<std::string>() : std::string("plan"));
 
   auto ss = plugin::makeGridSetup(grid, *start, *goal);
   const auto si = ss->getSpaceInformation();

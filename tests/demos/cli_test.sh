@@ -289,6 +289,15 @@ geb=/usr/share/doc/liboctomap-dev/examples/data/geb079.bt
 expect 0 "convert the real scan to PGM+YAML" -- "$bin" convert "$geb" "$tmp/geb.yaml" --zmin 0.2 --zmax 1.5
 [ -s "$tmp/geb.pgm" ] && [ -s "$tmp/geb.yaml" ] || { echo "FAIL: convert wrote no PGM+YAML"; fails=$((fails + 1)); }
 expect 0 "convert the PGM+YAML back to PNG" -- "$bin" convert "$tmp/geb.yaml" "$tmp/geb.png"
+# Without --zmin/--zmax the floor is found and the band printed; a blocked endpoint is one line naming it.
+expect 0 "convert the real scan with the detected floor" -- "$bin" convert "$geb" "$tmp/gebf.png"
+grep -q "floor found at z = 0 m; z band \[0, 1) m" "$tmp/err" || { echo "FAIL: no detected band"; cat "$tmp/err"; fails=$((fails + 1)); }
+for cmd in "plan --planner GridAStar" "benchmark --planners GridAStar --output $tmp/blocked"; do
+  # shellcheck disable=SC2086
+  expect 1 "$cmd with an unknown start cell" -- "$bin" $cmd --map "$geb" --start 0,0 --goal 100,100
+  grep -q "the start cell (0, 0), at (-7.96, -7.48) m, is unknown" "$tmp/err" ||
+    { echo "FAIL: $cmd: the blocked start is not named"; cat "$tmp/err"; fails=$((fails + 1)); }
+done
 expect 0 "benchmark two shards" -- "$bin" benchmark --random 75 --maps 4 --planners RRTConnect,GridAStar --runs 2 \
   --time 0.5 --output "$tmp/s0" --shard 0/2
 expect 0 "benchmark the other shard" -- "$bin" benchmark --random 75 --maps 4 --planners RRTConnect,GridAStar \
