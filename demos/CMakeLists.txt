@@ -3,6 +3,7 @@ add_executable(ompl_dqn
   ompl_dqn/Cli.cpp
   ompl_dqn/BenchmarkCommand.cpp
   ompl_dqn/ConvertCommand.cpp
+  ompl_dqn/InfoCommand.cpp
   ompl_dqn/TrainCommand.cpp
   ompl_dqn/PlanCommand.cpp
   ompl_dqn/ReproduceCommand.cpp

@@ -89,5 +89,6 @@ int trainCommand(const std::vector<std::string>& args);
 int planCommand(const std::vector<std::string>& args);
 int reproduceCommand(const std::vector<std::string>& args);
 int inspectCommand(const std::vector<std::string>& args);
+int infoCommand(const std::vector<std::string>& args);
 
 }  // namespace ompl_dqn::cli

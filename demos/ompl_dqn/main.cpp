@@ -32,6 +32,8 @@ const char* kUsage =
     "seeds,\n"
     "              in the paper's setting and the project's defaults; writes RESULTS.md, tables and figures\n"
     "  inspect     what a model file holds: observation, network, training options, a CRC of its weights\n"
+    "  info        what a map file holds: size, resolution, origin, cell counts, the z band of an OctoMap,\n"
+    "              the largest free region and free cells in cells and metres\n"
     "\n"
     "Run 'ompl_dqn COMMAND --help' for the options of a command.\n";
 
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "plan") return ompl_dqn::cli::planCommand(args);
     if (command == "reproduce") return ompl_dqn::cli::reproduceCommand(args);
     if (command == "inspect") return ompl_dqn::cli::inspectCommand(args);
+    if (command == "info") return ompl_dqn::cli::infoCommand(args);
     std::cerr << "ompl_dqn: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const ompl_dqn::cli::UsageError& e) {

@@ -292,6 +292,15 @@ expect 0 "convert the PGM+YAML back to PNG" -- "$bin" convert "$tmp/geb.yaml" "$
 # Without --zmin/--zmax the floor is found and the band printed; a blocked endpoint is one line naming it.
 expect 0 "convert the real scan with the detected floor" -- "$bin" convert "$geb" "$tmp/gebf.png"
 grep -q "floor found at z = 0 m; z band \[0, 1) m" "$tmp/err" || { echo "FAIL: no detected band"; cat "$tmp/err"; fails=$((fails + 1)); }
+# info: the map's size, its band, and free cells of its largest region that plan takes as they are printed.
+expect 0 "info on the real scan" -- "$bin" info "$geb"
+grep -q "^size: 487 x 187 cells$" "$tmp/out" || { echo "FAIL: info size"; cat "$tmp/out"; fails=$((fails + 1)); }
+grep -q "^z band: \[0, 1) m (from the floor found at z = 0 m" "$tmp/out" || { echo "FAIL: info band"; fails=$((fails + 1)); }
+first=$(grep -m1 -o '^  ([0-9]*, [0-9]*)' "$tmp/out" | tr -d ' ()')
+last=$(grep -o '^  ([0-9]*, [0-9]*)' "$tmp/out" | tail -1 | tr -d ' ()')
+expect 0 "plan between two cells info listed" -- "$bin" plan --map "$geb" --planner GridAStar --start "$first" --goal "$last"
+expect 1 "info on a missing file" -- "$bin" info "$tmp/missing.map"
+expect_err_line "missing.map"
 for cmd in "plan --planner GridAStar" "benchmark --planners GridAStar --output $tmp/blocked"; do
   # shellcheck disable=SC2086
   expect 1 "$cmd with an unknown start cell" -- "$bin" $cmd --map "$geb" --start 0,0 --goal 100,100
