@@ -1,20 +1,23 @@
 #include "Cli.h"
 
-#include <algorithm>
-#include <cctype>
 #include <fcntl.h>
 #include <ompl/util/Console.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
-#include <cmath>
 #include <iostream>
 #include <sstream>
+#include <system_error>
+#include <type_traits>
 
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/GridLimits.h"
@@ -86,7 +89,12 @@ template <class T>
 void addRanged(po::options_description& options, const std::string& name, T lo, T hi,
                std::optional<T> byDefault, const std::string& help) {
   auto* value = po::value<T>();
-  if (byDefault) value->default_value(*byDefault);
+  if (byDefault) {
+    if constexpr (std::is_floating_point_v<T>)
+      value->default_value(*byDefault, shortestDecimal(static_cast<double>(*byDefault)));
+    else
+      value->default_value(*byDefault);
+  }
   value->notifier([name, lo, hi](const T& v) {
     if (!(lo <= v && v <= hi)) {
       std::ostringstream got;
@@ -122,6 +130,21 @@ maps::Cell parseCell(const std::string& option, const std::string& text) {
   if (!(s >> x >> comma >> y) || comma != ',' || !(s >> std::ws).eof())
     throw UsageError("--" + option + " expects X,Y (cell column and row), got '" + text + "'");
   return {x, y};
+}
+
+std::string shortestDecimal(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string shortestNumberText(const std::string& text) {
+  if (text.empty() || text.size() > 40) return text;
+  double v = 0.0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v)) return text;
+  const std::string shortest = shortestDecimal(v);
+  return shortest.size() < text.size() ? shortest : text;
 }
 
 void checkEndpoints(const maps::OccupancyGrid& grid, const maps::Cell& start, const maps::Cell& goal,

@@ -59,6 +59,13 @@ void checkEndpoints(const maps::OccupancyGrid& grid, const maps::Cell& start, co
 /// formats.
 void reportProjection(const std::string& file, const maps::LoadedMap& map);
 
+/// \brief The shortest decimal that reads back as \p v (0.05, not 0.050000000000000003).
+std::string shortestDecimal(double v);
+
+/// \brief \p text in its shortest round-trip decimal form when it is a number written with more digits
+/// than needed ("0.050000000000000003" -> "0.05"); anything else unchanged.
+std::string shortestNumberText(const std::string& text);
+
 /// \brief \p s in lower case (ASCII).
 std::string lowerCase(std::string s);
 

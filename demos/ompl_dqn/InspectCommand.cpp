@@ -42,7 +42,7 @@ int inspectCommand(const std::vector<std::string>& args) {
             << std::dec << "\n";
   // Metadata is text from the file: printed escaped (no terminal escape sequences, NULs or line breaks).
   for (const auto& [k, v] : m.metadata)
-    std::cout << "  " << maps::escapeExcerpt(k, 80) << ": " << maps::escapeExcerpt(v, 2000) << "\n";
+    std::cout << "  " << maps::escapeExcerpt(k, 80) << ": " << maps::escapeExcerpt(shortestNumberText(v), 2000) << "\n";
   return 0;
 }
 

@@ -26,7 +26,7 @@ expect_err_line() {  # the last command printed exactly one stderr line containi
 expect 2 "no command" -- "$bin"
 expect 0 "top-level help" -- "$bin" --help
 expect 2 "unknown command" -- "$bin" frobnicate
-for c in convert benchmark train plan reproduce inspect; do
+for c in convert benchmark train plan reproduce inspect info; do
   expect 0 "$c --help" -- "$bin" $c --help
   grep -q "usage: ompl_dqn $c" "$tmp/out" || { echo "FAIL: $c --help shows no usage"; fails=$((fails + 1)); }
 done
@@ -167,6 +167,10 @@ expect 0 "plan_without_model_uses_the_source_tree_default" -- "$bin" plan --rand
 grep -qx "model: $source_model" "$tmp/out" || { echo "FAIL: plan did not use $source_model"; cat "$tmp/out"; fails=$((fails + 1)); }
 expect 0 "inspect_shipped_default_model" -- "$bin" inspect "$source_model"
 grep -q "^  window_radius: " "$tmp/out" || { echo "FAIL: inspect shows no metadata"; cat "$tmp/out"; fails=$((fails + 1)); }
+# Numbers in their shortest round-trip form, in inspect and in help.
+grep -q "^  gamma: 0.97$" "$tmp/out" || { echo "FAIL: inspect's gamma is not 0.97"; grep gamma "$tmp/out"; fails=$((fails + 1)); }
+grep -q "0000000000\|9999999999" "$tmp/out" && { echo "FAIL: inspect prints a long decimal"; fails=$((fails + 1)); }
+"$bin" benchmark --help | grep -q -- "--density arg (=0.2) " || { echo "FAIL: --density default not 0.2"; fails=$((fails + 1)); }
 mkdir -p "$tmp/moved/bin"
 cp "$bin" "$tmp/moved/bin/ompl_dqn"  # outside its build tree: the source tree's copy no longer counts
 expect 1 "default_model_missing_names_where_it_looked" -- "$tmp/moved/bin/ompl_dqn" plan --random 40
