@@ -51,9 +51,19 @@ ompl_dqn_test(test_plugin
   plugin/RolloutPlannersTest.cpp
   plugin/RunProgramTest.cpp
   plugin/ShippedModelTest.cpp
-  plugin/SolveTimerTest.cpp
-  plugin/PlannerFactoryTest.cpp)
+  plugin/SolveTimerTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
+
+# Every OMPL planner by name. OMPL 1.5's LazyPRM and OrderedInfSampler (InformedRRT*/SORRT*) leak states;
+# under the sanitizers this test unwinds malloc stacks fully (libompl has no frame pointers), so that
+# tests/lsan.supp names those two OMPL functions, and nothing of ours, as the leaks to ignore.
+add_executable(test_planner_factory plugin/PlannerFactoryTest.cpp)
+target_link_libraries(test_planner_factory PRIVATE ompl_dqn::plugin GTest::gtest_main ompl_dqn_warnings)
+set(planner_factory_env "${OMPL_DQN_TEST_ENV}")
+if(OMPL_DQN_SANITIZE)
+  list(APPEND planner_factory_env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
+endif()
+gtest_discover_tests(test_planner_factory DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${planner_factory_env}")
 target_compile_definitions(test_plugin PRIVATE OMPL_DQN_SOURCE_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
 
 # The fuzz targets' seed corpus and past findings, replayed without libFuzzer (tests/fuzz/ReplayMain.cpp).
