@@ -1,5 +1,6 @@
 ompl_dqn_library(maps
   src/AtomicFile.cpp
+  src/CellFrame.cpp
   src/FileInput.cpp
   src/Errors.cpp
   src/GridLimits.cpp

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -111,6 +112,8 @@ const std::map<std::string, std::string>& experimentKeys() {
                                                        {"problem.scen", "scen"},
                                                        {"problem.start", "start"},
                                                        {"problem.goal", "goal"},
+                                                       {"problem.start_m", "start-m"},
+                                                       {"problem.goal_m", "goal-m"},
                                                        {"problem.zmin", "zmin"},
                                                        {"problem.zmax", "zmax"},
                                                        {"problem.inflate", "inflate"},
@@ -235,8 +238,38 @@ void checkOutputPrefix(const std::string& prefix) {
     std::filesystem::create_directories(dir, ec);
     if (ec) throw maps::FileError(dir.string(), "cannot create the output directory: " + ec.message());
   }
-  for (const char* suffix : {".log", ".db", ".md", "_summary.png", "_paths.png"})
+  for (const char* suffix : {".log", ".db", ".md", "_queries.csv", "_summary.png", "_paths.png"})
     checkOutputFile("--output", prefix + suffix);
+}
+
+// PREFIX_queries.csv: every query of the run, its endpoints in the map file's cell numbering and in metres,
+// and its grid-optimal length, so that a query drawn at random can be rerun with plan or read off a figure.
+void writeQueries(const std::string& file, const std::vector<plugin::GridQuery>& queries,
+                  const maps::CellFrame& frame, const std::vector<plugin::RunRecord>& runs) {
+  std::vector<double> optimal(queries.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const plugin::RunRecord& r : runs)
+    if (r.query < optimal.size()) optimal[r.query] = r.optimal;
+  const auto field = [](const std::string& text) {  // RFC 4180: a field with a comma or quote is quoted
+    if (text.find_first_of(",\"\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+  };
+  maps::writeFileAtomically(file, [&](std::ostream& out) {
+    out.precision(10);
+    out << "query,label,group,start_x,start_y,goal_x,goal_y,start_x_m,start_y_m,goal_x_m,goal_y_m,"
+           "optimal_m,optimal_cells\n";
+    for (std::size_t k = 0; k < queries.size(); ++k) {
+      const plugin::GridQuery& q = queries[k];
+      const maps::Cell s = frame.toFile(q.start), g = frame.toFile(q.goal);
+      const maps::WorldPoint sm = q.grid->cellCenter(q.start), gm = q.grid->cellCenter(q.goal);
+      out << k << ',' << field(q.label) << ',' << field(q.group) << ',' << s.x << ',' << s.y << ',' << g.x << ',' << g.y << ','
+          << sm.x << ',' << sm.y << ',' << gm.x << ',' << gm.y << ',';
+      if (std::isfinite(optimal[k])) out << optimal[k] << ',' << optimal[k] / q.grid->resolution();
+      else out << "inf,inf";
+      out << '\n';
+    }
+  });
 }
 
 }  // namespace
@@ -248,8 +281,6 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   maps.add_options()("map", po::value<std::string>(), "a map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
       "scen", po::value<std::string>(), "MovingAI .scen: take start and goal from its lines");
   addRanged<long long>(maps, "scenarios", 0, 1000000, 0, "use at most this many .scen lines (0: all)");
-  maps.add_options()("start", po::value<std::string>(), "start cell X,Y (with --goal; overrides the file's)")(
-      "goal", po::value<std::string>(), "goal cell X,Y");
   addRanged<long long>(maps, "pairs", 1, kMaxPairs, 20,
                        "otherwise: this many random connected start/goal pairs on free cells");
   addRanged<double>(maps, "min-distance", 0.0, 1e6, std::nullopt,
@@ -268,6 +299,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
                      "keep random worlds whose start cannot reach the goal");
   addRanged<long long>(maps, "seed", 0, std::numeric_limits<long long>::max(), 1,
                        "seed of the random worlds and pairs");
+  maps.add(queryOptions());
   maps.add(projectionOptions());
   po::options_description run("Benchmark");
   run.add_options()(
@@ -317,15 +349,15 @@ int benchmarkCommand(const std::vector<std::string>& args) {
              haveFamily = vm.count("family") > 0;
   if (haveMap + haveRandom + haveFamily != 1)
     throw UsageError("give exactly one of --map FILE, --random N or --family A,B,...");
-  if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
   if (vm.count("scen") && !haveMap) throw UsageError("--scen needs --map");
-  std::optional<std::pair<maps::Cell, maps::Cell>> endpoints;
-  if (vm.count("start"))
-    endpoints.emplace(parseCell("start", vm["start"].as<std::string>()),
-                      parseCell("goal", vm["goal"].as<std::string>()));
+  const QueryOption query = queryFrom(vm);
+  if (!haveMap && (query.cells || query.metres))
+    throw UsageError("--start/--goal and --start-m/--goal-m need --map (random worlds and families draw their "
+                     "own queries)");
   const std::uint64_t seed = static_cast<std::uint64_t>(vm["seed"].as<long long>());
   maps::Rng rng(seed);
   std::vector<plugin::GridQuery> queries;
+  maps::CellFrame frame;  // how the map file numbers its cells: the queries file writes them so
   std::string title;
   if (haveFamily) {
     const std::vector<maps::MapFamily> families = parseFamilies(vm["family"].as<std::string>());
@@ -382,8 +414,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     reportProjection(file, m);
     auto grid = std::make_shared<const maps::OccupancyGrid>(std::move(m.grid));
     const std::string name = std::filesystem::path(file).filename().string();
-    if (endpoints) {
-      checkEndpoints(*grid, endpoints->first, endpoints->second, file);
+    frame = m.cells;
+    if (const auto endpoints = query.on(*grid, frame)) {
+      checkEndpoints(*grid, frame, endpoints->first, endpoints->second, file);
       queries.push_back({grid, endpoints->first, endpoints->second, name});
     } else if (vm.count("scen")) {
       const auto scen = maps::readMovingAIScenarios(vm["scen"].as<std::string>());
@@ -392,12 +425,12 @@ int benchmarkCommand(const std::vector<std::string>& args) {
         if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
           throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true,
                                   "scenario map size differs from the map's");
-        checkEndpoints(*grid, scen[i].start, scen[i].goal,
+        checkEndpoints(*grid, frame, scen[i].start, scen[i].goal,
                        vm["scen"].as<std::string>() + " line " + std::to_string(i + 2));
         queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
       }
     } else if (m.start && m.goal) {
-      checkEndpoints(*grid, *m.start, *m.goal, file);
+      checkEndpoints(*grid, frame, *m.start, *m.goal, file);
       queries.push_back({grid, *m.start, *m.goal, name});
     } else {
       const double minDistance = vm.count("min-distance") ? vm["min-distance"].as<double>()
@@ -406,6 +439,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     }
     title = name + ": " + std::to_string(queries.size()) + " queries";
   }
+  if (!haveMap) frame.height = queries.front().grid->height();
   if (vm.count("title")) title = vm["title"].as<std::string>();
   if (vm.count("shard")) {
     const auto [i, n] = parseShard(vm["shard"].as<std::string>());
@@ -513,6 +547,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string() << "_summary.png)\n![paths]("
      << std::filesystem::path(prefix).filename().string() << "_paths.png)\n";
   maps::writeFileAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });
+  writeQueries(prefix + "_queries.csv", queries, frame, result.runs);
   writeBenchmarkFigure(prefix + "_summary.png", title, result.runs, config.planners);
   maps::RenderOptions r;
   r.paths = paths;
@@ -522,7 +557,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   maps::renderPng(*queries[0].grid, prefix + "_paths.png", r);
 
   std::cout << plugin::summaryMarkdown(title, result.summaries) << tables << "\nwrote " << prefix << ".log, "
-            << prefix << ".db, " << prefix << ".md, " << prefix << "_summary.png, " << prefix
+            << prefix << ".db, " << prefix << ".md, " << prefix << "_queries.csv (cells: " << frame.describe()
+            << "; metres), " << prefix << "_summary.png, " << prefix
             << "_paths.png\n";
   return 0;
 }

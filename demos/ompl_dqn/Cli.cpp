@@ -147,20 +147,95 @@ std::string shortestNumberText(const std::string& text) {
   return shortest.size() < text.size() ? shortest : text;
 }
 
-void checkEndpoints(const maps::OccupancyGrid& grid, const maps::Cell& start, const maps::Cell& goal,
-                    const std::string& where) {
+namespace {
+maps::WorldPoint parsePoint(const std::string& option, const std::string& text) {
+  std::istringstream s(text);
+  double x, y;
+  char comma;
+  if (!(s >> x >> comma >> y) || comma != ',' || !(s >> std::ws).eof() || !std::isfinite(x) ||
+      !std::isfinite(y))
+    throw UsageError("--" + option + " expects X,Y (metres in the map's frame), got '" + text + "'");
+  return {x, y};
+}
+
+std::string metresText(double x, double y) {
+  std::ostringstream m;
+  m.precision(6);
+  m << "(" << x << ", " << y << ") m";
+  return m.str();
+}
+
+std::string centreText(const maps::OccupancyGrid& grid, const maps::Cell& c) {
+  const maps::WorldPoint p = grid.cellCenter(c);
+  return metresText(p.x, p.y);
+}
+}  // namespace
+
+po::options_description queryOptions() {
+  po::options_description o("Query (cells or metres)");
+  o.add_options()("start", po::value<std::string>(),
+                  "start cell X,Y in the map file's own numbering (MovingAI .map/.scen and images: x = column, "
+                  "y = row from the top; other maps: y up from the bottom row); with --goal")(
+      "goal", po::value<std::string>(), "goal cell X,Y, numbered as --start")(
+      "start-m", po::value<std::string>(), "instead of --start: the start point X,Y in metres, the map's frame")(
+      "goal-m", po::value<std::string>(), "instead of --goal: the goal point X,Y in metres");
+  return o;
+}
+
+QueryOption queryFrom(const po::variables_map& vm) {
+  QueryOption q;
+  q.cells = vm.count("start") || vm.count("goal");
+  q.metres = vm.count("start-m") || vm.count("goal-m");
+  if (q.cells && q.metres)
+    throw UsageError("give the query in cells (--start/--goal) or in metres (--start-m/--goal-m), not both");
+  if (q.cells) {
+    if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
+    q.startCell = parseCell("start", vm["start"].as<std::string>());
+    q.goalCell = parseCell("goal", vm["goal"].as<std::string>());
+  } else if (q.metres) {
+    if (vm.count("start-m") != vm.count("goal-m")) throw UsageError("--start-m and --goal-m go together");
+    q.startM = parsePoint("start-m", vm["start-m"].as<std::string>());
+    q.goalM = parsePoint("goal-m", vm["goal-m"].as<std::string>());
+  }
+  return q;
+}
+
+std::optional<std::pair<maps::Cell, maps::Cell>> QueryOption::on(const maps::OccupancyGrid& grid,
+                                                                 const maps::CellFrame& frame) const {
+  if (cells) return std::make_pair(frame.toGrid(startCell), frame.toGrid(goalCell));
+  if (!metres) return std::nullopt;
+  const auto cellAt = [&](const char* option, const maps::WorldPoint& p) {
+    const double x0 = grid.origin().x, y0 = grid.origin().y, r = grid.resolution();
+    if (!(x0 <= p.x && p.x < x0 + grid.width() * r && y0 <= p.y && p.y < y0 + grid.height() * r)) {
+      std::ostringstream m;
+      m.precision(6);
+      m << "--" << option << ": " << metresText(p.x, p.y) << " is outside the map, which spans x [" << x0 << ", "
+        << x0 + grid.width() * r << ") m, y [" << y0 << ", " << y0 + grid.height() * r << ") m";
+      throw std::runtime_error(m.str());
+    }
+    return grid.worldToCell(p);
+  };
+  return std::make_pair(cellAt("start-m", startM), cellAt("goal-m", goalM));
+}
+
+std::string cellText(const maps::OccupancyGrid& grid, const maps::CellFrame& frame, const maps::Cell& cell) {
+  const maps::Cell f = frame.toFile(cell);
+  return "(" + std::to_string(f.x) + ", " + std::to_string(f.y) + ") [cells] = " + centreText(grid, cell);
+}
+
+void checkEndpoints(const maps::OccupancyGrid& grid, const maps::CellFrame& frame, const maps::Cell& start,
+                    const maps::Cell& goal, const std::string& where) {
   for (const auto& [name, c] : {std::pair<const char*, maps::Cell>{"start", start}, {"goal", goal}}) {
+    const maps::Cell f = frame.toFile(c);
     std::ostringstream m;
-    m << where << ": the " << name << " cell (" << c.x << ", " << c.y << ")";
+    m << where << ": the " << name << " cell (" << f.x << ", " << f.y << ")";
     if (!grid.inBounds(c)) {
       m << " is outside the map (" << grid.width() << " x " << grid.height() << " cells, x and y from 0)";
       throw std::runtime_error(m.str());
     }
     const maps::CellState state = grid.at(c);
     if (state == maps::CellState::Free) continue;
-    m.precision(6);
-    m << ", at (" << grid.origin().x + (c.x + 0.5) * grid.resolution() << ", "
-      << grid.origin().y + (c.y + 0.5) * grid.resolution() << ") m, is "
+    m << ", at " << centreText(grid, c) << ", is "
       << (state == maps::CellState::Occupied ? "occupied"
                                              : "unknown (never observed; --unknown-free treats it as free)");
     throw std::runtime_error(m.str());

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ompl_dqn/maps/CellFrame.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
 #include "ompl_dqn/maps/MapFile.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
@@ -46,13 +47,37 @@ void checkOutputFile(const std::string& label, const std::string& file);
 /// "X,Y" -> cell; throws UsageError naming \p option.
 maps::Cell parseCell(const std::string& option, const std::string& text);
 
+/// \brief The query options of plan and benchmark: --start/--goal (cells in the map file's own numbering:
+/// MovingAI and images count rows from the top) and --start-m/--goal-m (metres, in the map's frame).
+po::options_description queryOptions();
+
+/// \brief The query the options give, checked for form when read: cells (in the file's numbering) or metres.
+struct QueryOption {
+  bool cells{false}, metres{false};      ///< Which pair was given (neither: the map's or a drawn query).
+  maps::Cell startCell{}, goalCell{};    ///< --start/--goal as typed.
+  maps::WorldPoint startM{}, goalM{};    ///< --start-m/--goal-m.
+
+  /// \brief The query on \p grid as grid cells (none when no option was given). A point in metres outside
+  /// the map is a std::runtime_error naming the option and the map's extent (exit 1).
+  std::optional<std::pair<maps::Cell, maps::Cell>> on(const maps::OccupancyGrid& grid,
+                                                      const maps::CellFrame& frame) const;
+};
+
+/// \brief Reads the query options; throws UsageError when a pair is incomplete, cells and metres are mixed,
+/// or a value is not X,Y.
+QueryOption queryFrom(const po::variables_map& vm);
+
+/// \brief A grid cell as the user reads it: "(x, y) [cells] = (x, y) m", the cell in \p frame's numbering and
+/// its centre in metres.
+std::string cellText(const maps::OccupancyGrid& grid, const maps::CellFrame& frame, const maps::Cell& cell);
+
 /// "a,b,,c" -> {a, b, c}: the items of a comma-separated option value, empty ones dropped.
 std::vector<std::string> splitCommaList(const std::string& text);
 
-/// \brief Throws std::runtime_error (exit 1) naming \p where, the endpoint, its cell, its centre in metres
-/// and its state when the start or the goal is outside \p grid or not free.
-void checkEndpoints(const maps::OccupancyGrid& grid, const maps::Cell& start, const maps::Cell& goal,
-                    const std::string& where);
+/// \brief Throws std::runtime_error (exit 1) naming \p where, the endpoint, its cell (in \p frame's
+/// numbering), its centre in metres and its state when the start or the goal is outside \p grid or not free.
+void checkEndpoints(const maps::OccupancyGrid& grid, const maps::CellFrame& frame, const maps::Cell& start,
+                    const maps::Cell& goal, const std::string& where);
 
 /// \brief Prints on stderr the z band an OctoMap \p map of \p file was projected with (and whether it came from
 /// a detected floor), and a warning when less than 5 % of its observed cells are free; nothing for other

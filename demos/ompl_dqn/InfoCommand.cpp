@@ -66,12 +66,6 @@ int infoCommand(const std::vector<std::string>& args) {
   const maps::LoadedMap m = maps::loadMap(file, projectionFrom(vm));
   const maps::OccupancyGrid& g = m.grid;
   const double res = g.resolution();
-  const auto metres = [&](const maps::Cell& c) {
-    std::ostringstream s;
-    s << std::setprecision(6) << "(" << g.origin().x + (c.x + 0.5) * res << ", "
-      << g.origin().y + (c.y + 0.5) * res << ") m";
-    return s.str();
-  };
   std::cout << std::setprecision(6);
   std::cout << "map: " << file << "\n"
             << "size: " << g.width() << " x " << g.height() << " cells\n"
@@ -98,19 +92,19 @@ int infoCommand(const std::vector<std::string>& args) {
       std::cout << " -- warning: almost nothing is free in this band; try --zmin/--zmax";
     std::cout << "\n";
   }
+  std::cout << "cell numbering: " << m.cells.describe() << " (as --start/--goal take cells)\n";
   if (m.start && m.goal)
-    std::cout << "start and goal in the file: (" << m.start->x << ", " << m.start->y << ") "
-              << metres(*m.start) << ", (" << m.goal->x << ", " << m.goal->y << ") " << metres(*m.goal)
-              << "\n";
+    std::cout << "start and goal in the file: " << cellText(g, m.cells, *m.start) << ", "
+              << cellText(g, m.cells, *m.goal) << "\n";
   const std::vector<maps::Cell> region = largestFreeRegion(g);
   std::cout << "largest connected free region: " << region.size() << " cells\n";
   const auto k = static_cast<std::size_t>(vm["cells"].as<long long>());
   if (!region.empty() && k > 0) {
-    std::cout << "free cells in it (x, y; x right, y up from the bottom row, as --start/--goal take them):\n";
+    std::cout << "free cells in it (cells for --start/--goal, their centres for --start-m/--goal-m):\n";
     const std::size_t n = std::min(k, region.size());
     for (std::size_t i = 0; i < n; ++i) {
       const maps::Cell& c = region[n == 1 ? 0 : i * (region.size() - 1) / (n - 1)];
-      std::cout << "  (" << c.x << ", " << c.y << ")  " << metres(c) << "\n";
+      std::cout << "  " << cellText(g, m.cells, c) << "\n";
     }
   }
   return 0;

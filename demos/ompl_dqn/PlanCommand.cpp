@@ -10,6 +10,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 #include "Cli.h"
 #include "DefaultModel.h"
@@ -52,23 +53,23 @@ int planCommand(const std::vector<std::string>& args) {
   addRanged<long long>(o, "size", 2, kMaxWorldSide, 20, "side of the random world");
   addRanged<long long>(o, "seed", 0, std::numeric_limits<long long>::max(), 1,
                        "seed of the random world (solvable worlds only)");
-  o.add_options()("start", po::value<std::string>(), "start cell X,Y (random worlds: top-left)")(
-      "goal", po::value<std::string>(), "goal cell X,Y (random worlds: bottom-right)")(
+  o.add_options()(
       "planner", po::value<std::string>()->default_value("DQN"), "DQN, or any benchmark planner")(
       "plain", po::bool_switch(), "DQN without safeguards: the paper's plain greedy policy")(
       "fallback", po::value<std::string>()->default_value("none"), "DQN/GridGreedy fallback: none or search");
   addRanged<double>(o, "time", 0.001, 86400.0, 1.0, "time limit, seconds");
   o.add_options()("png", po::value<std::string>(), "write a picture of the map and the path (FILE.png)")(
       "compare", po::bool_switch(), "draw the optimal (GridAStar) path too");
+  o.add(queryOptions());
   o.add(projectionOptions());
   po::variables_map vm;
   if (!parse("plan",
-             "[--model FILE] (--map FILE | --random N --seed S) [--start X,Y --goal X,Y] [--png FILE] "
-             "[--compare]",
+             "[--model FILE] (--map FILE | --random N --seed S) [--start X,Y --goal X,Y | --start-m X,Y "
+             "--goal-m X,Y] [--png FILE] [--compare]",
              o, {}, args, vm))
     return 0;
   if (vm.count("map") == vm.count("random")) throw UsageError("give exactly one of --map FILE or --random N");
-  if (vm.count("start") != vm.count("goal")) throw UsageError("--start and --goal go together");
+  const QueryOption query = queryFrom(vm);
   std::string plannerName = vm["planner"].as<std::string>();
   if (lowerCase(plannerName) == "dqn") {
     plannerName = "DQN";
@@ -90,6 +91,7 @@ int planCommand(const std::vector<std::string>& args) {
   }
 
   std::shared_ptr<maps::OccupancyGrid> grid;
+  maps::CellFrame frame;
   std::optional<maps::Cell> start, goal;
   std::string title;
   if (vm.count("random")) {
@@ -116,16 +118,20 @@ int planCommand(const std::vector<std::string>& args) {
     maps::LoadedMap m = maps::loadMap(vm["map"].as<std::string>(), projectionFrom(vm));
     reportProjection(vm["map"].as<std::string>(), m);
     grid = std::make_shared<maps::OccupancyGrid>(std::move(m.grid));
+    frame = m.cells;
     start = m.start;
     goal = m.goal;
     title = std::filesystem::path(vm["map"].as<std::string>()).filename().string();
   }
-  if (vm.count("start")) {
-    start = parseCell("start", vm["start"].as<std::string>());
-    goal = parseCell("goal", vm["goal"].as<std::string>());
-  }
-  if (!start || !goal) throw UsageError("this map names no start and goal: give --start X,Y --goal X,Y");
-  checkEndpoints(*grid, *start, *goal, vm.count("map") ? vm["map"].as<std::string>() : std::string("plan"));
+  if (!vm.count("map")) frame.height = grid->height();
+  if (const auto given = query.on(*grid, frame)) std::tie(start, goal) = *given;
+  if (!start || !goal)
+    throw UsageError("this map names no start and goal: give --start X,Y --goal X,Y (cells) or --start-m X,Y "
+                     "--goal-m X,Y (metres)");
+  checkEndpoints(*grid, frame, *start, *goal,
+                 vm.count("map") ? vm["map"].as<std::string>() : std::string("plan"));
+  std::cout << "start " << cellText(*grid, frame, *start) << ", goal " << cellText(*grid, frame, *goal) << " ("
+            << frame.describe() << ")\n";
 
   auto ss = plugin::makeGridSetup(grid, *start, *goal);
   const auto si = ss->getSpaceInformation();
@@ -150,9 +156,11 @@ int planCommand(const std::vector<std::string>& args) {
   std::vector<maps::PathOverlay> paths;
   if (ss->haveSolutionPath()) {
     const auto& path = ss->getSolutionPath();
-    std::cout << "length " << std::setprecision(2) << path.length() << " m";
+    std::cout << "length " << std::setprecision(2) << path.length() << " m ("
+              << path.length() / grid->resolution() << " cells)";
     if (optimal.solved())
-      std::cout << ", optimal " << optimal.length * grid->resolution() << " m (ratio "
+      std::cout << ", optimal " << optimal.length * grid->resolution() << " m (" << optimal.length
+                << " cells; ratio "
                 << lengthRatio(path.length(), optimal.length * grid->resolution(),
                                status == ompl::base::PlannerStatus::EXACT_SOLUTION)
                 << ")";

@@ -23,12 +23,15 @@ LoadedMap loadMap(const std::string& file, const OctoMapProjection& projection) 
     ZBandUsed band;
     m.grid = readOctoMap(file, projection, &band);
     m.band = band;
+    m.cells = {CellConvention::GridRows, m.grid.height()};
     return m;  // projection already applied unknown handling and inflation
   }
+  CellConvention convention = CellConvention::GridRows;
   if (ext == ".yaml" || ext == ".yml") {
     m.grid = readRosMap(file);
   } else if (ext == ".map") {
     m.grid = readMovingAIMap(file);
+    convention = CellConvention::RowsFromTop;
   } else if (ext == ".txt") {
     GridProblem p = readOmplGridText(file);
     m.grid = std::move(p.grid);
@@ -36,10 +39,12 @@ LoadedMap loadMap(const std::string& file, const OctoMapProjection& projection) 
     m.goal = p.goal;
   } else if (ext == ".pgm" || ext == ".ppm" || ext == ".png") {
     m.grid = readImageMap(file);
+    convention = CellConvention::RowsFromTop;
   } else {
     throw InvalidArgument(file + ": unknown map format '" + ext +
                           "' (supported: " + supportedMapExtensions() + ")");
   }
+  m.cells = {convention, m.grid.height()};
   if (projection.unknownAsFree) replaceUnknown(m.grid, CellState::Free);
   inflate(m.grid, projection.inflateRadius);
   return m;

@@ -187,6 +187,32 @@ TEST(OmplGridText, BadInputIsNamedWithItsLine) {
               {"e.txt:7", "more values"});
 }
 
+TEST(CellFrame, MovingAIAndImagesCountRowsFromTheTopAsTheirFilesDo) {
+  TempDir dir;
+  dir.write("t.map", "type octile\nheight 3\nwidth 2\nmap\n@.\n..\n..\n");
+  const LoadedMap m = loadMap(dir.file("t.map"));
+  EXPECT_EQ(m.cells.convention, CellConvention::RowsFromTop);
+  // File cell (0, 0) is the obstacle in the top row: grid row 2.
+  EXPECT_EQ(m.cells.toGrid({0, 0}), (Cell{0, 2}));
+  EXPECT_EQ(m.grid.at(m.cells.toGrid({0, 0})), CellState::Occupied);
+  EXPECT_EQ(m.cells.toFile({1, 0}), (Cell{1, 2}));
+  EXPECT_EQ(m.cells.toFile(m.cells.toGrid({1, 1})), (Cell{1, 1}));
+  // A scenario's cells, read by the .scen reader into grid cells, print back as the file wrote them.
+  dir.write("t.scen", "version 1\n0\tt.map\t2\t3\t1\t0\t0\t2\t2\n");
+  const Scenario sc = readMovingAIScenarios(dir.file("t.scen")).at(0);
+  EXPECT_EQ(m.cells.toFile(sc.start), (Cell{1, 0}));
+  EXPECT_EQ(m.cells.toFile(sc.goal), (Cell{0, 2}));
+  dir.write("t.pgm", "P2 1 2 255 0 255\n");  // the top pixel black
+  const LoadedMap image = loadMap(dir.file("t.pgm"));
+  EXPECT_EQ(image.cells.convention, CellConvention::RowsFromTop);
+  EXPECT_EQ(image.grid.at(image.cells.toGrid({0, 0})), CellState::Occupied);
+  // The grid's own numbering elsewhere: ROS map_server's map frame is y-up.
+  writeRosMap(mixedGrid(), dir.file("m.yaml"));
+  const LoadedMap ros = loadMap(dir.file("m.yaml"));
+  EXPECT_EQ(ros.cells.convention, CellConvention::GridRows);
+  EXPECT_EQ(ros.cells.toGrid({2, 1}), (Cell{2, 1}));
+}
+
 TEST(MapFile, DispatchesOnExtensionAndRejectsUnknownOnes) {
   TempDir dir;
   const OccupancyGrid g = mixedGrid();

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "ompl_dqn/maps/CellFrame.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 
@@ -16,6 +17,7 @@ struct LoadedMap {
   std::optional<Cell> start;  ///< Start from the file (OMPL grid text only).
   std::optional<Cell> goal;   ///< Goal from the file (OMPL grid text only).
   std::optional<ZBandUsed> band;  ///< The z band an OctoMap was projected with (OctoMaps only).
+  CellFrame cells;                ///< How the file numbers its cells (MovingAI and images: rows from the top).
 };
 
 /// \brief Reads \p file by extension: `.bt`/`.ot` (OctoMap, projected with \p projection), `.yaml`/`.yml`
