@@ -170,7 +170,10 @@ int trainCommand(const std::vector<std::string>& args) {
   trainer.run(&stopRequested(), progress);
   if (tty) std::cerr << "\n";
   if (stopRequested().load()) {
-    std::cerr << "interrupted: checkpoint written to " << c.output << ".ckpt; continue with --resume\n";
+    std::cerr << "interrupted: the model so far written to " << c.output
+              << " (the best evaluated network, or the current one before the first evaluation), the "
+                 "checkpoint to "
+              << c.output << ".ckpt; continue with --resume\n";
     return 130;
   }
   trainingFigure(c.output + ".png", trainer.log(),

@@ -1,12 +1,16 @@
 #include "ompl_dqn/learning/Checkpoint.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <map>
 #include <sstream>
 
 #include "BinaryIO.h"
+#include "ompl_dqn/learning/TrainingOptions.h"
 #include "ompl_dqn/maps/AtomicFile.h"
+#include "ompl_dqn/maps/Errors.h"
 
 namespace ompl_dqn::learning {
 
@@ -58,12 +62,70 @@ EpisodeLog readRow(detail::Reader& r, int previousEpisode, int episodes) {
   return row;
 }
 
+// The "key=value" lines of a fingerprint, in order.
+std::vector<std::pair<std::string, std::string>> fingerprintLines(const std::string& fingerprint) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::istringstream in(fingerprint);
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) out.emplace_back(line.substr(0, eq), line.substr(eq + 1));
+  }
+  return out;
+}
+
+// The command-line option a fingerprint key comes from ("learning_rate" -> "--lr").
+std::string optionOf(const std::string& key) {
+  static const std::map<std::string, std::string> names = [] {
+    std::map<std::string, std::string> m;
+    for (const TrainerConfig& c : {TrainerConfig{}, TrainerConfig::paper()})
+      for (const TrainingOption& o : trainingOptions())
+        if (o.describe)
+          for (const auto& kv : o.describe(c)) m.emplace(kv.first, "--" + o.name);
+    return m;
+  }();
+  if (const auto it = names.find(key); it != names.end()) return it->second;
+  if (key.rfind("projection.", 0) == 0) return "--" + key.substr(11);
+  return key;
+}
+
+// "--lr 0.001 in the checkpoint, 0.0005 now; ..." for the options whose values differ (at most 8 named).
+std::string fingerprintDifferences(const std::string& saved, const std::string& now) {
+  const auto a = fingerprintLines(saved), b = fingerprintLines(now);
+  const std::map<std::string, std::string> was(a.begin(), a.end()), is(b.begin(), b.end());
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : b) keys.push_back(k);
+  for (const auto& [k, v] : a)
+    if (!is.count(k)) keys.push_back(k);
+  std::string out;
+  std::size_t named = 0, differing = 0;
+  for (const std::string& k : keys) {
+    const auto w = was.find(k), n = is.find(k);
+    if (w != was.end() && n != is.end() && w->second == n->second) continue;
+    if (++differing > 8) continue;
+    out += (out.empty() ? "" : "; ") + maps::escapeExcerpt(optionOf(k), 60) + " " +
+           (w == was.end() ? std::string("unset") : maps::escapeExcerpt(w->second, 60)) + " in the checkpoint, " +
+           (n == is.end() ? std::string("unset") : n->second) + " now";
+    ++named;
+  }
+  if (differing > named) out += "; and " + std::to_string(differing - named) + " more";
+  return out;
+}
+
 }  // namespace
 
 std::string checkpointFingerprint(const TrainerConfig& config) {
   std::string f;
   for (const auto& [k, v] : describeConfig(config)) f += k + "=" + v + "\n";
-  return f;
+  // The projection of the real maps (the command line's --zmin ... --inflate, outside the option table).
+  const maps::OctoMapProjection& p = config.maps.projection;
+  const auto shortest = [](double v) {  // the shortest text that reads back as v
+    char buf[64];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+  };
+  return f + "projection.zmin=" + shortest(p.zmin) + "\nprojection.zmax=" + shortest(p.zmax) +
+         "\nprojection.robot-height=" + shortest(p.robotHeight) +
+         "\nprojection.unknown-free=" + (p.unknownAsFree ? "on" : "off") +
+         "\nprojection.inflate=" + shortest(p.inflateRadius) + "\n";
 }
 
 void saveCheckpoint(const std::string& file, const std::string& fingerprint, const DqnAgent& agent,
@@ -98,9 +160,9 @@ void loadCheckpoint(const std::string& file, const std::string& fingerprint, Dqn
                     TransitionStore& store, RunProgress& progress) {
   const std::string bytes = detail::readWholeFile(file);
   detail::Reader r = detail::unframe(file, bytes, kMagic, kCheckpointVersion, "checkpoint");
-  if (r.str("fingerprint") != fingerprint)
-    r.fail(
-        "was written by a run with other options; resume with the same options (only --episodes may change)");
+  if (const std::string saved = r.str("fingerprint"); saved != fingerprint)
+    r.fail("was written by a run with other options: " + fingerprintDifferences(saved, fingerprint) +
+           "; resume with the checkpoint's options (only --episodes may change)");
   RunProgress p;
   p.episode = r.pod<std::int32_t>("episode");
   if (p.episode < 0) r.fail("negative episode count " + std::to_string(p.episode));

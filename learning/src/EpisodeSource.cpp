@@ -22,6 +22,14 @@ maps::RandomWorld trainingWorld(const TrainingMaps& m, maps::Rng& rng) {
   return maps::generateRandomWorld(o, rng);
 }
 
+// The band the pool's maps are read back with: it meets the voxel columns writeOctoMap writes.
+maps::OctoMapProjection poolBand() {
+  maps::OctoMapProjection band;
+  band.zmin = 0.0;
+  band.zmax = 1.0;
+  return band;
+}
+
 // \p grid written as DIR/NAME_IIIII.bt and read back through the OctoMap projection.
 maps::OccupancyGrid writtenAndReadBack(const maps::OccupancyGrid& grid, const std::string& dir,
                                        const std::string& name, int i) {
@@ -29,10 +37,7 @@ maps::OccupancyGrid writtenAndReadBack(const maps::OccupancyGrid& grid, const st
   file << name << '_' << std::setw(5) << std::setfill('0') << i << ".bt";
   const std::string path = (std::filesystem::path(dir) / file.str()).string();
   maps::writeOctoMap(grid, path);
-  maps::OctoMapProjection band;
-  band.zmin = 0.0;
-  band.zmax = 1.0;
-  return maps::readOctoMap(path, band);
+  return maps::readOctoMap(path, poolBand());
 }
 
 }  // namespace
@@ -41,7 +46,11 @@ maps::Rng poolEngine(std::uint64_t seed) { return maps::Rng(seed * 0x9E3779B97F4
 
 EpisodeSource::EpisodeSource(const TrainerConfig& config, const std::atomic<bool>* stop) : config_(config) {
   const TrainingMaps& m = config.maps;
-  for (const std::string& f : m.octomapFiles) real_.push_back(maps::readOctoMap(f, m.projection));
+  for (const std::string& f : m.octomapFiles) {
+    maps::ZBandUsed used;
+    real_.push_back(maps::readOctoMap(f, m.projection, &used));
+    realProjections_.push_back(maps::describeProjection(m.projection, &used));
+  }
   if (m.general()) mixture_ = std::make_unique<MapMixture>(m);
   const std::string dir = config.output + ".maps";
   if (mixture_) {
@@ -94,6 +103,23 @@ std::string EpisodeSource::summary() const {
     s << "; OctoMap file " << m.octomapFiles[i] << ": " << real_[i].width() << " x " << real_[i].height()
       << " cells (share " << m.octomapShare << ")";
   return s.str();
+}
+
+std::vector<std::pair<std::string, std::string>> EpisodeSource::projections() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!pool_.empty()) {
+    maps::ZBandUsed band;
+    band.zmin = poolBand().zmin;
+    band.zmax = poolBand().zmax;
+    out.emplace_back(mixture_ ? "generated maps" : "paper worlds",
+                     "written as .bt, read back in " + maps::describeProjection(poolBand(), &band));
+  }
+  if (mixture_ && mixture_->hasGeb079()) out.emplace_back("geb079", mixture_->geb079Projection());
+  if (mixture_)
+    for (const MixtureMap& u : mixture_->userMaps()) out.emplace_back("user file " + u.file, u.projection);
+  for (std::size_t i = 0; i < real_.size(); ++i)
+    out.emplace_back("OctoMap file " + config_.maps.octomapFiles[i], realProjections_[i]);
+  return out;
 }
 
 std::optional<EpisodeSetting> EpisodeSource::next(int episode, maps::Rng& rng) {

@@ -22,17 +22,19 @@ int drawBetween(maps::Rng& rng, int lo, int hi) {
 
 // A user's map, checked: at least 2 cells a side and two connected free cells.
 MixtureMap readUserMap(const std::string& file, const maps::OctoMapProjection& projection) {
-  auto grid = std::make_shared<maps::OccupancyGrid>(maps::loadMap(file, projection).grid);
+  maps::LoadedMap loaded = maps::loadMap(file, projection);
+  const std::string how = maps::describeProjection(projection, loaded.band ? &*loaded.band : nullptr);
+  auto grid = std::make_shared<maps::OccupancyGrid>(std::move(loaded.grid));
   if (grid->width() < 2 || grid->height() < 2)
     throw maps::FormatError(file, std::to_string(grid->width()) + " x " + std::to_string(grid->height()) +
                                       " cells, fewer than 2 a side: too small to train on");
   if (!maps::hasTwoConnectedFreeCells(*grid))
     throw maps::FormatError(file, "no two connected free cells: no start-goal pair to train on");
-  return {grid, "user", file};
+  return {grid, "user", file, how};
 }
 
-// geb079 projected in its band, or nothing when it is not installed.
-std::shared_ptr<const maps::OccupancyGrid> readGeb079() {
+// geb079 projected in its band (and \p how it was), or nothing when it is not installed.
+std::shared_ptr<const maps::OccupancyGrid> readGeb079(std::string& how) {
   std::string file;
   try {
     file = maps::findGeb079();
@@ -42,8 +44,11 @@ std::shared_ptr<const maps::OccupancyGrid> readGeb079() {
   maps::OctoMapProjection band;
   band.zmin = kGeb079Zmin;
   band.zmax = kGeb079Zmax;
-  auto grid = std::make_shared<const maps::OccupancyGrid>(maps::readOctoMap(file, band));
-  return maps::hasTwoConnectedFreeCells(*grid) ? grid : nullptr;
+  maps::ZBandUsed used;
+  auto grid = std::make_shared<const maps::OccupancyGrid>(maps::readOctoMap(file, band, &used));
+  if (!maps::hasTwoConnectedFreeCells(*grid)) return nullptr;
+  how = file + ": " + maps::describeProjection(band, &used);
+  return grid;
 }
 
 // A window of sides drawn in [32, 96] (the map's own side where it is smaller) at a random place.
@@ -77,7 +82,7 @@ maps::OccupancyGrid transformGrid(const maps::OccupancyGrid& grid, int s) {
 
 MapMixture::MapMixture(const TrainingMaps& maps) : config_(maps) {
   for (const std::string& f : maps.userFiles) user_.push_back(readUserMap(f, maps.projection));
-  geb079_ = readGeb079();
+  geb079_ = readGeb079(geb079Projection_);
 }
 
 std::vector<std::string> MapMixture::families() const {

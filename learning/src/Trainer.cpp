@@ -100,7 +100,10 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
   RunProgress& p = s.progress;
   if (p.episode == 0) writeCsv(s.csvPath(), p.log, s.families);
   while (p.episode < c.episodes) {
-    if (stop && stop->load()) return writeCheckpoint();
+    if (stop && stop->load()) {
+      writeCheckpoint();
+      return writeModel(true);
+    }
     // Step 2: a map, a start and a goal.
     const std::optional<EpisodeSetting> setting = s.source.next(p.episode, s.rng);
     if (!setting) {  // a map without two connected free cells: an empty episode
@@ -119,8 +122,22 @@ void Trainer::run(const std::atomic<bool>* stop, const ProgressFn& progress) {
     if (c.checkpointEvery > 0 && p.episode % c.checkpointEvery == 0) writeCheckpoint();
   }
   writeCheckpoint();
-  const Mlp& final = c.evalEvery > 0 ? p.best : c.weightAverage > 0.0 ? p.averaged : s.agent.online();
-  saveModel(makeModel(DqnAgent(final, c.agent), c, p.log), c.output);
+  writeModel(false);
+}
+
+void Trainer::writeModel(bool interrupted) {
+  State& s = *s_;
+  const TrainerConfig& c = s.config;
+  const RunProgress& p = s.progress;
+  const Mlp& final = c.evalEvery > 0 && p.bestEvaluation >= 0.0 ? p.best
+                     : c.weightAverage > 0.0                   ? p.averaged
+                                                               : s.agent.online();
+  Model m = makeModel(DqnAgent(final, c.agent), c, p.log);
+  for (const auto& [source, how] : s.source.projections()) m.metadata["projection: " + source] = how;
+  if (interrupted)
+    m.metadata["interrupted"] = "at episode " + std::to_string(p.episode) + " of " + std::to_string(c.episodes) +
+                                "; train --resume continues";
+  saveModel(m, c.output);
 }
 
 EpisodeLog Trainer::runEpisode(const EpisodeSetting& setting) {

@@ -378,4 +378,20 @@ std::string findGeb079() {
                       "OMPL_DQN_OCTOMAP_DATA to the folder that holds it.");
 }
 
+std::string describeProjection(const OctoMapProjection& projection, const ZBandUsed* used) {
+  std::ostringstream s;
+  s.precision(6);
+  if (!used)
+    s << "a 2D map (no z band)";
+  else if (std::isinf(used->zmin) && std::isinf(used->zmax))
+    s << "the whole height (no floor found)";
+  else
+    s << "z band [" << used->zmin << ", " << used->zmax << ") m"
+      << (used->floorDetected ? " above the floor found at z = " : "");
+  if (used && used->floorDetected) s << used->floorTop << " m";
+  s << "; unknown cells: " << (projection.unknownAsFree ? "free" : "obstacles") << "; inflation "
+    << projection.inflateRadius << " m";
+  return s.str();
+}
+
 }  // namespace ompl_dqn::maps

@@ -125,7 +125,9 @@ expect 0 "resuming it to 40 episodes" -- "$bin" train --episodes 40 "${tiny[@]}"
 rows=$(($(wc -l <"$tmp/m.model.csv") - 1))
 [ "$rows" = 40 ] || { echo "FAIL: resumed log has $rows rows, expected 40"; fails=$((fails + 1)); }
 expect 1 "resuming with other options" -- "$bin" train --episodes 40 "${tiny[@]}" --lr 0.01 --output "$tmp/m.model" --resume
-expect_err_line "m.model.ckpt"
+expect_err_line "m.model.ckpt: .*other options: --lr 0.001 in the checkpoint, 0.01 now; resume with"
+expect 1 "resuming with another z band" -- "$bin" train --episodes 40 "${tiny[@]}" --zmin 0.1 --output "$tmp/m.model" --resume
+expect_err_line "other options: --zmin -inf in the checkpoint, 0.1 now"
 
 # --- train --map-set general and its --maps files (issue 11): a bad file is one line naming it, exit 1,
 # before anything is written; a single user file trains; the log names what was read.
@@ -152,6 +154,10 @@ grep -q "user file $tmp/user.map: 10 x 8 cells" "$tmp/err" || { echo "FAIL: the 
 grep -q "training maps: general set, 6 generated maps" "$tmp/err" || { echo "FAIL: the log does not count the families"; fails=$((fails + 1)); }
 head -1 "$tmp/g.model.csv" | grep -q ",eval_random,eval_rooms,eval_mazes,eval_corridors,eval_offices," ||
   { echo "FAIL: no per-family columns"; head -1 "$tmp/g.model.csv"; fails=$((fails + 1)); }
+expect 0 "inspect the general model" -- "$bin" inspect "$tmp/g.model"
+grep -q "^  projection: user file $tmp/user.map: a 2D map (no z band); unknown cells: obstacles; inflation 0 m$" "$tmp/out" &&
+  grep -q "^  projection: generated maps: written as .bt, read back in z band \[0, 1) m" "$tmp/out" ||
+  { echo "FAIL: the general model does not record each map source's projection"; cat "$tmp/out"; fails=$((fails + 1)); }
 cp "$tmp/user.map" "$tmp/user2.map"
 expect 0 "train --maps with two files in one option" -- "$bin" train --episodes 3 "${general[@]}" \
   --maps "$tmp/user.map" "$tmp/user2.map" --output "$tmp/g2.model"
@@ -243,6 +249,11 @@ wait "$pid"
 rc=$?
 [ "$rc" = 130 ] || { echo "FAIL: interrupted training exited $rc, expected 130"; cat "$tmp/int.err"; fails=$((fails + 1)); }
 [ -s "$tmp/int.model.ckpt" ] || { echo "FAIL: no checkpoint after SIGINT"; fails=$((fails + 1)); }
+expect 0 "inspect the model Ctrl-C wrote" -- "$bin" inspect "$tmp/int.model"
+grep -q "^  interrupted: at episode [0-9]* of 100000; train --resume continues$" "$tmp/out" ||
+  { echo "FAIL: Ctrl-C wrote no model marked interrupted"; cat "$tmp/out"; fails=$((fails + 1)); }
+grep -q "^  projection: paper worlds: written as .bt, read back in z band \[0, 1) m; unknown cells: obstacles; inflation 0 m$" \
+  "$tmp/out" || { echo "FAIL: the model does not record its maps' projection"; cat "$tmp/out"; fails=$((fails + 1)); }
 done_rows=$(($(wc -l <"$tmp/int.model.csv") - 1))
 expect 0 "resuming the interrupted run" -- "$bin" train --episodes $((done_rows + 5)) "${tiny[@]}" \
   --output "$tmp/int.model" --resume
@@ -411,9 +422,9 @@ expect_err_line "must end in .png"
 expect 1 "plan_png_in_a_missing_directory" -- "$bin" plan --planner GridAStar --random 40 --png "$tmp/none/p.png"
 expect_err_line "none/p.png: --png: cannot create it"
 expect 0 "plan_start_equals_goal_has_ratio_1" -- "$bin" plan --planner GridAStar --random 40 --start 3,3 --goal 3,3
-grep -q "optimal 0.00 m (ratio 1.000)" "$tmp/out" || { echo "FAIL: start = goal ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+grep -q "optimal 0.00 m (0.00 cells; ratio 1.000)" "$tmp/out" || { echo "FAIL: start = goal ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
 expect 3 "plan_approximate_solution_has_no_ratio" -- "$bin" plan --planner GridGreedy --random 200 --seed 2
-grep -q "Approximate solution" "$tmp/out" && grep -q "(ratio n/a, approximate)" "$tmp/out" ||
+grep -q "Approximate solution" "$tmp/out" && grep -q "; ratio n/a, approximate)" "$tmp/out" ||
   { echo "FAIL: approximate ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
 expect 2 "convert_cell_pixels_range" -- "$bin" convert "$tmp/bad.map" "$tmp/c.png" --cell-pixels -1
 expect_err_line "--cell-pixels must be in \[0, 64\]"
@@ -440,6 +451,54 @@ ln -s loop2.map "$tmp/loop1.map" && ln -s loop1.map "$tmp/loop2.map"
 expect 1 "convert a symlink loop" -- "$bin" convert "$tmp/loop1.map" "$tmp/o.png"
 expect_err_line "loop1.map: cannot open for reading (a loop of symbolic links)"
 # --- end h3
+
+# --- issue 13 item 1: cells in the file's own numbering, metres in the map's frame.
+# A MovingAI map whose rows matter: (0, 0) -> (2, 3) counted from the top is 9 cells (the .scen says so); the
+# same numbers read from the bottom would be a 5-cell query.
+printf 'type octile\nheight 4\nwidth 5\nmap\n.....\n.@@@.\n.@...\n.@.@.\n' >"$tmp/rows.map"
+printf 'version 1\n0\trows.map\t5\t4\t0\t0\t2\t3\t9\n' >"$tmp/rows.scen"
+read -r sx sy gx gy want < <(awk -F'\t' 'NR == 2 { print $5, $6, $7, $8, $9 }' "$tmp/rows.scen")
+expect 0 "plan a .scen line's cells as typed" -- "$bin" plan --map "$tmp/rows.map" --planner GridAStar \
+  --start "$sx,$sy" --goal "$gx,$gy"
+grep -q "^length $want.00 m ($want.00 cells), optimal $want.00 m ($want.00 cells; ratio 1.000)" "$tmp/out" ||
+  { echo "FAIL: the .scen's cells did not give its optimal length $want"; cat "$tmp/out"; fails=$((fails + 1)); }
+grep -q "^start (0, 0) \[cells\] = (0.5, 3.5) m, goal (2, 3) \[cells\] = (2.5, 0.5) m (x = column, y = row from the top" \
+  "$tmp/out" || { echo "FAIL: plan does not echo the query in both units"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "benchmark the .scen" -- "$bin" benchmark --map "$tmp/rows.map" --scen "$tmp/rows.scen" \
+  --planners GridAStar --output "$tmp/scen"
+[ "$(sed -n 2p "$tmp/scen_queries.csv")" = "0,scen 0,,0,0,2,3,0.5,3.5,2.5,0.5,9,9" ] ||
+  { echo "FAIL: the queries file does not give the .scen's cells"; cat "$tmp/scen_queries.csv"; fails=$((fails + 1)); }
+expect 1 "plan a blocked cell named as typed" -- "$bin" plan --map "$tmp/rows.map" --planner GridAStar \
+  --start 1,1 --goal 0,0
+expect_err_line "rows.map: the start cell (1, 1), at (1.5, 2.5) m, is occupied"
+# geb079 in metres: the centres info lists give the same path as their cells.
+expect 0 "info lists cells and metres" -- "$bin" info "$geb" --cells 2
+cells=($(grep -o '^  ([0-9]*, [0-9]*) \[cells\]' "$tmp/out" | tr -d ' ()[cels]'))
+metres=($(grep -o '= ([-0-9.e]*, [-0-9.e]*) m$' "$tmp/out" | tr -d ' =()m'))
+expect 0 "plan on geb079 in cells" -- "$bin" plan --map "$geb" --planner GridAStar --start "${cells[0]}" --goal "${cells[1]}"
+grep '^length\|^start' "$tmp/out" >"$tmp/by_cells"
+expect 0 "plan on geb079 in metres" -- "$bin" plan --map "$geb" --planner GridAStar --start-m "${metres[0]}" --goal-m "${metres[1]}"
+grep '^length\|^start' "$tmp/out" >"$tmp/by_metres"
+if [ ! -s "$tmp/by_cells" ] || ! cmp -s "$tmp/by_cells" "$tmp/by_metres"; then
+  echo "FAIL: the same query in cells and in metres planned differently"; cat "$tmp/by_cells" "$tmp/by_metres"
+  fails=$((fails + 1))
+fi
+expect 2 "cells and metres mixed" -- "$bin" plan --map "$geb" --start 1,1 --goal-m 0,0
+expect 2 "a metric start without its goal" -- "$bin" plan --map "$geb" --start-m 1,1
+expect 2 "a metric start that is not X,Y" -- "$bin" benchmark --map "$geb" --start-m 1 --goal-m 1,1 --output "$tmp/m"
+expect 1 "a metric start outside the map" -- "$bin" plan --map "$geb" --start-m 100,0 --goal-m 0,0
+grep -q -- "--start-m: (100, 0) m is outside the map, which spans x \[-8, 30.96) m" "$tmp/err" ||
+  { echo "FAIL: the metric start outside the map is not named"; cat "$tmp/err"; fails=$((fails + 1)); }
+expect 2 "a query on random worlds" -- "$bin" benchmark --random 40 --maps 2 --start 0,0 --goal 1,1 --output "$tmp/m"
+# The pairs benchmark draws are written beside the summary; each reruns with plan at the length it states.
+expect 0 "benchmark random pairs on geb079" -- "$bin" benchmark --map "$geb" --pairs 3 --seed 5 --planners GridAStar \
+  --output "$tmp/pairs"
+[ "$(wc -l <"$tmp/pairs_queries.csv")" = 4 ] || { echo "FAIL: pairs_queries.csv"; cat "$tmp/pairs_queries.csv"; fails=$((fails + 1)); }
+IFS=, read -r _ _ _ _ _ _ _ psx psy pgx pgy pm _ < <(sed -n 2p "$tmp/pairs_queries.csv")
+expect 0 "plan a written pair in metres" -- "$bin" plan --map "$geb" --planner GridAStar --start-m "$psx,$psy" --goal-m "$pgx,$pgy"
+grep -q "optimal $(printf '%.2f' "$pm") m" "$tmp/out" ||
+  { echo "FAIL: the written pair's optimum $pm is not plan's"; cat "$tmp/out"; fails=$((fails + 1)); }
+# --- end issue 13 item 1
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"

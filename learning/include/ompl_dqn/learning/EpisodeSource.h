@@ -46,6 +46,10 @@ class EpisodeSource {
   const MapMixture* mixture() const { return mixture_.get(); }
   /// \brief What was read, for the log: maps per family of the pool and the user's files with their sizes.
   std::string summary() const;
+  /// \brief How every map the run reads was projected, a (source, description) pair each: the generated
+  /// pool's band, geb079's, each user and OctoMap file's (maps::describeProjection). Nothing for random worlds
+  /// drawn afresh in memory (they never pass through a projection).
+  std::vector<std::pair<std::string, std::string>> projections() const;
 
  private:
   const maps::OccupancyGrid& drawMap(maps::Rng& rng);
@@ -57,6 +61,7 @@ class EpisodeSource {
   std::unique_ptr<MapMixture> mixture_;
   std::vector<maps::OccupancyGrid> pool_, real_;
   std::vector<std::string> poolFamilies_;  // family of each pool map (general map set)
+  std::vector<std::string> realProjections_;  // how each of real_ was projected
   maps::RandomWorld fresh_;
   maps::GridSearch search_;
 };

@@ -23,6 +23,7 @@ struct MixtureMap {
   std::shared_ptr<const maps::OccupancyGrid> grid;  ///< The map (shared: user maps are drawn many times).
   std::string family;                               ///< Family name.
   std::string file;                                 ///< The user's file (user maps only).
+  std::string projection{};  ///< How the file was projected (maps::describeProjection; user maps only).
 };
 
 /// \brief \p grid under symmetry \p s of GridSymmetry.h (bit 0 mirrors x, bit 1 mirrors y, bit 2 swaps them).
@@ -43,6 +44,8 @@ class MapMixture {
   MixtureMap draw(maps::Rng& rng) const;
   /// \brief The user's maps, in the order given.
   const std::vector<MixtureMap>& userMaps() const { return user_; }
+  /// \brief How geb079 was projected ("" when it is not installed).
+  const std::string& geb079Projection() const { return geb079Projection_; }
   /// \brief Whether geb079 was read.
   bool hasGeb079() const { return geb079_ != nullptr; }
   /// \brief Family names the mixture can draw, in a fixed order (the generated ones, geb079, user).
@@ -52,6 +55,7 @@ class MapMixture {
   const TrainingMaps& config_;
   std::vector<MixtureMap> user_;
   std::shared_ptr<const maps::OccupancyGrid> geb079_;
+  std::string geb079Projection_;
 };
 
 }  // namespace ompl_dqn::learning

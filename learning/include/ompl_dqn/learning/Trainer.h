@@ -41,9 +41,10 @@ class Trainer {
   /// \brief Resumes from OUTPUT.ckpt; throws ModelFileError when it is missing, corrupt or from another
   /// config.
   void resume();
-  /// \brief Runs until config.episodes episodes are done or \p stop becomes true (then a checkpoint is
-  /// written). Writes the CSV log with every checkpoint, checkpoints and, at the end, the model file (the
-  /// best evaluated network). Throws std::runtime_error when the loss turns NaN or infinite (the last
+  /// \brief Runs until config.episodes episodes are done or \p stop becomes true (then a checkpoint and the
+  /// model so far are written, the model marked "interrupted"). Writes the CSV log with every checkpoint,
+  /// checkpoints and, at the end, the model file (the best evaluated network; before any evaluation, the
+  /// averaged or current one). Its metadata records how every training map was projected. Throws std::runtime_error when the loss turns NaN or infinite (the last
   /// checkpoint and the CSV stay as they were then).
   void run(const std::atomic<bool>* stop = nullptr, const ProgressFn& progress = {});
 
@@ -64,6 +65,7 @@ class Trainer {
   EpisodeLog runEpisode(const EpisodeSetting& setting);
   void evaluate(EpisodeLog& row);
   void writeCheckpoint();
+  void writeModel(bool interrupted);
   std::unique_ptr<State> s_;
 };
 

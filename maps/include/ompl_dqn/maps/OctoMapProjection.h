@@ -48,6 +48,11 @@ struct ZBandUsed {
   std::size_t free{0};        ///< Of them, free.
 };
 
+/// \brief One line saying how a map was projected: the z band \p used (from a detected floor, given, or the
+/// whole height; none for a 2D map: \p used null), how unknown cells were treated and the inflation radius,
+/// e.g. "z band [0.08, 1.04) m; unknown cells: obstacles; inflation 0 m".
+std::string describeProjection(const OctoMapProjection& projection, const ZBandUsed* used);
+
 /// \brief The floor of an occupancy tree, from its leaves (given as (z of the bottom, size, occupied)) in
 /// voxel layers of \p resolution above \p minz: the lowest layer where occupied voxels cover at least half
 /// of the layer's observed area and at least 5 % of \p footprint cells, extended upwards through the layers
