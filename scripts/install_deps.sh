@@ -14,6 +14,7 @@ packages=(
   sqlite3 libsqlite3-dev libyaml-cpp-dev
   clang-format
   clang libclang-rt-14-dev
+  slurm-wlm munge
 )
 
 missing=()
