@@ -108,3 +108,14 @@ if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/demos/examples
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.cmake)
 endif()
+
+if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE)
+  # scripts/slurm/ on a one-node Slurm cluster it brings up on localhost (as root; skipped, exit 77, where the
+  # tools are missing or the daemons do not start). Not in the sanitized build: what it adds to the suite is
+  # the scripts and the cluster, which the sanitizers do not instrument; the C++ it runs (reproduce shards and
+  # their collecting run, benchmark shards merged) runs under them in reproduce_quick and cli.
+  add_test(NAME slurm_scale_out
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:ompl_dqn>
+                   ${PROJECT_SOURCE_DIR}/scripts/slurm)
+  set_tests_properties(slurm_scale_out PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
