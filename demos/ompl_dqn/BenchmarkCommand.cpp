@@ -477,6 +477,12 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       config.planners.push_back(name);
       config.planners.push_back(name + "_plain");
     }
+  // The default model's names are matched case-insensitively like every planner's ("dqn", "Dqn_Plain"),
+  // unless a model of that very name was given.
+  for (std::string& p : config.planners)
+    if (!config.models.count(p) &&
+        (lowerCase(p) == lowerCase(kDefaultDqn) || lowerCase(p) == lowerCase(kDefaultDqn) + "_plain"))
+      p = kDefaultDqn + p.substr(std::string(kDefaultDqn).size());
   // DQN and DQN_plain without a model of their own, and experiment-file dqn planners without model:FILE: the
   // shipped default model.
   const bool defaultDqn = std::any_of(

@@ -498,6 +498,10 @@ IFS=, read -r _ _ _ _ _ _ _ psx psy pgx pgy pm _ < <(sed -n 2p "$tmp/pairs_queri
 expect 0 "plan a written pair in metres" -- "$bin" plan --map "$geb" --planner GridAStar --start-m "$psx,$psy" --goal-m "$pgx,$pgy"
 grep -q "optimal $(printf '%.2f' "$pm") m" "$tmp/out" ||
   { echo "FAIL: the written pair's optimum $pm is not plan's"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 0 "benchmark --planners dqn,dqn_plain (any case)" -- "$bin" benchmark --random 40 --maps 2 --planners dqn,Dqn_Plain \
+  --output "$tmp/dqncase"
+grep -q "^| DQN | " "$tmp/dqncase.md" && grep -q "^| DQN_plain | " "$tmp/dqncase.md" ||
+  { echo "FAIL: lower-case dqn is not the default model"; cat "$tmp/dqncase.md"; fails=$((fails + 1)); }
 # --- end issue 13 item 1
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
