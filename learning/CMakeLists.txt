@@ -14,6 +14,7 @@ ompl_dqn_library(learning
   src/ModelFile.cpp
   src/NStepReturns.cpp
   src/ObservationEncoder.cpp
+  src/Policy.cpp
   src/Replay.cpp
   src/Rollout.cpp
   src/Screening.cpp

@@ -117,28 +117,7 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
 }
 
 void DqnAgent::qValues(const float* observation, float* q) const {
-  // One sample through the layers with preallocated buffers: the rollout's hot path.
-  const auto& layers = online_.layers();
-  const Eigen::Index d = online_.inputSize();
-  Eigen::Map<const Vector> x(observation, d);
-  const Matrix* in = nullptr;
-  for (std::size_t k = 0; k < layers.size(); ++k) {
-    Matrix& out = h_[k % 2];
-    if (k == 0)
-      out.noalias() = layers[0].w * x;
-    else
-      out.noalias() = layers[k].w * *in;
-    out += layers[k].b;
-    if (k + 1 < layers.size()) out = out.cwiseMax(0.0f);
-    in = &out;
-  }
-  if (online_.dueling()) {
-    Matrix& aggregated = h_[layers.size() % 2];
-    online_.aggregate(*in, aggregated);
-    in = &aggregated;
-  }
-  const int skip = online_.inputSkip();
-  for (int a = 0; a < kActions; ++a) q[a] = (*in)(a, 0) + (skip >= 0 ? observation[skip + a] : 0.0f);
+  online_.predictSample(observation, q, h_, hq_);
 }
 
 int DqnAgent::greedyAction(const float* observation) const {

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
+#include "ompl_dqn/learning/Policy.h"
 #include "ompl_dqn/maps/MapFamilies.h"
 
 namespace ompl_dqn::learning {
@@ -37,22 +38,17 @@ int greedyWorldAction(const DqnAgent& agent, const ObservationEncoder& encoder,
                       const maps::OccupancyGrid& grid, maps::Cell agentCell, maps::Cell goal,
                       const std::vector<std::uint16_t>& visits, float* observation) {
   const int frame = encoder.encode(grid, agentCell, goal, visits, observation);
-  const int canonical = agent.greedyAction(observation);
-  for (int a = 0; a < kActions; ++a)
-    if (applySymmetryToAction(frame, a) == canonical) return a;
-  return canonical;  // unreachable: every symmetry permutes the actions
+  return worldAction(frame, agent.greedyAction(observation));
 }
 
 namespace {
 
 // The last step of a greedy rollout from start to goal on grid.
-StepResult greedyRollout(const DqnAgent& agent, const ObservationEncoder& encoder,
-                         const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
-                         const MdpConfig& mdp, std::vector<float>& obs) {
+StepResult greedyRollout(const Policy& policy, const maps::OccupancyGrid& grid, maps::Cell start,
+                         maps::Cell goal, const MdpConfig& mdp) {
   GridMdp m(grid, start, goal, mdp);
   StepResult r;
-  while (!m.done())
-    r = m.step(greedyWorldAction(agent, encoder, m.grid(), m.agent(), m.goal(), m.visits(), obs.data()));
+  while (!m.done()) r = m.step(policy.greedyMove(m.grid(), m.agent(), m.goal(), m.visits()));
   return r;
 }
 
@@ -75,9 +71,8 @@ Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encod
                           const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp) {
   Evaluation e;
   if (worlds.empty()) return e;
-  std::vector<float> obs(static_cast<std::size_t>(encoder.size()));
-  for (const maps::RandomWorld& w : worlds)
-    tally(e, greedyRollout(agent, encoder, w.grid, w.start, w.goal, mdp, obs));
+  const Policy policy(agent.online(), encoder.config());
+  for (const maps::RandomWorld& w : worlds) tally(e, greedyRollout(policy, w.grid, w.start, w.goal, mdp));
   normalise(e, worlds.size());
   return e;
 }
@@ -87,9 +82,9 @@ Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encod
                           const std::vector<std::string>& families, const MdpConfig& mdp) {
   Evaluation e;
   std::vector<double> reached(families.size(), 0.0), asked(families.size(), 0.0);
-  std::vector<float> obs(static_cast<std::size_t>(encoder.size()));
+  const Policy policy(agent.online(), encoder.config());
   for (const ValidationQuery& q : queries) {
-    const StepResult r = greedyRollout(agent, encoder, *q.grid, q.start, q.goal, mdp, obs);
+    const StepResult r = greedyRollout(policy, *q.grid, q.start, q.goal, mdp);
     tally(e, r);
     const auto f = std::find(families.begin(), families.end(), q.family) - families.begin();
     if (static_cast<std::size_t>(f) == families.size()) continue;

@@ -1,5 +1,7 @@
 #include "ompl_dqn/learning/Experiment.h"
 
+#include "ompl_dqn/learning/Policy.h"
+
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
@@ -76,13 +78,10 @@ RolloutOptions plainGreedy() {
 RolloutOptions plannerSafeguards() { return RolloutOptions{}; }
 
 ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& encoder) {
-  auto buffer = std::make_shared<std::vector<float>>(static_cast<std::size_t>(encoder.size()));
-  return [&agent, &encoder, buffer](const maps::OccupancyGrid& grid, maps::Cell cell, maps::Cell goal,
-                                    const std::vector<std::uint16_t>& visits, float scores[kActions]) {
-    float canonical[kActions];
-    const int frame = encoder.encode(grid, cell, goal, visits, buffer->data());
-    agent.qValues(buffer->data(), canonical);
-    scoresToWorld(frame, canonical, scores);
+  auto policy = std::make_shared<const Policy>(agent.online(), encoder.config());
+  return [policy](const maps::OccupancyGrid& grid, maps::Cell cell, maps::Cell goal,
+                  const std::vector<std::uint16_t>& visits, float scores[kActions]) {
+    policy->scores(grid, cell, goal, visits, scores);
   };
 }
 

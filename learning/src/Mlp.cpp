@@ -56,40 +56,44 @@ void MlpT<S>::aggregate(const Matrix& last, Matrix& out) const {
 }
 
 template <typename S>
+void MlpT<S>::propagate(const Eigen::Ref<const Matrix>& x, Matrix* layerOutputs, Matrix& out) const {
+  for (std::size_t k = 0; k < layers_.size(); ++k) {
+    Matrix& y = layerOutputs[k];
+    if (k == 0)
+      y.noalias() = layers_[0].w * x;
+    else
+      y.noalias() = layers_[k].w * layerOutputs[k - 1];
+    y.colwise() += layers_[k].b;
+    if (k + 1 < layers_.size()) y = y.cwiseMax(S(0));
+  }
+  if (dueling_)
+    aggregate(layerOutputs[layers_.size() - 1], out);
+  else
+    out = layerOutputs[layers_.size() - 1];
+  if (inputSkip_ >= 0) out += x.middleRows(inputSkip_, outputSize());
+}
+
+template <typename S>
 const typename MlpT<S>::Matrix& MlpT<S>::forward(const Matrix& x) {
   activations_.resize(layers_.size() + 1);
   activations_[0] = x;
-  for (std::size_t k = 0; k < layers_.size(); ++k) {
-    Matrix& out = activations_[k + 1];
-    out.noalias() = layers_[k].w * activations_[k];
-    out.colwise() += layers_[k].b;
-    if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
-  }
-  // backward() never reads the last activation, so the outputs may be built in place of it.
-  Matrix* q = &activations_.back();
-  if (dueling_) {
-    aggregate(activations_.back(), output_);
-    q = &output_;
-  }
-  if (inputSkip_ >= 0) *q += x.middleRows(inputSkip_, outputSize());
-  return *q;
+  propagate(activations_[0], activations_.data() + 1, output_);
+  return output_;
 }
 
 template <typename S>
 typename MlpT<S>::Matrix MlpT<S>::predict(const Matrix& x) const {
-  Matrix a = x, out;
-  for (std::size_t k = 0; k < layers_.size(); ++k) {
-    out.noalias() = layers_[k].w * a;
-    out.colwise() += layers_[k].b;
-    if (k + 1 < layers_.size()) out = out.cwiseMax(S(0));
-    a.swap(out);
-  }
-  if (dueling_) {
-    aggregate(a, out);
-    a.swap(out);
-  }
-  if (inputSkip_ >= 0) a += x.middleRows(inputSkip_, outputSize());
-  return a;
+  std::vector<Matrix> layerOutputs(layers_.size());
+  Matrix out;
+  propagate(x, layerOutputs.data(), out);
+  return out;
+}
+
+template <typename S>
+void MlpT<S>::predictSample(const S* x, S* out, std::vector<Matrix>& layerOutputs, Matrix& last) const {
+  layerOutputs.resize(layers_.size());
+  propagate(Eigen::Map<const Matrix>(x, inputSize(), 1), layerOutputs.data(), last);
+  for (int a = 0; a < outputSize(); ++a) out[a] = last(a, 0);
 }
 
 template <typename S>

@@ -2,8 +2,6 @@
 
 #include <ompl/util/Exception.h>
 
-#include "ompl_dqn/learning/GridSymmetry.h"
-#include "ompl_dqn/learning/ModelFile.h"
 #include "CheckedParam.h"
 
 namespace ompl_dqn::plugin {
@@ -14,47 +12,25 @@ DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::str
 }
 
 void DQNPlanner::setModel(const std::string& file) {
-  if (file == modelFile_ && agent_) return;  // loaded once
+  if (file == modelFile_ && policy_) return;  // loaded once
   try {
-    learning::Model m = learning::loadModel(file);
-    encoder_ = std::make_unique<learning::ObservationEncoder>(m.encoder);
-    agent_ = std::make_unique<learning::DqnAgent>(std::move(m.network), learning::AgentConfig{});
+    policy_ = std::make_unique<learning::Policy>(learning::Policy::load(file));
   } catch (const std::exception& e) {
     throw ompl::Exception(getName(), std::string("cannot load the model: ") + e.what());
   }
-  observation_.resize(static_cast<std::size_t>(encoder_->size()));
   modelFile_ = file;
 }
 
 void DQNPlanner::setup() {
   RolloutPlanner::setup();
-  if (!agent_)
+  if (!policy_)
     throw ompl::Exception(getName(), "no model: set the 'model' parameter to a file from ompl_dqn train");
 }
 
-int DQNPlanner::revealRadius() const {
-  if (!encoder_) return 1;
-  const learning::EncoderConfig& c = encoder_->config();
-  return std::max(c.radius, c.coarseRadius * c.coarseBlock + c.coarseBlock / 2);
-}
+int DQNPlanner::revealRadius() const { return policy_ ? policy_->revealRadius() : 1; }
 
-learning::ActionScorer DQNPlanner::scorer() {
-  return [this](const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
-                const std::vector<std::uint16_t>& visits, float scores[learning::kActions]) {
-    const int frame = encoder_->encode(grid, agent, goal, visits, observation_.data());
-    float canonical[learning::kActions];
-    agent_->qValues(observation_.data(), canonical);
-    learning::scoresToWorld(frame, canonical, scores);
-  };
-}
+learning::ActionScorer DQNPlanner::scorer() { return policy_->scorer(); }
 
-learning::FrameFn DQNPlanner::tieFrame() const {
-  if (!encoder_ || !encoder_->config().canonicalFrame) return {};
-  const learning::ObservationEncoder* encoder = encoder_.get();
-  return [encoder](const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
-                   const std::vector<std::uint16_t>& visits) {
-    return encoder->frame(grid, agent, goal, visits);
-  };
-}
+learning::FrameFn DQNPlanner::tieFrame() const { return policy_ ? policy_->tieFrame() : learning::FrameFn{}; }
 
 }  // namespace ompl_dqn::plugin

@@ -237,7 +237,8 @@ class DqnAgent {
   std::vector<int> actions_;
   std::vector<std::uint8_t> optimal_;
   mutable Matrix single_;
-  mutable Matrix h_[2];
+  mutable std::vector<Matrix> h_;  // qValues' scratch: each layer's output, and the outputs
+  mutable Matrix hq_;
 };
 
 }  // namespace ompl_dqn::learning

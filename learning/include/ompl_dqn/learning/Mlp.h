@@ -85,6 +85,14 @@ class MlpT {
   const Matrix& forward(const Matrix& x);
   /// \brief Outputs for a batch without keeping anything for backward (const, thread-compatible).
   Matrix predict(const Matrix& x) const;
+  /// \brief The outputs of one sample \p x (inputSize() values) into \p out (outputSize() values), with the
+  /// caller's scratch \p layerOutputs and \p last (sized on the first call, reused without allocating
+  /// after it): the rollout's hot path.
+  void predictSample(const S* x, S* out, std::vector<Matrix>& layerOutputs, Matrix& last) const;
+  /// \brief The one forward pass of the code base (forward, predict and predictSample are this): \p x
+  /// (inputSize() x B) through every layer into layerOutputs[0..L) (layer k's output, after the ReLU when
+  /// hidden), then the head (the dueling aggregation) and the residual input into \p out.
+  void propagate(const Eigen::Ref<const Matrix>& x, Matrix* layerOutputs, Matrix& out) const;
   /// \brief Gradients of the loss with respect to every parameter, given dL/d(output) of the last forward().
   void backward(const Matrix& gradOutput, Gradients& grads);
   /// \brief Zero-filled gradients shaped like the layers.

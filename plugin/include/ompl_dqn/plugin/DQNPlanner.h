@@ -6,8 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ompl_dqn/learning/DqnAgent.h"
-#include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/learning/Policy.h"
 #include "ompl_dqn/plugin/RolloutPlanner.h"
 
 namespace ompl_dqn::plugin {
@@ -34,9 +33,7 @@ class DQNPlanner : public RolloutPlanner {
 
  private:
   std::string modelFile_;
-  std::unique_ptr<learning::ObservationEncoder> encoder_;
-  std::unique_ptr<learning::DqnAgent> agent_;
-  std::vector<float> observation_;
+  std::unique_ptr<learning::Policy> policy_;
 };
 
 }  // namespace ompl_dqn::plugin
