@@ -22,7 +22,8 @@ ompl_dqn_test(test_maps
   maps/FormatsTest.cpp
   maps/OctoMapProjectionTest.cpp
   maps/HostileInputTest.cpp
-  maps/MapFamiliesTest.cpp)
+  maps/MapFamiliesTest.cpp
+  maps/RenderTest.cpp)
 target_include_directories(test_maps SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(test_maps PRIVATE ${OCTOMAP_LIBRARIES} PkgConfig::CAIRO)
 
