@@ -9,9 +9,12 @@ add_executable(ompl_dqn
   ompl_dqn/ReproduceCommand.cpp
   ompl_dqn/InspectCommand.cpp
   ompl_dqn/DefaultModel.cpp
-  ompl_dqn/OutputFiles.cpp
-  ompl_dqn/Figures.cpp)
-target_link_libraries(ompl_dqn PRIVATE ompl_dqn::plugin ompl_dqn::learning Boost::program_options PkgConfig::CAIRO ompl_dqn_warnings)
+  ompl_dqn/OutputFiles.cpp)
+# The tool's charts, a library of their own so that tests/demos/FiguresTest.cpp checks their layout.
+add_library(ompl_dqn_figures STATIC ompl_dqn/Figures.cpp)
+target_include_directories(ompl_dqn_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ompl_dqn)
+target_link_libraries(ompl_dqn_figures PUBLIC ompl_dqn::plugin PRIVATE PkgConfig::CAIRO ompl_dqn_warnings)
+target_link_libraries(ompl_dqn PRIVATE ompl_dqn_figures ompl_dqn::plugin ompl_dqn::learning Boost::program_options PkgConfig::CAIRO ompl_dqn_warnings)
 # Where DefaultModel.cpp looks for the shipped model (installed by the top-level CMakeLists.txt).
 target_compile_definitions(ompl_dqn PRIVATE
   OMPL_DQN_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"

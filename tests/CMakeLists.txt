@@ -81,6 +81,8 @@ foreach(target octomap ros_map movingai ompl_grid_text pnm model checkpoint)
 endforeach()
 
 if(OMPL_DQN_BUILD_DEMOS)
+  ompl_dqn_test(test_figures demos/FiguresTest.cpp)
+  target_link_libraries(test_figures PRIVATE ompl_dqn_figures)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/cli_test.sh $<TARGET_FILE:ompl_dqn>)
   set_tests_properties(cli PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
   add_test(NAME interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/interrupt_test.sh $<TARGET_FILE:ompl_dqn>)
