@@ -239,6 +239,27 @@ void checkOutputPrefix(const std::string& prefix) {
     checkOutputFile("--output", prefix + suffix);
 }
 
+constexpr long long kMaxQueryIndex = 100000000;  // --query: fewer queries than kMaxRuns
+
+// The query PREFIX_paths.png draws, as an index into the queries this run holds: --query K numbers the map
+// set's queries before --shard i/n keeps those with k % n == i (default: the first query this run holds).
+// Throws std::runtime_error (exit 1) naming --query when the map set or the shard has no query K.
+std::size_t pictureQuery(const po::variables_map& vm, std::size_t total) {
+  if (!vm.count("query")) return 0;
+  const auto k = static_cast<std::size_t>(vm["query"].as<long long>());
+  if (k >= total)
+    throw std::runtime_error(
+        "--query " + std::to_string(k) + ": the map set has " + std::to_string(total) + " quer" +
+        (total == 1 ? "y, number 0" : "ies, numbered 0 to " + std::to_string(total - 1)));
+  if (!vm.count("shard")) return k;
+  const auto [i, n] = parseShard(vm["shard"].as<std::string>());
+  if (k % n != i)
+    throw std::runtime_error("--query " + std::to_string(k) + ": not in --shard " +
+                             vm["shard"].as<std::string>() + ", which holds the queries k with k % " +
+                             std::to_string(n) + " = " + std::to_string(i));
+  return k / n;
+}
+
 }  // namespace
 
 int benchmarkCommand(const std::vector<std::string>& args) {
@@ -284,6 +305,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   addRanged<long long>(run, "runs", 1, kMaxRunsPerQuery, 1, "runs of each planner on each query");
   addRanged<double>(run, "time", 0.001, 86400.0, 1.0, "time limit of a run, seconds");
   addRanged<double>(run, "memory", 1.0, 1048576.0, 4096.0, "memory limit of a run, MB");
+  addRanged<long long>(run, "query", 0, kMaxQueryIndex, std::nullopt,
+                       "the query PREFIX_paths.png draws, numbered from 0 over the map set before --shard "
+                       "(default: the first query of the run)");
   run.add_options()("output", po::value<std::string>()->required(),
                     "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")(
       "title", po::value<std::string>(), "title of the summary and figures")(
@@ -407,6 +431,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     title = name + ": " + std::to_string(queries.size()) + " queries";
   }
   if (vm.count("title")) title = vm["title"].as<std::string>();
+  const std::size_t drawnQuery = pictureQuery(vm, queries.size());
   if (vm.count("shard")) {
     const auto [i, n] = parseShard(vm["shard"].as<std::string>());
     std::vector<plugin::GridQuery> mine;
@@ -475,12 +500,12 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   std::cerr << "benchmark: " << title << "; " << config.planners.size() << " planners x " << queries.size()
             << " queries x " << config.runsPerQuery << " runs, " << config.timeLimit << " s limit\n";
 
-  // The first run of every planner on query 0 is drawn.
+  // The first run of every planner on the --query is drawn.
   std::vector<maps::PathOverlay> paths;
   std::vector<std::string> drawn;
   const auto onPath = [&](const std::string& planner, std::size_t q,
                           const std::vector<maps::WorldPoint>& pts) {
-    if (q != 0 || std::find(drawn.begin(), drawn.end(), planner) != drawn.end()) return;
+    if (q != drawnQuery || std::find(drawn.begin(), drawn.end(), planner) != drawn.end()) return;
     drawn.push_back(planner);
     const auto it = std::find(config.planners.begin(), config.planners.end(), planner);
     const std::size_t i = static_cast<std::size_t>(it - config.planners.begin());
@@ -510,16 +535,18 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   std::ostringstream md;
   md << plugin::summaryMarkdown(title, result.summaries) << tables << "\nMade by: `ompl_dqn benchmark";
   for (const auto& a : args) md << ' ' << a;
-  md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string() << "_summary.png)\n![paths]("
+  md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string()
+     << "_summary.png)\n![paths on " << queries[drawnQuery].label << "]("
      << std::filesystem::path(prefix).filename().string() << "_paths.png)\n";
   maps::writeFileAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });
   writeBenchmarkFigure(prefix + "_summary.png", title, result.runs, config.planners);
   maps::RenderOptions r;
   r.paths = paths;
-  r.start = queries[0].start;
-  r.goal = queries[0].goal;
-  r.title = title + " - " + queries[0].label + ", first run of each planner";
-  maps::renderPng(*queries[0].grid, prefix + "_paths.png", r);
+  const plugin::GridQuery& q = queries[drawnQuery];
+  r.start = q.start;
+  r.goal = q.goal;
+  r.title = title + " - " + q.label + ", first run of each planner";
+  maps::renderPng(*q.grid, prefix + "_paths.png", r);
 
   std::cout << plugin::summaryMarkdown(title, result.summaries) << tables << "\nwrote " << prefix << ".log, "
             << prefix << ".db, " << prefix << ".md, " << prefix << "_summary.png, " << prefix

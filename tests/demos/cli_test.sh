@@ -322,6 +322,25 @@ ompl_benchmark_statistics "$tmp/s0.log" "$tmp/s1.log" -d "$tmp/all.db" >/dev/nul
 runs=$(sqlite3 "$tmp/all.db" "SELECT COUNT(*) FROM runs")
 [ "$runs" = 16 ] || { echo "FAIL: merged shards hold $runs runs, expected 16"; fails=$((fails + 1)); }
 grep -q "| GridAStar | 4 | 100.0 % |" "$tmp/s0.md" || { echo "FAIL: summary row"; cat "$tmp/s0.md"; fails=$((fails + 1)); }
+# --query K: the query PREFIX_paths.png draws, numbered over the map set before --shard (issue 13, item 6).
+expect 0 "benchmark_query_draws_that_query" -- "$bin" benchmark --random 40 --maps 3 --planners GridAStar --time 0.2 \
+  --query 2 --output "$tmp/q2"
+expect 0 "benchmark_query_default_draws_the_first" -- "$bin" benchmark --random 40 --maps 3 --planners GridAStar \
+  --time 0.2 --output "$tmp/q0"
+grep -qF "![paths on world 2](q2_paths.png)" "$tmp/q2.md" || { echo "FAIL: --query 2 drew another query"; fails=$((fails + 1)); }
+grep -qF "![paths on world 0](q0_paths.png)" "$tmp/q0.md" || { echo "FAIL: no --query drew another than the first"; fails=$((fails + 1)); }
+cmp -s "$tmp/q0_paths.png" "$tmp/q2_paths.png" && { echo "FAIL: --query 2 drew query 0"; fails=$((fails + 1)); }
+expect 1 "benchmark_query_past_the_last_query" -- "$bin" benchmark --random 40 --maps 3 --planners GridAStar \
+  --query 3 --output "$tmp/q"
+expect_err_line "ompl_dqn benchmark: --query 3: the map set has 3 queries, numbered 0 to 2"
+expect 1 "benchmark_query_outside_the_shard" -- "$bin" benchmark --random 40 --maps 4 --planners GridAStar \
+  --shard 1/2 --query 2 --output "$tmp/q"
+expect_err_line "ompl_dqn benchmark: --query 2: not in --shard 1/2, which holds the queries k with k % 2 = 1"
+expect 0 "benchmark_query_inside_the_shard" -- "$bin" benchmark --random 40 --maps 4 --planners GridAStar \
+  --time 0.2 --shard 1/2 --query 3 --output "$tmp/q"
+grep -qF "![paths on world 3](q_paths.png)" "$tmp/q.md" || { echo "FAIL: --shard 1/2 --query 3 drew another query"; fails=$((fails + 1)); }
+expect 2 "benchmark_query_negative" -- "$bin" benchmark --random 40 --maps 3 --query -1 --output "$tmp/q"
+expect_err_line "--query must be in \[0, 100000000\], got -1"
 
 # --- benchmark, plan and convert: hostile outputs and option values (issue 10) ---
 # A quote in --output or in an experiment file's output is a character of the name, never shell syntax; no
