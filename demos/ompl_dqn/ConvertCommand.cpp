@@ -34,6 +34,7 @@ int convertCommand(const std::vector<std::string>& args) {
     maps::RenderOptions r;
     r.cellPixels = static_cast<int>(vm["cell-pixels"].as<long long>());
     r.start = m.start;
+    r.cells = m.cells.convention;
     r.goal = m.goal;
     r.title = std::filesystem::path(input).filename().string();
     maps::renderPng(m.grid, output, r);

@@ -183,6 +183,7 @@ int planCommand(const std::vector<std::string>& args) {
     maps::RenderOptions r;
     r.paths = paths;
     r.start = start;
+    r.cells = frame.convention;
     r.goal = goal;
     r.title = title + " - " + planner->getName() + ": " + status.asString();
     maps::renderPng(*grid, vm["png"].as<std::string>(), r);
