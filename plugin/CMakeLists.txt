@@ -11,5 +11,6 @@ ompl_dqn_library(plugin
   src/PlannerFactory.cpp
   src/RolloutPlanner.cpp
   src/RunProgram.cpp
+  src/SamplingSeed.cpp
   src/SolveTimer.cpp)
 target_link_libraries(ompl_dqn_plugin PUBLIC ompl_dqn::learning ompl::ompl)

@@ -50,6 +50,7 @@ ompl_dqn_test(test_plugin
   plugin/GridBenchmarkTest.cpp
   plugin/RolloutPlannersTest.cpp
   plugin/RunProgramTest.cpp
+  plugin/SamplingSeedTest.cpp
   plugin/ShippedModelTest.cpp
   plugin/SolveTimerTest.cpp)
 target_link_libraries(test_plugin PRIVATE SQLite::SQLite3)
