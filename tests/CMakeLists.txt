@@ -83,6 +83,9 @@ endforeach()
 if(OMPL_DQN_BUILD_DEMOS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/cli_test.sh $<TARGET_FILE:ompl_dqn>)
   set_tests_properties(cli PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
+  add_test(NAME benchmark_shards_merge_into_one_database
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/shard_merge_test.sh $<TARGET_FILE:ompl_dqn>)
+  set_tests_properties(benchmark_shards_merge_into_one_database PROPERTIES ENVIRONMENT "${OMPL_DQN_TEST_ENV}")
   add_test(NAME interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/interrupt_test.sh $<TARGET_FILE:ompl_dqn>)
   add_test(NAME crafted_checkpoints_refused_on_resume
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/checkpoint_test.sh $<TARGET_FILE:ompl_dqn>

@@ -1,9 +1,8 @@
 // ompl_dqn benchmark: one OMPL Benchmark experiment over a map set, its log, database, summary and figures.
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -26,6 +25,7 @@
 #include "ompl_dqn/maps/Render.h"
 #include "ompl_dqn/plugin/GridBenchmark.h"
 #include "ompl_dqn/plugin/PlannerFactory.h"
+#include "ompl_dqn/plugin/SamplingSeed.h"
 
 namespace ompl_dqn::cli {
 
@@ -39,6 +39,7 @@ constexpr long long kMaxWorldCells = 100000000;  // all random worlds together
 constexpr long long kMaxRunsPerQuery = 100000;
 constexpr double kMaxRuns = 1e8;            // planners x queries x runs
 constexpr const char* kDefaultDqn = "DQN";  // the planner name of the default model
+constexpr double kProgressEvery = 5.0;      // seconds between two progress lines on stderr
 
 // Random start/goal pairs on free cells, connected, at least minDistance cells apart (optimal length).
 std::vector<plugin::GridQuery> randomPairs(const std::shared_ptr<const maps::OccupancyGrid>& grid,
@@ -130,7 +131,8 @@ const std::map<std::string, std::string>& experimentKeys() {
                                                        {"benchmark.mem_limit", "memory"},
                                                        {"benchmark.run_count", "runs"},
                                                        {"benchmark.output", "output"},
-                                                       {"benchmark.motion_check", "motion-check"}};
+                                                       {"benchmark.motion_check", "motion-check"},
+                                                       {"benchmark.first_solution", "first-solution"}};
   return keys;
 }
 
@@ -207,8 +209,8 @@ Experiment readExperiment(const std::string& file) {
     }
     o.string_key = it->second;
     o.unregistered = false;
-    if (it->second == "unknown-free" ||
-        it->second == "allow-unsolvable") {  // switches: "1" or "true" sets them
+    if (it->second == "unknown-free" || it->second == "allow-unsolvable" ||
+        it->second == "first-solution") {  // switches: "1" or "true" sets them
       if (value != "1" && value != "true") continue;
       o.value.clear();
     } else if (it->second == "map" || it->second == "scen" || it->second == "output") {
@@ -266,8 +268,11 @@ int benchmarkCommand(const std::vector<std::string>& args) {
                        "random worlds are SIZE x SIZE cells (families: 16 to 1024)");
   maps.add_options()("allow-unsolvable", po::bool_switch(),
                      "keep random worlds whose start cannot reach the goal");
-  addRanged<long long>(maps, "seed", 0, std::numeric_limits<long long>::max(), 1,
-                       "seed of the random worlds and pairs");
+  addRanged<long long>(
+      maps, "seed", 0, std::numeric_limits<long long>::max(), 1,
+      "seed of the random worlds and pairs, and of OMPL's sampling planners (ompl::RNG::setSeed "
+      "before any planner is made; seeds outside [1, 2147483562] are mixed into that range), "
+      "so the same command repeats the runs of the planners that stop at a solution");
   maps.add(projectionOptions());
   po::options_description run("Benchmark");
   run.add_options()(
@@ -285,9 +290,19 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   addRanged<double>(run, "time", 0.001, 86400.0, 1.0, "time limit of a run, seconds");
   addRanged<double>(run, "memory", 1.0, 1048576.0, 4096.0, "memory limit of a run, MB");
   run.add_options()("output", po::value<std::string>()->required(),
-                    "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png")(
-      "title", po::value<std::string>(), "title of the summary and figures")(
-      "shard", po::value<std::string>(), "run only queries k with k % n == i, given as i/n")(
+                    "writes PREFIX.log, PREFIX.db, PREFIX.md and PREFIX_*.png. The log and the database hold "
+                    "one OMPL experiment (Planner Arena's problem) named after the map set: the title with "
+                    "every run of spaces and punctuation as one _; each run is one planner on one query, and "
+                    "records the query's number in the map set (run property query)")(
+      "title", po::value<std::string>(), "title of the summary and figures, and the experiment's name")(
+      "shard", po::value<std::string>(),
+      "run only queries k with k % n == i, given as i/n; every shard's experiment has the map set's "
+      "name and its runs keep the queries' numbers, so one call merges the shards' logs: "
+      "ompl_benchmark_statistics a.log b.log -d all.db")(
+      "first-solution", po::bool_switch(),
+      "optimizing planners (RRT*, PRM, PRM*, BIT*, ...) stop at their first solution: the problem's "
+      "objective is path length with an infinite cost threshold (without it they use the whole --time on "
+      "every query)")(
       "motion-check", po::value<std::string>()->default_value("exact"),
       "exact: segments checked cell by cell on the grid; sampled: OMPL's default DiscreteMotionValidator "
       "(for comparison: it slips through pinches)");
@@ -403,22 +418,37 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       const double minDistance = vm.count("min-distance") ? vm["min-distance"].as<double>()
                                                           : std::max(grid->width(), grid->height()) / 4.0;
       queries = randomPairs(grid, static_cast<std::size_t>(vm["pairs"].as<long long>()), minDistance, rng);
+      title = name + ": " + std::to_string(queries.size()) + " random pairs, seed " + std::to_string(seed);
     }
-    title = name + ": " + std::to_string(queries.size()) + " queries";
+    if (title.empty())
+      title =
+          name + ": " + std::to_string(queries.size()) + (queries.size() == 1 ? " query" : " queries") +
+          (vm.count("scen") ? " of " + std::filesystem::path(vm["scen"].as<std::string>()).filename().string()
+                            : "");
   }
   if (vm.count("title")) title = vm["title"].as<std::string>();
+  // One experiment per map set, named after it in every shard; a run records its query's number in the set.
+  const std::string experimentName = plugin::experimentNameFor(title);
+  const std::size_t mapSetQueries = queries.size();
+  for (std::size_t k = 0; k < queries.size(); ++k) queries[k].id = k;
+  std::pair<std::size_t, std::size_t> shard{0, 1};
   if (vm.count("shard")) {
-    const auto [i, n] = parseShard(vm["shard"].as<std::string>());
+    shard = parseShard(vm["shard"].as<std::string>());
     std::vector<plugin::GridQuery> mine;
     for (std::size_t k = 0; k < queries.size(); ++k)
-      if (k % n == i) mine.push_back(queries[k]);
+      if (k % shard.second == shard.first) mine.push_back(queries[k]);
     if (mine.empty()) throw UsageError("--shard " + vm["shard"].as<std::string>() + " holds no query");
     queries = std::move(mine);
     title += " (shard " + vm["shard"].as<std::string>() + ")";
   }
 
   plugin::GridBenchmarkConfig config;
-  config.experimentName = title;
+  config.experimentName = experimentName;
+  config.experimentProperties = {{"map_set_queries INTEGER", std::to_string(mapSetQueries)},
+                                 {"shard INTEGER", std::to_string(shard.first)},
+                                 {"shards INTEGER", std::to_string(shard.second)}};
+  config.samplingSeed = plugin::samplingSeedFor(seed);
+  config.firstSolution = vm["first-solution"].as<bool>();
   config.queries = queries;
   config.planners = splitCommaList(vm["planners"].as<std::string>());
   if (experiment) {
@@ -457,7 +487,6 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   config.runsPerQuery = static_cast<unsigned>(vm["runs"].as<long long>());
   config.timeLimit = vm["time"].as<double>();
   config.memoryLimit = vm["memory"].as<double>();
-  config.progress = ::isatty(STDOUT_FILENO) != 0;
   const std::string motion = vm["motion-check"].as<std::string>();
   if (motion != "exact" && motion != "sampled") throw UsageError("--motion-check must be exact or sampled");
   config.exactMotions = motion == "exact";
@@ -473,7 +502,18 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   installStopHandlers();             // SIGINT/SIGTERM end the benchmark between two runs
   config.stop = [] { return stopRequested().load(); };
   std::cerr << "benchmark: " << title << "; " << config.planners.size() << " planners x " << queries.size()
-            << " queries x " << config.runsPerQuery << " runs, " << config.timeLimit << " s limit\n";
+            << " queries x " << config.runsPerQuery << " runs, " << config.timeLimit << " s limit"
+            << (config.firstSolution ? " (optimizing planners stop at their first solution)" : "")
+            << "; experiment " << experimentName << ", sampling seed " << *config.samplingSeed << "\n";
+  // Progress every kProgressEvery seconds, and once at the end.
+  auto lastShown = std::chrono::steady_clock::now();
+  config.onRun = [&](const plugin::BenchmarkProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (p.runsDone < p.runsTotal && std::chrono::duration<double>(now - lastShown).count() < kProgressEvery)
+      return;
+    lastShown = now;
+    std::cerr << plugin::progressLine(p) << std::endl;
+  };
 
   // The first run of every planner on query 0 is drawn.
   std::vector<maps::PathOverlay> paths;
@@ -507,11 +547,16 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   }
   tables += "\n" + plugin::directionMarkdown("Direction balance: success per octant of the goal direction",
                                              plugin::directionBalance(result.runs, queries, config.planners));
+  const std::string stem = std::filesystem::path(prefix).filename().string();
   std::ostringstream md;
   md << plugin::summaryMarkdown(title, result.summaries) << tables << "\nMade by: `ompl_dqn benchmark";
   for (const auto& a : args) md << ' ' << a;
-  md << "`\n\n![summary](" << std::filesystem::path(prefix).filename().string() << "_summary.png)\n![paths]("
-     << std::filesystem::path(prefix).filename().string() << "_paths.png)\n";
+  md << "`\n\nDatabase: `" << stem << ".db`, experiment `" << experimentName
+     << "` (Planner Arena's problem; the shards of a map set share it), a run per planner, query and "
+        "repetition; the run property `query` is the query's number in the map set"
+     << (config.firstSolution ? "; optimizing planners stopped at their first solution" : "")
+     << "; sampling seed " << *config.samplingSeed << ".\n\n![summary](" << stem << "_summary.png)\n![paths]("
+     << stem << "_paths.png)\n";
   maps::writeFileAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });
   writeBenchmarkFigure(prefix + "_summary.png", title, result.runs, config.planners);
   maps::RenderOptions r;

@@ -1,14 +1,18 @@
 #include "ompl_dqn/plugin/GridBenchmark.h"
 
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/config.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +27,7 @@
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 #include "ompl_dqn/plugin/PlannerFactory.h"
+#include "ompl_dqn/plugin/SamplingSeed.h"
 #include "ompl_dqn/plugin/SolveTimer.h"
 
 namespace ompl_dqn::plugin {
@@ -40,7 +45,60 @@ std::string GridBenchmarkConfig::modelOf(const std::string& planner) const {
   return {};
 }
 
+std::string experimentNameFor(const std::string& title) {
+  std::string name;
+  for (unsigned char c : title) {
+    if (std::isalnum(c) || c == '.' || c == '_' || c == '+' || c == '-')
+      name += static_cast<char>(c);
+    else if (!name.empty() && name.back() != '_')
+      name += '_';
+  }
+  while (!name.empty() && name.back() == '_') name.pop_back();
+  return name.empty() ? "ompl_dqn" : name;
+}
+
+std::string omplVersion() {
+  const std::string declared = OMPL_VERSION;
+  if (!declared.empty()) return declared;
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
+}
+
+double BenchmarkProgress::eta() const {
+  if (runsDone == 0 || runsDone >= runsTotal) return 0.0;
+  return elapsed / static_cast<double>(runsDone) * static_cast<double>(runsTotal - runsDone);
+}
+
+std::string progressLine(const BenchmarkProgress& p) {
+  const auto seconds = [](double s) { return std::to_string(std::lround(s)) + " s"; };
+  std::string line = "benchmark: " + std::to_string(p.runsDone) + " of " + std::to_string(p.runsTotal) +
+                     " runs, " + p.planner + " (planner " + std::to_string(p.plannerIndex + 1) + " of " +
+                     std::to_string(p.planners) + ") at query " + std::to_string(p.queriesDone) + " of " +
+                     std::to_string(p.queries) + ", " + seconds(p.elapsed) + " elapsed";
+  if (p.runsDone < p.runsTotal) line += ", ETA " + seconds(p.eta());
+  return line;
+}
+
 void GridBenchmarkConfig::validate() const {
+  if (experimentName.empty() ||
+      std::any_of(experimentName.begin(), experimentName.end(),
+                  [](unsigned char c) { return std::isspace(c) || std::iscntrl(c) || c == '"'; }))
+    throw std::invalid_argument("benchmark: the experiment name '" + experimentName +
+                                "' would not survive ompl_benchmark_statistics (no spaces or double quotes; "
+                                "experimentNameFor() makes one)");
+  for (const auto& [key, value] : experimentProperties) {
+    const auto space = key.find(' ');
+    const bool snake = space != std::string::npos && space > 0 &&
+                       std::all_of(key.begin(), key.begin() + static_cast<long>(space), [](unsigned char c) {
+                         return std::islower(c) || std::isdigit(c) || c == '_';
+                       });
+    const std::string type = space == std::string::npos ? "" : key.substr(space + 1);
+    if (!snake || (type != "INTEGER" && type != "REAL" && type != "BOOLEAN"))
+      throw std::invalid_argument("benchmark: experiment property '" + key +
+                                  "' is not 'snake_case_name INTEGER|REAL|BOOLEAN'");
+    if (value.empty() || value.find_first_of("\n\r") != std::string::npos)
+      throw std::invalid_argument("benchmark: experiment property '" + key + "' needs a one-line value");
+  }
   if (queries.empty()) throw std::invalid_argument("benchmark: no queries");
   if (planners.empty()) throw std::invalid_argument("benchmark: no planners");
   if (runsPerQuery == 0) throw std::invalid_argument("benchmark: runs per query must be at least 1");
@@ -129,11 +187,25 @@ double median(std::vector<double> v) {
 
 GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const PathCallback& onPath) {
   config.validate();
+  // Before the first OMPL object of the benchmark: the setup's simplifier and every sampler and planner take
+  // their generators' seeds from the sequence this restarts.
+  if (config.samplingSeed && !seedSampling(*config.samplingSeed))
+    OMPL_WARN(
+        "benchmark: OMPL's random numbers were in use before the sampling seed %u was set: the samplers "
+        "and planners of this benchmark follow it, but the log's seed line keeps OMPL's first seed %lu "
+        "(the seed is recorded as sampling_seed)",
+        *config.samplingSeed, static_cast<unsigned long>(ompl::RNG::getSeed()));
   const GridQuery& first = config.queries.front();
   ompl::geometric::SimpleSetupPtr ss = makeGridSetup(first.grid, first.start, first.goal);
   const ob::SpaceInformationPtr si = ss->getSpaceInformation();
   auto checker = std::dynamic_pointer_cast<GridStateValidityChecker>(si->getStateValidityChecker());
   if (!config.exactMotions) si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+  if (config.firstSolution) {
+    // Every finite cost beats an infinite threshold: the first solution satisfies the objective.
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+    ss->setOptimizationObjective(objective);
+  }
 
   // Grid-optimal lengths, the reference for every planner.
   std::vector<double> optimal;
@@ -146,6 +218,14 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
   ot::Benchmark b(*ss, config.experimentName);
   b.addExperimentParameter("queries", "INTEGER", std::to_string(config.queries.size()));
   b.addExperimentParameter("runs_per_query", "INTEGER", std::to_string(config.runsPerQuery));
+  b.addExperimentParameter("first_solution", "BOOLEAN", config.firstSolution ? "1" : "0");
+  if (config.samplingSeed)
+    b.addExperimentParameter("sampling_seed", "INTEGER", std::to_string(*config.samplingSeed));
+  for (const auto& [key, value] : config.experimentProperties) {
+    const auto space = key.find(' ');
+    b.addExperimentParameter(key.substr(0, space), key.substr(space + 1), value);
+  }
+  std::map<const ob::Planner*, std::size_t> plannerIndex;  // position in config.planners
   for (const std::string& name : config.planners) {
     const std::string model = config.modelOf(name);
     const auto type = config.types.find(name);
@@ -157,7 +237,10 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
         if (!p->params().setParam(key, value))
           throw std::invalid_argument("benchmark: planner '" + name + "' has no parameter '" + key +
                                       "' that takes '" + value + "'");
-    b.addPlanner(std::make_shared<SolveTimer>(p));
+    auto timed = std::make_shared<SolveTimer>(p);
+    const std::size_t index = plannerIndex.size();
+    plannerIndex[timed.get()] = index;
+    b.addPlanner(timed);
   }
 
   // Run i of every planner solves query i / runsPerQuery.
@@ -173,9 +256,12 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
     planner->setProblemDefinition(ss->getProblemDefinition());
     planner->clear();
   });
+  const std::size_t runsTotal = config.planners.size() * config.queries.size() * config.runsPerQuery;
+  std::size_t runsDone = 0;
+  const auto started = std::chrono::steady_clock::now();
   b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
     const std::size_t q = currentQuery[planner.get()];
-    run["query INTEGER"] = std::to_string(q);
+    run["query INTEGER"] = std::to_string(config.queries[q].id.value_or(q));
     run["solve time REAL"] = std::to_string(static_cast<const SolveTimer&>(*planner).lastSolveSeconds());
     run["optimal length REAL"] = std::isfinite(optimal[q]) ? std::to_string(optimal[q]) : "inf";
     const bool exact = flag(run, "solved BOOLEAN") && !flag(run, "approximate solution BOOLEAN");
@@ -191,11 +277,24 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
             points.push_back(toWorld(path->getState(i)));
       onPath(planner->getName(), q, points);
     }
+    ++runsDone;
+    if (config.onRun) {
+      BenchmarkProgress p;
+      p.runsDone = runsDone;
+      p.runsTotal = runsTotal;
+      p.planner = planner->getName();
+      p.plannerIndex = plannerIndex.at(planner.get());
+      p.planners = config.planners.size();
+      p.queriesDone = runIndex[planner.get()] / config.runsPerQuery;
+      p.queries = config.queries.size();
+      p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      config.onRun(p);
+    }
   });
 
   ot::Benchmark::Request req(config.timeLimit, config.memoryLimit,
-                             static_cast<unsigned>(config.queries.size() * config.runsPerQuery), 0.05,
-                             config.progress, false, false);
+                             static_cast<unsigned>(config.queries.size() * config.runsPerQuery), 0.05, false,
+                             false, false);
   try {
     b.benchmark(req);
   } catch (const BenchmarkStopped&) {
@@ -203,19 +302,27 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
     throw;
   }
   // The log goes to a temporary file renamed into place, so an interrupted run never leaves a partial one.
-  if (!config.logFile.empty())
-    maps::writeFileAtomically(config.logFile, [&](std::ostream& out) {
-      if (!b.saveResultsToStream(out))
-        throw std::runtime_error(config.logFile + ": cannot write the benchmark log");
-    });
+  // Its first line names the OMPL version; Debian's OMPL 1.5 writes an empty OMPL_VERSION there, which
+  // ompl_benchmark_statistics would record as the version "OMPL version".
+  if (!config.logFile.empty()) {
+    std::ostringstream log;
+    if (!b.saveResultsToStream(log))
+      throw std::runtime_error(config.logFile + ": cannot write the benchmark log");
+    std::string text = log.str();
+    const std::string written = std::string("OMPL version ") + OMPL_VERSION + "\n";
+    if (text.compare(0, written.size(), written) == 0)
+      text.replace(0, written.size(), "OMPL version " + omplVersion() + "\n");
+    maps::writeFileAtomically(config.logFile, [&](std::ostream& out) { out << text; });
+  }
 
   GridBenchmarkResult result;
   const ot::Benchmark::CompleteExperiment& exp = b.getRecordedExperimentData();
   for (std::size_t p = 0; p < exp.planners.size(); ++p)
-    for (const ot::Benchmark::RunProperties& run : exp.planners[p].runs) {
+    for (std::size_t i = 0; i < exp.planners[p].runs.size(); ++i) {
+      const ot::Benchmark::RunProperties& run = exp.planners[p].runs[i];
       RunRecord r;
       r.planner = config.planners[p];
-      r.query = static_cast<std::size_t>(real(run, "query INTEGER", 0));
+      r.query = i / config.runsPerQuery;
       r.solved = flag(run, "solved BOOLEAN");
       const bool exact = r.solved && !flag(run, "approximate solution BOOLEAN");
       r.strictlyCorrect = flag(run, "correct solution strict BOOLEAN");

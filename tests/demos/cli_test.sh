@@ -311,17 +311,13 @@ for cmd in "plan --planner GridAStar" "benchmark --planners GridAStar --output $
   grep -q "the start cell (0, 0), at (-7.96, -7.48) m, is unknown" "$tmp/err" ||
     { echo "FAIL: $cmd: the blocked start is not named"; cat "$tmp/err"; fails=$((fails + 1)); }
 done
-expect 0 "benchmark two shards" -- "$bin" benchmark --random 75 --maps 4 --planners RRTConnect,GridAStar --runs 2 \
-  --time 0.5 --output "$tmp/s0" --shard 0/2
-expect 0 "benchmark the other shard" -- "$bin" benchmark --random 75 --maps 4 --planners RRTConnect,GridAStar \
-  --runs 2 --time 0.5 --output "$tmp/s1" --shard 1/2
-for f in s0.log s0.db s0.md s0_summary.png s0_paths.png; do
-  [ -s "$tmp/$f" ] || { echo "FAIL: benchmark did not write $f"; fails=$((fails + 1)); }
-done
-ompl_benchmark_statistics "$tmp/s0.log" "$tmp/s1.log" -d "$tmp/all.db" >/dev/null
-runs=$(sqlite3 "$tmp/all.db" "SELECT COUNT(*) FROM runs")
-[ "$runs" = 16 ] || { echo "FAIL: merged shards hold $runs runs, expected 16"; fails=$((fails + 1)); }
-grep -q "| GridAStar | 4 | 100.0 % |" "$tmp/s0.md" || { echo "FAIL: summary row"; cat "$tmp/s0.md"; fails=$((fails + 1)); }
+# Shards and their merged database: shard_merge_test.sh.
+# --first-solution, on the command line or as [benchmark] first_solution, is recorded in the log.
+printf '[problem]\nrandom = 40\nmaps = 2\n[benchmark]\ntime_limit = 5\nfirst_solution = 1\n[planner]\nrrtstar =\n' >"$tmp/first.ini"
+expect 0 "benchmark_config_first_solution" -- "$bin" benchmark --config "$tmp/first.ini" --output "$tmp/first"
+grep -qx "first_solution BOOLEAN = 1" "$tmp/first.log" || { echo "FAIL: first_solution not in the log"; fails=$((fails + 1)); }
+grep -q "optimizing planners stop at their first solution" "$tmp/err" ||
+  { echo "FAIL: benchmark does not say it stops at the first solution"; cat "$tmp/err"; fails=$((fails + 1)); }
 
 # --- benchmark, plan and convert: hostile outputs and option values (issue 10) ---
 # A quote in --output or in an experiment file's output is a character of the name, never shell syntax; no

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
+#include <ompl/config.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <sqlite3.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 
 #include "../maps/TempDir.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -24,6 +27,39 @@ int countRows(const std::string& db, const std::string& sql) {
   sqlite3_finalize(st);
   sqlite3_close(h);
   return n;
+}
+
+std::string textOf(const std::string& db, const std::string& sql) {
+  sqlite3* h = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  std::string text = "(no row)";
+  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW &&
+      sqlite3_column_text(st, 0) != nullptr)
+    text = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+  return text;
+}
+
+// Complex paper worlds (solvable), the same for every call.
+std::vector<plugin::GridQuery> paperWorlds(int n) {
+  maps::Rng rng(4);
+  maps::RandomWorldOptions o = maps::complexWorld();
+  o.solvableOnly = true;
+  std::vector<plugin::GridQuery> queries;
+  for (int i = 0; i < n; ++i) {
+    maps::RandomWorld w = maps::generateRandomWorld(o, rng);
+    queries.push_back({std::make_shared<maps::OccupancyGrid>(std::move(w.grid)), w.start, w.goal, "w"});
+  }
+  return queries;
+}
+
+std::vector<double> lengthsOf(const plugin::GridBenchmarkResult& r, const std::string& planner) {
+  std::vector<double> out;
+  for (const plugin::RunRecord& run : r.runs)
+    if (run.planner == planner) out.push_back(run.length);
+  return out;
 }
 
 }  // namespace
@@ -88,6 +124,144 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM plannerConfigs WHERE name = 'geometric_RRTConnect' AND "
                           "settings LIKE '%range%'"),
             1);
+}
+
+TEST(GridBenchmark, TheSameSamplingSeedRepeatsTheSampledRuns) {
+  plugin::GridBenchmarkConfig c;
+  c.queries = paperWorlds(4);
+  c.planners = {"RRTConnect", "RRT"};
+  c.runsPerQuery = 2;
+  c.timeLimit = 5.0;  // both stop at their first solution, long before
+  c.samplingSeed = 7;
+  const plugin::GridBenchmarkResult a = plugin::runGridBenchmark(c);
+  const plugin::GridBenchmarkResult b = plugin::runGridBenchmark(c);
+  c.samplingSeed = 8;
+  const plugin::GridBenchmarkResult other = plugin::runGridBenchmark(c);
+  for (const std::string planner : {"RRTConnect", "RRT"}) {
+    const std::vector<double> la = lengthsOf(a, planner), lb = lengthsOf(b, planner),
+                              lo = lengthsOf(other, planner);
+    ASSERT_EQ(la.size(), 8u);
+    EXPECT_EQ(la, lb) << planner;  // bit for bit: the same samples, in the same order
+    EXPECT_NE(la, lo) << planner;
+    // The two runs of one query draw different samples: the sequence goes on between runs.
+    EXPECT_NE(la[0], la[1]) << planner;
+  }
+}
+
+TEST(GridBenchmark, FirstSolutionModeStopsRRTstarAtItsFirstSolution) {
+  TempDir dir;
+  plugin::GridBenchmarkConfig c;
+  c.queries = paperWorlds(3);
+  c.planners = {"RRTstar"};
+  c.timeLimit = 30.0;  // without the mode each run would take all of it
+  c.samplingSeed = 11;
+  c.firstSolution = true;
+  c.logFile = dir.file("first.log");
+  const plugin::GridBenchmarkResult a = plugin::runGridBenchmark(c);
+  const plugin::GridBenchmarkResult b = plugin::runGridBenchmark(c);
+  // Stopped by its first solution, not by the clock: the same seed gives the same paths.
+  EXPECT_EQ(lengthsOf(a, "RRTstar"), lengthsOf(b, "RRTstar"));
+  EXPECT_EQ(a.summaries[0].successes, 3u);
+  const std::string db = dir.file("first.db");
+  plugin::writeBenchmarkDatabase(c.logFile, db);
+  EXPECT_EQ(countRows(db, "SELECT first_solution FROM experiments"), 1);
+  EXPECT_EQ(countRows(db, "SELECT sampling_seed FROM experiments"), 11);
+}
+
+TEST(GridBenchmark, TheDatabaseNamesTheExperimentTheVersionAndEveryQuery) {
+  TempDir dir;
+  plugin::GridBenchmarkConfig c;
+  c.queries = paperWorlds(2);
+  c.queries[0].id = 10;  // a shard's queries keep their numbers in the map set
+  c.queries[1].id = 13;
+  c.planners = {"GridAStar"};
+  c.runsPerQuery = 2;
+  c.experimentName = plugin::experimentNameFor("2 paper worlds: seed 4 (complex)");
+  c.experimentProperties = {{"shard INTEGER", "1"}, {"shards INTEGER", "3"}};
+  c.logFile = dir.file("named.log");
+  std::vector<plugin::BenchmarkProgress> seen;
+  c.onRun = [&](const plugin::BenchmarkProgress& p) { seen.push_back(p); };
+  const plugin::GridBenchmarkResult r = plugin::runGridBenchmark(c);
+  ASSERT_EQ(r.runs.size(), 4u);
+  EXPECT_EQ(r.runs[2].query, 1u);  // the result indexes the config's queries
+  ASSERT_EQ(seen.size(), 4u);
+  EXPECT_EQ(seen[2].runsDone, 3u);
+  EXPECT_EQ(seen[2].runsTotal, 4u);
+  EXPECT_EQ(seen[2].queriesDone, 1u);  // the third run is the first of the second query
+  EXPECT_EQ(seen[3].queriesDone, 2u);
+  EXPECT_EQ(seen[3].queries, 2u);
+  EXPECT_EQ(seen[3].planner, "GridAStar");
+
+  std::ifstream log(c.logFile);
+  std::string line1, line2;
+  std::getline(log, line1);
+  std::getline(log, line2);
+  EXPECT_EQ(line1, "OMPL version " + plugin::omplVersion());
+  EXPECT_EQ(line2, "Experiment 2_paper_worlds_seed_4_complex");
+  const std::string db = dir.file("named.db");
+  plugin::writeBenchmarkDatabase(c.logFile, db);
+  EXPECT_EQ(textOf(db, "SELECT name FROM experiments"), "2_paper_worlds_seed_4_complex");
+  EXPECT_EQ(textOf(db, "SELECT version FROM experiments"), "OMPL " + plugin::omplVersion());
+  EXPECT_EQ(textOf(db, "SELECT group_concat(query) FROM (SELECT query FROM runs ORDER BY id)"),
+            "10,10,13,13");
+  EXPECT_EQ(countRows(db, "SELECT shard FROM experiments"), 1);
+  EXPECT_EQ(countRows(db, "SELECT shards FROM experiments"), 3);
+  EXPECT_EQ(countRows(db, "SELECT queries FROM experiments"), 2);
+  EXPECT_EQ(countRows(db, "SELECT first_solution FROM experiments"), 0);
+}
+
+TEST(GridBenchmark, OmplVersionIsTheHeadersVersion) {
+  EXPECT_EQ(plugin::omplVersion(), std::to_string(OMPL_MAJOR_VERSION) + "." +
+                                       std::to_string(OMPL_MINOR_VERSION) + "." +
+                                       std::to_string(OMPL_PATCH_VERSION));
+}
+
+TEST(GridBenchmark, ExperimentNamesSurviveTheLogParser) {
+  EXPECT_EQ(plugin::experimentNameFor("geb079.bt: 20 random pairs, seed 1"),
+            "geb079.bt_20_random_pairs_seed_1");
+  EXPECT_EQ(plugin::experimentNameFor("1000 random 20x20 worlds, 75 obstacles, seed 101"),
+            "1000_random_20x20_worlds_75_obstacles_seed_101");
+  EXPECT_EQ(plugin::experimentNameFor("  \"rooms\" + mazes_ (32x32)  "), "rooms_+_mazes_32x32");
+  EXPECT_EQ(plugin::experimentNameFor(" :; "), "ompl_dqn");
+  plugin::GridBenchmarkConfig c;
+  c.queries.push_back({std::make_shared<maps::OccupancyGrid>(5, 5), {0, 0}, {4, 4}, "a"});
+  c.planners = {"GridAStar"};
+  EXPECT_NO_THROW(c.validate());
+  for (const std::string bad : {"two words", "", "say\"what", "tab\there"}) {
+    c.experimentName = bad;
+    EXPECT_THROW(c.validate(), std::invalid_argument) << bad;
+  }
+  c.experimentName = "ok";
+  for (const std::string bad : {"shard", "Shard INTEGER", "two words INTEGER", "shard TEXT", " INTEGER"}) {
+    c.experimentProperties = {{bad, "1"}};
+    EXPECT_THROW(c.validate(), std::invalid_argument) << bad;
+  }
+  c.experimentProperties = {{"shard INTEGER", "1\n2"}};
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c.experimentProperties = {{"map_set_queries INTEGER", "12"}};
+  EXPECT_NO_THROW(c.validate());
+}
+
+TEST(GridBenchmark, ProgressLineCountsRunsAndQueries) {
+  plugin::BenchmarkProgress p;
+  p.runsDone = 250;
+  p.runsTotal = 1000;
+  p.planner = "RRTConnect";
+  p.plannerIndex = 1;
+  p.planners = 4;
+  p.queriesDone = 50;
+  p.queries = 250;
+  p.elapsed = 10.0;
+  EXPECT_DOUBLE_EQ(p.eta(), 30.0);
+  EXPECT_EQ(
+      plugin::progressLine(p),
+      "benchmark: 250 of 1000 runs, RRTConnect (planner 2 of 4) at query 50 of 250, 10 s elapsed, ETA 30 s");
+  p.runsDone = 1000;
+  p.queriesDone = 250;
+  p.elapsed = 41.6;
+  EXPECT_EQ(p.eta(), 0.0);
+  EXPECT_EQ(plugin::progressLine(p),
+            "benchmark: 1000 of 1000 runs, RRTConnect (planner 2 of 4) at query 250 of 250, 42 s elapsed");
 }
 
 TEST(GridBenchmark, RejectsMixedExtentsAndUnknownPlanners) {

@@ -4,9 +4,11 @@
 /// grid optimum.
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,13 +27,52 @@ struct GridQuery {
   std::string label;  ///< Shown in logs, e.g. "world 3" or "scen line 12".
   std::string
       group{};  ///< The set the query belongs to, e.g. its map family, for per-group tables ("": none).
+  /// \brief The query's number in its whole map set, logged as the run property "query INTEGER", so that the
+  /// logs of a map set's shards merge into one database with every query told apart (unset: its position in
+  /// GridBenchmarkConfig::queries).
+  std::optional<std::size_t> id{};
 };
+
+/// \brief The work of a running benchmark, after one run (GridBenchmarkConfig::onRun).
+struct BenchmarkProgress {
+  std::size_t runsDone{0};   ///< Runs finished, of every planner.
+  std::size_t runsTotal{0};  ///< Planners x queries x runs per query.
+  std::string planner;       ///< The planner of the run just finished.
+  std::size_t plannerIndex{
+      0};                   ///< Its position among the planners, from 0 (OMPL runs them one after another).
+  std::size_t planners{0};  ///< Planners.
+  std::size_t queriesDone{0};  ///< Queries this planner has finished (all their runs).
+  std::size_t queries{0};      ///< Queries.
+  double elapsed{0.0};         ///< Seconds since the benchmark started.
+  /// \brief Seconds left at the mean pace so far (elapsed / runsDone per run left); 0 when nothing is left or
+  /// done.
+  double eta() const;
+};
+
+/// \brief One line, e.g. "benchmark: 250 of 1000 runs, RRTConnect (planner 1 of 4) at query 50 of 250, 10 s
+/// elapsed, ETA 30 s".
+std::string progressLine(const BenchmarkProgress& progress);
+
+/// \brief A name for \p title that ompl_benchmark_statistics reads back whole: every run of characters other
+/// than letters, digits and ._+- becomes one '_', none at either end ("" becomes "ompl_dqn"). The parser
+/// keeps only the last word of the log's "Experiment" line, and Planner Arena quotes names in double quotes.
+std::string experimentNameFor(const std::string& title);
+
+/// \brief The version of the OMPL this was built with, "1.5.2": OMPL_VERSION of <ompl/config.h>, or, when
+/// that is empty (Debian's OMPL 1.5 packages), its OMPL_MAJOR/MINOR/PATCH_VERSION.
+std::string omplVersion();
 
 /// \brief What to run.
 struct GridBenchmarkConfig {
-  std::string experimentName{"ompl_dqn"};  ///< Experiment name in the log.
-  std::vector<GridQuery> queries;          ///< The map set.
-  std::vector<std::string> planners;       ///< Planner names (PlannerFactory.h), or model names below.
+  /// \brief The experiment's name in the log and in the database: Planner Arena's "problem". It must survive
+  /// ompl_benchmark_statistics (no whitespace, no double quote): experimentNameFor() makes one from a title.
+  std::string experimentName{"ompl_dqn"};
+  /// \brief More experiment properties, written into the log ("name TYPE" -> value, e.g. "shard INTEGER" ->
+  /// "0"); they become columns of the database's experiments table. Names are snake_case: the parser joins a
+  /// name's words without a separator.
+  std::map<std::string, std::string> experimentProperties;
+  std::vector<GridQuery> queries;     ///< The map set.
+  std::vector<std::string> planners;  ///< Planner names (PlannerFactory.h), or model names below.
   /// \brief Learned planners: name -> model file. A planner named NAME is a DQNPlanner with the default
   /// safeguards, NAME_plain the same model without any (the paper's plain greedy policy).
   std::map<std::string, std::string> models;
@@ -45,7 +86,18 @@ struct GridBenchmarkConfig {
   double timeLimit{1.0};       ///< Seconds a run.
   double memoryLimit{4096.0};  ///< MB a run.
   std::string logFile;         ///< OMPL benchmark log to write ("" for none).
-  bool progress{false};        ///< Show OMPL's progress display.
+  /// \brief Seeds OMPL's random numbers (seedSampling, SamplingSeed.h) before the setup and the planners are
+  /// made, so that the sampling planners repeat their runs; unset: OMPL's own (time-based) seed. Recorded as
+  /// the experiment property "sampling_seed INTEGER". Planners that stop on the clock (RRT* and PRM without
+  /// firstSolution) still vary with it.
+  std::optional<std::uint32_t> samplingSeed;
+  /// \brief Give the problem a path-length objective whose cost threshold is infinite, so that optimizing
+  /// planners (RRT*, PRM, PRM*, BIT*, ...) stop at their first solution: OMPL 1.5 stops them once the best
+  /// cost satisfies the objective, and the default threshold 0 never is, so otherwise every run takes the
+  /// whole time limit. Recorded as the experiment property "first_solution BOOLEAN".
+  bool firstSolution{false};
+  /// \brief Called after every run with the work done so far (the caller decides how often to show it).
+  std::function<void(const BenchmarkProgress&)> onRun;
   /// \brief Check motions exactly on the grid (GridMotionValidator). false: OMPL's default
   /// DiscreteMotionValidator, which samples segments and can slip through pinches; for comparison only.
   bool exactMotions{true};
@@ -68,7 +120,7 @@ class BenchmarkStopped : public std::exception {
 /// \brief One run as this project reads it back from the benchmark.
 struct RunRecord {
   std::string planner;          ///< Planner name.
-  std::size_t query{0};         ///< Index into GridBenchmarkConfig::queries.
+  std::size_t query{0};         ///< Index into GridBenchmarkConfig::queries (not GridQuery::id).
   bool success{false};          ///< Exact, strictly correct solution of a solvable query.
   bool solved{false};           ///< OMPL's "solved" (may be approximate).
   bool strictlyCorrect{false};  ///< OMPL's "correct solution strict".
@@ -111,9 +163,12 @@ struct GridBenchmarkResult {
 };
 
 /// \brief Runs the experiment: one OMPL Benchmark whose runs walk through the queries (the pre-run event
-/// installs query i / runsPerQuery for run i), so that one log holds the whole map set. Every planner runs
-/// inside a SolveTimer. Each run also records "query INTEGER", "optimal length REAL" (metres), "length ratio
-/// REAL" and "solve time REAL" (seconds inside the planner's solve(), beside OMPL's "time REAL") in the log.
+/// installs query i / runsPerQuery for run i), so that one log holds the whole map set as one experiment,
+/// each run a query. Every planner runs inside a SolveTimer. Each run also records "query INTEGER"
+/// (GridQuery::id), "optimal length REAL" (metres), "length ratio REAL" and "solve time REAL" (seconds inside
+/// the planner's solve(), beside OMPL's "time REAL") in the log; the experiment records "queries INTEGER",
+/// "runs_per_query INTEGER", "first_solution BOOLEAN", "sampling_seed INTEGER" (when seeded) and
+/// experimentProperties. The log's first line carries omplVersion().
 GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const PathCallback& onPath = {});
 
 /// \brief Summaries of \p runs for \p planners (in that order).
