@@ -549,9 +549,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
                                              plugin::directionBalance(result.runs, queries, config.planners));
   const std::string stem = std::filesystem::path(prefix).filename().string();
   std::ostringstream md;
-  md << plugin::summaryMarkdown(title, result.summaries) << tables << "\nMade by: `ompl_dqn benchmark";
-  for (const auto& a : args) md << ' ' << a;
-  md << "`\n\nDatabase: `" << stem << ".db`, experiment `" << experimentName
+  md << plugin::summaryMarkdown(title, result.summaries) << tables << "\nMade by: `"
+     << commandLine("benchmark", args) << "`\n\nDatabase: `" << stem << ".db`, experiment `" << experimentName
      << "` (Planner Arena's problem; the shards of a map set share it), a run per planner, query and "
         "repetition; the run property `query` is the query's number in the map set"
      << (config.firstSolution ? "; optimizing planners stopped at their first solution" : "")

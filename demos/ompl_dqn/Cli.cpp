@@ -201,6 +201,42 @@ std::vector<std::string> splitCommaList(const std::string& text) {
   return out;
 }
 
+namespace {
+// \p path relative to \p base when it is absolute and lies under it; otherwise unchanged.
+std::string relativeUnder(const std::string& path, const std::filesystem::path& base) {
+  const std::filesystem::path p(path);
+  if (!p.is_absolute() || base.empty()) return path;
+  const std::filesystem::path rel = p.lexically_normal().lexically_relative(base);
+  if (rel.empty() || *rel.begin() == "..") return path;
+  return rel.string();
+}
+
+std::string shellQuoted(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](unsigned char c) {
+    return std::isalnum(c) || std::strchr("_-+=/.,:@%", c) != nullptr;
+  });
+  if (plain) return word;
+  std::string q = "'";
+  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+std::string commandLine(const std::string& command, const std::vector<std::string>& args) {
+  std::error_code ec;
+  const std::filesystem::path cwd = std::filesystem::current_path(ec).lexically_normal();
+  std::string line = "ompl_dqn " + command;
+  for (const std::string& a : args) {
+    // NAME=FILE and --option=FILE: the part after the first '=' may be a path.
+    const auto eq = a.find('=');
+    const std::string shown = eq == std::string::npos || a.compare(0, 1, "/") == 0
+                                  ? relativeUnder(a, cwd)
+                                  : a.substr(0, eq + 1) + relativeUnder(a.substr(eq + 1), cwd);
+    line += " " + shellQuoted(shown);
+  }
+  return line;
+}
+
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text) {
   std::istringstream s(text);
   long i, n;

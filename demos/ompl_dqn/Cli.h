@@ -69,6 +69,12 @@ std::string shortestNumberText(const std::string& text);
 /// \brief \p s in lower case (ASCII).
 std::string lowerCase(std::string s);
 
+/// \brief The command line "ompl_dqn COMMAND ARGS..." as a "Made by" line shows it: every absolute path that
+/// lies under the working directory (an argument, or the FILE of NAME=FILE and --option=FILE) relative to it,
+/// and every argument that a POSIX shell would split or expand in single quotes, so that the line reruns from
+/// the working directory.
+std::string commandLine(const std::string& command, const std::vector<std::string>& args);
+
 /// "i/n" with 0 <= i < n; throws UsageError.
 std::pair<std::size_t, std::size_t> parseShard(const std::string& text);
 

@@ -489,8 +489,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
 
   // Figures, then the report.
   learning::ReportInput report;
-  report.command = "ompl_dqn reproduce";
-  for (const std::string& a : args) report.command += " " + a;
+  report.command = commandLine("reproduce", args);
   report.plan = plan;
   report.protocolMaps = o.protocolMaps;
   report.testMaps = o.testMaps;

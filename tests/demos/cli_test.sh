@@ -312,6 +312,15 @@ for cmd in "plan --planner GridAStar" "benchmark --planners GridAStar --output $
     { echo "FAIL: $cmd: the blocked start is not named"; cat "$tmp/err"; fails=$((fails + 1)); }
 done
 # Shards and their merged database: shard_merge_test.sh.
+# The "Made by" line reruns from the working directory: absolute paths under it relative, spaces quoted.
+mkdir -p "$tmp/madeby/sub"
+(cd "$tmp/madeby" && "$(realpath "$bin")" benchmark --random 40 --maps 2 --planners GridAStar --time 0.2 \
+  --title "two worlds, it's" --output "$tmp/madeby/sub/m" >/dev/null 2>&1) ||
+  { echo "FAIL: benchmark_made_by: exit $?"; fails=$((fails + 1)); }
+grep -qxF "Made by: \`ompl_dqn benchmark --random 40 --maps 2 --planners GridAStar --time 0.2 --title 'two worlds, it'\\''s' --output sub/m\`" \
+  "$tmp/madeby/sub/m.md" || { echo "FAIL: benchmark_made_by_is_relative_and_quoted"; grep "Made by" "$tmp/madeby/sub/m.md"; fails=$((fails + 1)); }
+grep -q 'experiment `two_worlds_it_s`' "$tmp/madeby/sub/m.md" ||
+  { echo "FAIL: the title names no experiment"; fails=$((fails + 1)); }
 # --first-solution, on the command line or as [benchmark] first_solution, is recorded in the log.
 printf '[problem]\nrandom = 40\nmaps = 2\n[benchmark]\ntime_limit = 5\nfirst_solution = 1\n[planner]\nrrtstar =\n' >"$tmp/first.ini"
 expect 0 "benchmark_config_first_solution" -- "$bin" benchmark --config "$tmp/first.ini" --output "$tmp/first"
