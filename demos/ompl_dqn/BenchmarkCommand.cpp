@@ -320,7 +320,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
           "benchmark",
           "(--map FILE [--scen FILE] | --random N --maps K [--size W --seed S] | --family A,B,... --maps K "
           "[--size W --density D --seed S]) --planners A,B,... "
-          "[--model NAME=FILE]... --runs R --time T --output PREFIX [--shard i/n]",
+          "[--model NAME=FILE]... --runs R --time T [--first-solution] --output PREFIX [--shard i/n]",
           maps, {}, args, vm, readConfig))
     return 0;
 
