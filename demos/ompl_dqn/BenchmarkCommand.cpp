@@ -534,10 +534,11 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     }
   // The default model's names are matched case-insensitively like every planner's ("dqn", "Dqn_Plain"),
   // unless a model of that very name was given.
-  for (std::string& p : config.planners)
-    if (!config.models.count(p) &&
-        (lowerCase(p) == lowerCase(kDefaultDqn) || lowerCase(p) == lowerCase(kDefaultDqn) + "_plain"))
-      p = kDefaultDqn + p.substr(std::string(kDefaultDqn).size());
+  for (std::string& p : config.planners) {
+    if (config.models.count(p)) continue;
+    if (lowerCase(p) == lowerCase(kDefaultDqn)) p = kDefaultDqn;
+    if (lowerCase(p) == lowerCase(kDefaultDqn) + "_plain") p = std::string(kDefaultDqn) + "_plain";
+  }
   // DQN and DQN_plain without a model of their own, and experiment-file dqn planners without model:FILE: the
   // shipped default model.
   const bool defaultDqn = std::any_of(
