@@ -42,11 +42,10 @@ target_compile_options(ompl_dqn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 # GCC 12 reports false "may be used uninitialized" inside its own AVX-512 intrinsics headers (via Eigen).
 target_compile_options(ompl_dqn_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
-# -march=native for every translation unit: Eigen's vectorisation and alignment must agree across all code that
-# shares its matrices, so the flag is global and travels to users of the installed package (see learning/).
-set(OMPL_DQN_ARCH_FLAGS "")
+# -march=native for every translation unit of this build (Eigen's vectorisation and alignment must agree across
+# all code that shares its matrices). It does not travel with the installed package: the planner's headers hold
+# no Eigen type (see learning/).
 if(OMPL_DQN_NATIVE)
-  set(OMPL_DQN_ARCH_FLAGS -march=native)
   add_compile_options(-march=native)
 endif()
 

@@ -23,7 +23,9 @@ ompl_dqn_library(learning
   src/TrainingLog.cpp
   src/TrainingOptions.cpp
   src/WindowSearch.cpp)
-# Eigen is public (the network's matrices are in the headers); no OMPL here. Users of the installed package
-# compile with the same architecture flags, so that Eigen's vectorisation and alignment agree.
+# Eigen is public for the learner's own headers (Mlp.h, DqnAgent.h: the network's matrices); no OMPL here. The
+# planner's headers (plugin/, learning/Policy.h) hold no Eigen type, so the exported targets carry no
+# architecture flag: a program that includes only those builds with any flags. One that includes Mlp.h must
+# compile with Eigen's alignment as the library was built (OMPL_DQN_NATIVE: -march=native); Mlp.h makes a
+# mismatch a link error naming the alignment instead of a crash.
 target_link_libraries(ompl_dqn_learning PUBLIC ompl_dqn::maps Eigen3::Eigen PRIVATE Boost::boost)
-target_compile_options(ompl_dqn_learning INTERFACE $<INSTALL_INTERFACE:${OMPL_DQN_ARCH_FLAGS}>)

@@ -7,6 +7,10 @@
 
 namespace ompl_dqn::learning {
 
+namespace detail {
+const int OMPL_DQN_EIGEN_ABI_NAME(EIGEN_MAX_ALIGN_BYTES) = EIGEN_MAX_ALIGN_BYTES;
+}  // namespace detail
+
 template <typename S>
 MlpT<S>::MlpT(const std::vector<int>& sizes, std::mt19937_64& rng) {
   if (sizes.size() < 2) throw std::invalid_argument("network needs at least an input and an output size");

@@ -8,6 +8,18 @@ function(run what)
 endfunction()
 file(REMOVE_RECURSE "${WORK_DIR}")
 run("install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix")
+# The exported targets ask nothing of a user's compiler flags: no architecture flag travels with them (the
+# downstream project and the examples below build with none).
+file(GLOB_RECURSE exported "${WORK_DIR}/prefix/*/ompl_dqnTargets*.cmake")
+if(NOT exported)
+  message(FATAL_ERROR "no ompl_dqnTargets*.cmake was installed under ${WORK_DIR}/prefix")
+endif()
+foreach(f ${exported})
+  file(READ "${f}" text)
+  if(text MATCHES "-march|-mtune|-mavx|-msse")
+    message(FATAL_ERROR "${f} exports an architecture flag: ${CMAKE_MATCH_0}")
+  endif()
+endforeach()
 run("configuring the downstream project" ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" "-DEXAMPLES_DIR=${EXAMPLES_DIR}")
 run("building the downstream project" ${CMAKE_COMMAND} --build "${WORK_DIR}/build")

@@ -9,6 +9,18 @@
 
 namespace ompl_dqn::learning {
 
+namespace detail {
+// Eigen's alignment must agree between the library and every translation unit that shares its matrices. The
+// library defines eigenMaxAlignBytes<N> for the alignment it was built with; each unit that includes this
+// header refers to the one of its own alignment, so a unit built with other architecture flags fails to link
+// ("undefined reference to ...eigenMaxAlignBytes16": build it with the library's flags, e.g. -march=native)
+// instead of corrupting memory at run time.
+#define OMPL_DQN_EIGEN_ABI_NAME2(n) eigenMaxAlignBytes##n
+#define OMPL_DQN_EIGEN_ABI_NAME(n) OMPL_DQN_EIGEN_ABI_NAME2(n)
+extern const int OMPL_DQN_EIGEN_ABI_NAME(EIGEN_MAX_ALIGN_BYTES);
+[[gnu::used]] static const int* const kEigenAbiCheck = &OMPL_DQN_EIGEN_ABI_NAME(EIGEN_MAX_ALIGN_BYTES);
+}  // namespace detail
+
 /// \brief One dense layer y = W x + b.
 template <typename S>
 struct DenseLayerT {
