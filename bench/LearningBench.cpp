@@ -4,6 +4,7 @@
 
 #include "ompl_dqn/learning/DqnAgent.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/learning/Policy.h"
 #include "ompl_dqn/learning/Screening.h"
 #include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -70,6 +71,20 @@ void greedyAction(benchmark::State& state) {
   for (auto _ : state) {
     enc.encode(m, o.data());
     benchmark::DoNotOptimize(agent.greedyAction(o.data()));
+  }
+}
+
+// The learned planner's step as DQNPlanner takes it: Policy::scores (encode in the canonical frame with the
+// window prior, forward, map back to world moves) of the shipped model, on a paper world's start cell.
+void plannerStep(benchmark::State& state) {
+  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL);
+  maps::Rng wr(4);
+  const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
+  const std::vector<std::uint16_t> visits(w.grid.size(), 0);
+  float scores[kActions];
+  for (auto _ : state) {
+    policy.scores(w.grid, w.start, w.goal, visits, scores);
+    benchmark::DoNotOptimize(scores);
   }
 }
 
@@ -150,5 +165,6 @@ BENCHMARK(forwardBatch)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax")->ArgName("dueling")->Arg(0)->Arg(1);
+BENCHMARK(plannerStep)->Name("PlannerStep/shipped_model");
 BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");
 BENCHMARK(sample<true>)->Name("Sample/screened_batch64");
