@@ -135,7 +135,8 @@ const std::map<std::string, std::string>& experimentKeys() {
                                                        {"benchmark.run_count", "runs"},
                                                        {"benchmark.output", "output"},
                                                        {"benchmark.motion_check", "motion-check"},
-                                                       {"benchmark.first_solution", "first-solution"}};
+                                                       {"benchmark.first_solution", "first-solution"},
+                                                       {"benchmark.query", "query"}};
   return keys;
 }
 

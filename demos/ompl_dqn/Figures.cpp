@@ -194,6 +194,21 @@ constexpr double kLabelAngle = -M_PI / 5;  // planner names: 36 degrees clockwis
 
 }  // namespace
 
+std::vector<double> niceTicks(double lo, double hi) {
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return {lo};
+  const double raw = (hi - lo) / 4, decade = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = 10 * decade;
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * decade >= raw * (1 - 1e-12)) {
+      step = m * decade;
+      break;
+    }
+  std::vector<double> out;
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; ++k) out.push_back(k * step);
+  return out;
+}
+
+
 std::vector<double> movingAverage(const std::vector<double>& v, std::size_t w) {
   std::vector<double> out(v.size(), NAN);
   double sum = 0.0;
@@ -247,7 +262,8 @@ LineChartLayout layoutLineChart(const std::string& title, const std::vector<Pane
       maps::FigureText t = maps::measureText(tick(yv), 10);
       texts.push_back(t.moveBoxTo(-6 - t.box.width, fy(yv) - t.box.height / 2));
       ylabels = ylabels.united(t.box);
-      const double xv = xlo + k * (xhi - xlo) / 4;
+    }
+    for (const double xv : niceTicks(xlo, xhi)) {
       maps::FigureText u = maps::measureText(tick(xv), 10);
       texts.push_back(u.moveBoxTo(fx(xv) - u.box.width / 2, panelH + 6));
       xlabels = xlabels.united(u.box);

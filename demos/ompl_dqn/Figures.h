@@ -14,6 +14,10 @@ namespace ompl_dqn::cli {
 /// A distinct colour for series i.
 maps::Colour seriesColour(std::size_t i);
 
+/// Axis ticks in [lo, hi]: the multiples of the smallest step of the form 1, 2 or 5 x 10^k that gives at most
+/// five of them (0, 2000, 4000, 6000 for [0, 6000]); {lo} when the range is empty.
+std::vector<double> niceTicks(double lo, double hi);
+
 /// Where writeBenchmarkFigure draws: three panels side by side under a title, a line of notes below them, the
 /// page sized from cairo's extents of every text (maps::measureText), so that no label is clipped.
 struct BenchmarkFigureLayout {

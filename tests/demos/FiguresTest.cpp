@@ -143,3 +143,13 @@ TEST(LineChart, LegendsSitBelowTheirPlotsAndEveryTextOnThePage) {
   EXPECT_DOUBLE_EQ(L.ranges[0][3], 1.0);
   EXPECT_EQ(L.ranges[1][3], 100.0);
 }
+
+TEST(LineChart, XTicksAreRoundNumbers) {
+  EXPECT_EQ(ompl_dqn::cli::niceTicks(0, 6000), (std::vector<double>{0, 2000, 4000, 6000}));
+  EXPECT_EQ(ompl_dqn::cli::niceTicks(1, 203), (std::vector<double>{100, 200}));  // episodes 1..203: not 51.5, 102, ...
+  const std::vector<double> t = ompl_dqn::cli::niceTicks(0, 1);  // step 0.5 (0.25 is not of the form 1, 2, 5 x 10^k)
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_DOUBLE_EQ(t[1], 0.5);
+  EXPECT_EQ(ompl_dqn::cli::niceTicks(3, 3), (std::vector<double>{3}));
+}
+

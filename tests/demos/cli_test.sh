@@ -355,6 +355,9 @@ expect_err_line "ompl_dqn benchmark: --query 2: not in --shard 1/2, which holds 
 expect 0 "benchmark_query_inside_the_shard" -- "$bin" benchmark --random 40 --maps 4 --planners GridAStar \
   --time 0.2 --shard 1/2 --query 3 --output "$tmp/q"
 grep -qF "![paths on world 3](q_paths.png)" "$tmp/q.md" || { echo "FAIL: --shard 1/2 --query 3 drew another query"; fails=$((fails + 1)); }
+printf '[problem]\nrandom = 40\nmaps = 3\n[benchmark]\ntime_limit = 0.2\nquery = 2\n[planner]\ngridastar =\n' >"$tmp/query.ini"
+expect 0 "benchmark_config_query" -- "$bin" benchmark --config "$tmp/query.ini" --output "$tmp/qi"
+grep -qF "![paths on world 2](qi_paths.png)" "$tmp/qi.md" || { echo "FAIL: [benchmark] query = 2 drew another query"; fails=$((fails + 1)); }
 expect 2 "benchmark_query_negative" -- "$bin" benchmark --random 40 --maps 3 --query -1 --output "$tmp/q"
 expect_err_line "--query must be in \[0, 100000000\], got -1"
 
