@@ -42,14 +42,6 @@ double niceStep(int k) {
   return std::pow(10.0, k / 3 - 3) * mantissa[k % 3];
 }
 
-// \p v with as many decimals as \p step needs.
-std::string fixedLabel(double v, double step) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9))));
-  s << v + 0.0;  // + 0.0: no "-0"
-  return s.str();
-}
 
 std::string tick(double v) {
   std::ostringstream s;
@@ -440,7 +432,7 @@ BenchmarkFigureLayout layoutBenchmarkFigure(const std::string& title,
     const std::size_t first = texts.size();
     maps::PixelRect labels{};
     for (double v : L.ticks[p]) {
-      maps::FigureText t = maps::measureText(p == 1 ? fixedLabel(v, step) : tick(v), 10);
+      maps::FigureText t = maps::measureText(p == 1 ? maps::tickLabel(v, step) : tick(v), 10);
       labels = labels.united(t.moveBoxTo(-6 - t.box.width, L.y(p, v) - t.box.height / 2).box);
       texts.push_back(t);
     }

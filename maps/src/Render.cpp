@@ -90,14 +90,6 @@ double niceStep(double from, int k) {
   return std::pow(10.0, std::floor(std::log10(from)) + k / 3) * mantissa[k % 3];
 }
 
-std::string metresLabel(double v, double step) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9))));
-  s << v + 0.0;  // + 0.0: no "-0"
-  return s.str();
-}
-
 // The ticks of one axis, pixels measured from the map's edge where the values start (left or bottom): metres
 // from origin (cells of res metres) or cell indices (at cell centres). The step is the smallest 1, 2 or 5
 // times a power of ten whose labels stay apart: by their widths plus 10 pixels along a horizontal axis, by
@@ -114,7 +106,7 @@ std::vector<AxisTick> axisTicks(cairo_t* cr, bool metres, double origin, double 
     for (double i = std::ceil(lo / step - 1e-9); i <= std::floor(hi / step + 1e-9); ++i) {
       const double v = i * step;
       AxisTick t{v, metres ? (v - origin) / res * cp : (v + 0.5) * cp,
-                 metres ? metresLabel(v, step) : std::to_string(static_cast<long long>(v))};
+                 metres ? tickLabel(v, step) : std::to_string(static_cast<long long>(v))};
       const PixelRect box = measure(cr, t.label, kTickFont).box;
       need = std::max(need, horizontal ? box.width + 10 : box.height + 6);
       ticks.push_back(std::move(t));
@@ -181,6 +173,14 @@ std::string cellText(const OccupancyGrid& grid, const CellFrame& frame, const Ce
 }
 
 }  // namespace
+
+std::string tickLabel(double v, double step) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9))));
+  s << v + 0.0;  // + 0.0: no "-0"
+  return s.str();
+}
 
 FigureText measureText(const std::string& text, double size, bool bold, double angle) {
   Surface scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1), &cairo_surface_destroy);
@@ -282,7 +282,7 @@ MapFigureLayout layoutMapFigure(const OccupancyGrid& grid, const RenderOptions& 
     const double room = std::max(40.0, std::min(200.0, mapW / 3));
     for (int k = 0; niceStep(res, k) / res * cp <= room; ++k) L.scaleBarMetres = niceStep(res, k);
     if (L.scaleBarMetres > 0)
-      item(LegendEntry::Kind::ScaleBar, 0, metresLabel(L.scaleBarMetres, L.scaleBarMetres) + " m",
+      item(LegendEntry::Kind::ScaleBar, 0, tickLabel(L.scaleBarMetres, L.scaleBarMetres) + " m",
            L.scaleBarMetres / res * cp);
   }
   double rowH = 18, colW = 0;

@@ -99,6 +99,10 @@ struct FigureText {
   FigureText& moveBoxTo(double left, double top);
 };
 
+/// \brief \p v as an axis label with as many decimals as a tick \p step needs (2.5 for step 0.5, 3 for step 1;
+/// never "-0"): the map pictures' metre ticks and scale bar, the charts' length ticks.
+std::string tickLabel(double v, double step);
+
 /// \brief \p text with its baseline starting at (0, 0), measured with cairo as renderPng() and the tool's
 /// charts draw it.
 FigureText measureText(const std::string& text, double size, bool bold = false, double angle = 0.0);
