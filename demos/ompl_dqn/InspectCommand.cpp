@@ -30,7 +30,10 @@ int inspectCommand(const std::vector<std::string>& args) {
   }
   const learning::EncoderConfig& e = m.encoder;
   std::cout << maps::escapeExcerpt(file, 4096) << "\n  observation: window radius " << e.radius
-            << ", visited channel " << (e.visitedChannel ? "on" : "off") << ", coarse radius "
+            << ", visited channel "
+            << (e.visitedChannel ? (e.visitCap > 1 ? "on (saturates at " + std::to_string(e.visitCap) + " visits)" : std::string("on"))
+                                 : std::string("off"))
+            << ", coarse radius "
             << e.coarseRadius << " (block " << e.coarseBlock << "), canonical frame "
             << (e.canonicalFrame ? "on" : "off") << ", window prior " << (e.windowPrior ? "on" : "off")
             << ", distance scale " << e.distanceScale << ": " << learning::ObservationEncoder(e).size()

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/WindowSearch.h"
@@ -13,6 +14,8 @@ namespace ompl_dqn::learning {
 
 void EncoderConfig::validate() const {
   if (radius < 1 || radius > 32) throw std::invalid_argument("window radius must be in [1, 32]");
+  if (visitCap < 1 || visitCap > kMaxVisitCap)
+    throw std::invalid_argument("visit cap must be in [1, " + std::to_string(kMaxVisitCap) + "]");
   if (!(distanceScale > 0.0)) throw std::invalid_argument("distance scale must be positive");
   if (coarseRadius < 0 || coarseRadius > 16) throw std::invalid_argument("coarse radius must be in [0, 16]");
   if (coarseBlock < 1 || coarseBlock > 64) throw std::invalid_argument("coarse block must be in [1, 64]");
@@ -38,8 +41,14 @@ namespace {
 // The views' values at world cell (x, y): out of bounds is an obstacle and not visited.
 float occupied(const maps::OccupancyGrid& grid, int x, int y) { return grid.isFree(x, y) ? 0.0f : 1.0f; }
 
-float visited(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>& visits, int x, int y) {
-  return grid.inBounds(x, y) && visits[grid.index(x, y)] > 0 ? 1.0f : 0.0f;
+// The visited channel's value of a cell entered n times: min(n, cap) / cap.
+float visitValue(std::uint16_t n, int cap) {
+  return static_cast<float>(std::min<int>(n, cap)) / static_cast<float>(cap);
+}
+
+float visited(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>& visits, int x, int y,
+              int cap) {
+  return grid.inBounds(x, y) ? visitValue(visits[grid.index(x, y)], cap) : 0.0f;
 }
 
 // The fraction of blocked cells of the coarse block at block offset o from the agent's block.
@@ -88,8 +97,8 @@ int ObservationEncoder::compareViews(const maps::OccupancyGrid& grid, maps::Cell
     for (int v = -r; v <= r; ++v)
       for (int u = -r; u <= r; ++u) {
         const Offset a = invertSymmetry(s, u, v), b = invertSymmetry(t, u, v);
-        if (const int c = compare(visited(grid, visits, agent.x + a.x, agent.y + a.y),
-                                  visited(grid, visits, agent.x + b.x, agent.y + b.y)))
+        if (const int c = compare(visited(grid, visits, agent.x + a.x, agent.y + a.y, config_.visitCap),
+                                  visited(grid, visits, agent.x + b.x, agent.y + b.y, config_.visitCap)))
           return c;
       }
   const int k = config_.coarseRadius;
@@ -130,14 +139,14 @@ int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent
       std::ptrdiff_t i = static_cast<std::ptrdiff_t>(grid.index(x0, y0));
       for (int k = k0; k < k0 + side; ++k, i += stride) {
         occ[k] = cells[i] == maps::CellState::Free ? 0.0f : 1.0f;
-        if (config_.visitedChannel) vis[k] = visits[static_cast<std::size_t>(i)] > 0 ? 1.0f : 0.0f;
+        if (config_.visitedChannel) vis[k] = visitValue(visits[static_cast<std::size_t>(i)], config_.visitCap);
       }
       continue;
     }
     for (int u = 0; u < side; ++u) {
       const int x = x0 + u * U.x, y = y0 + u * U.y;
       occ[k0 + u] = occupied(grid, x, y);
-      if (config_.visitedChannel) vis[k0 + u] = visited(grid, visits, x, y);
+      if (config_.visitedChannel) vis[k0 + u] = visited(grid, visits, x, y, config_.visitCap);
     }
   }
   float* tail = out + side * side * (config_.visitedChannel ? 2 : 1);

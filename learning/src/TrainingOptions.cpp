@@ -320,6 +320,9 @@ std::vector<TrainingOption> makeTable() {
                       "observation window radius"));
   t.push_back(flag("visited", "visited_channel", FIELD(encoder.visitedChannel), kEnvironment,
                    "visited-cells channel"));
+  t.push_back(integer("visit-cap", "visit_cap", FIELD(encoder.visitCap), 1, kMaxVisitCap, kEnvironment,
+                      "visits at which the visited channel saturates: it reads min(visits, N) / N (1: 1 "
+                      "where visited)"));
   t.push_back(real("distance-scale", "distance_scale", FIELD(encoder.distanceScale), 0, kBig, true, false,
                    kEnvironment, "distance (cells) at which the goal-distance feature saturates"));
   t.push_back(integer("coarse-radius", "coarse_radius", FIELD(encoder.coarseRadius), 0, 16, kEnvironment,

@@ -144,13 +144,13 @@ TEST(CanonicalFrame, RecordedInTheModelFileAndVersionTwoFilesLoadWithoutIt) {
   m.network = Mlp({m.encoder.size(), 8, kActions}, rng);
   saveModel(m, dir.file("v3.model"));
   EXPECT_TRUE(loadModel(dir.file("v3.model")).encoder.canonicalFrame);
-  // The same model as a version 2 file: no canonical-frame, window-prior and network-head bytes after the
-  // encoder's 21.
+  // The same model as a version 2 file: no canonical-frame, window-prior, visit-cap and network-head bytes
+  // after the encoder's 21.
   m.encoder.canonicalFrame = false;
   saveModel(m, dir.file("v3off.model"));
   std::ifstream in(dir.file("v3off.model"), std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  bytes.erase(20 + 21, 3);
+  bytes.erase(20 + 21, 7);
   const std::uint32_t version = 2;
   const std::uint64_t length = bytes.size();
   std::memcpy(&bytes[8], &version, 4);
@@ -166,7 +166,7 @@ TEST(CanonicalFrame, RecordedInTheModelFileAndVersionTwoFilesLoadWithoutIt) {
   const std::uint32_t one = 1;
   std::memcpy(&bytes[8], &one, 4);
   expectErrorNaming<ModelFileError>([&] { loadModel(dir.write("v1.model", bytes)); },
-                                    {"v1.model", "version 1", "2 to 5"});
+                                    {"v1.model", "version 1", "2 to " + std::to_string(kModelVersion)});
 }
 
 TEST(CanonicalFrame, AnEvenCoarseBlockIsRefused) {

@@ -169,6 +169,33 @@ TEST(ObservationEncoder, WindowVisitedChannelAndGoalFeatures) {
   EXPECT_THROW(learning::ObservationEncoder{bad}, std::invalid_argument);
 }
 
+TEST(ObservationEncoder, AVisitCapCountsVisitsUntilItSaturates) {
+  const maps::OccupancyGrid g(5, 5);
+  learning::EncoderConfig ec;
+  ec.radius = 1;
+  ec.visitCap = 4;
+  const learning::ObservationEncoder enc(ec);
+  std::vector<std::uint16_t> visits(g.size(), 0);
+  visits[g.index(2, 2)] = 1;  // the agent's cell: window index 4
+  visits[g.index(3, 2)] = 3;  // dx = +1: index 5
+  visits[g.index(2, 3)] = 9;  // dy = +1: index 7, saturated
+  std::vector<float> o(enc.size());
+  enc.encode(g, {2, 2}, {0, 0}, visits, o.data());
+  EXPECT_FLOAT_EQ(o[9 + 4], 0.25f);
+  EXPECT_FLOAT_EQ(o[9 + 5], 0.75f);
+  EXPECT_FLOAT_EQ(o[9 + 7], 1.0f);
+  EXPECT_FLOAT_EQ(o[9 + 3], 0.0f);
+  ec.visitCap = 1;  // the binary channel
+  const learning::ObservationEncoder binary(ec);
+  binary.encode(g, {2, 2}, {0, 0}, visits, o.data());
+  EXPECT_FLOAT_EQ(o[9 + 5], 1.0f);
+  EXPECT_FLOAT_EQ(o[9 + 7], 1.0f);
+  for (int cap : {0, learning::kMaxVisitCap + 1}) {
+    ec.visitCap = cap;
+    EXPECT_THROW(learning::ObservationEncoder{ec}, std::invalid_argument) << cap;
+  }
+}
+
 TEST(ObservationEncoder, CoarseViewHoldsBlockedFractions) {
   maps::OccupancyGrid g(9, 9);
   for (int x = 6; x < 9; ++x)

@@ -18,6 +18,7 @@ Model sample() {
   std::mt19937_64 rng(3);
   Model m;
   m.encoder.radius = 2;
+  m.encoder.visitCap = 3;
   m.network = Mlp({m.encoder.size(), 16, 8}, rng);
   m.metadata["replay"] = "screened";
   m.metadata["seed"] = "3";
@@ -115,12 +116,12 @@ TEST(ModelFile, AHugeLayerClaimIsRefusedBeforeItIsAllocated) {
   TempDir dir;
   saveModel(sample(), dir.file("m.model"));
   const std::string good = bytesOf(dir.file("m.model"));
-  // Encoder (23 bytes), the network head (1 byte), then the layer count and the first layer's rows and
+  // Encoder (27 bytes), the network head (1 byte), then the layer count and the first layer's rows and
   // columns.
   std::string payload = good.substr(20, good.size() - 24);
   const std::uint32_t side = 65536;
-  std::memcpy(&payload[28], &side, 4);
   std::memcpy(&payload[32], &side, 4);
+  std::memcpy(&payload[36], &side, 4);
   expectRejected(dir.write("huge.model", framed(good, payload)), "truncated while reading weights");
 }
 
@@ -139,7 +140,8 @@ Model duelingSample() {
   return m;
 }
 
-constexpr std::size_t kHeadByte = 20 + 23;  // after the header and the encoder
+constexpr std::size_t kVisitCap = 20 + 23;  // after the header and the version 5 encoder fields
+constexpr std::size_t kHeadByte = kVisitCap + 4;  // after the encoder
 
 }  // namespace
 
@@ -186,10 +188,37 @@ TEST(ModelFile, AVersion4FileLoadsWithThePlainHead) {
   saveModel(m, dir.file("m.model"));
   std::string good = bytesOf(dir.file("m.model"));
   std::string payload = good.substr(20, good.size() - 24);
-  payload.erase(kHeadByte - 20, 1);  // version 4 had no head byte
+  payload.erase(kVisitCap - 20, 5);  // version 4 had no visit cap and no head byte
   good[8] = 4;
   const Model back = loadModel(dir.write("v4.model", framed(good, payload)));
   EXPECT_FALSE(back.network.dueling());
+  EXPECT_EQ(back.encoder.visitCap, 1);
   const Matrix x = Matrix::Random(m.encoder.size(), 4);
   EXPECT_TRUE((back.network.predict(x).array() == m.network.predict(x).array()).all());
+}
+
+TEST(ModelFile, AVersion5FileLoadsWithTheBinaryVisitedChannel) {
+  TempDir dir;
+  const Model m = sample();
+  saveModel(m, dir.file("m.model"));
+  std::string good = bytesOf(dir.file("m.model"));
+  std::int32_t cap = 0;
+  std::memcpy(&cap, good.data() + kVisitCap, 4);
+  EXPECT_EQ(cap, 3);
+  std::string payload = good.substr(20, good.size() - 24);
+  payload.erase(kVisitCap - 20, 4);  // version 5 had no visit cap
+  good[8] = 5;
+  const Model back = loadModel(dir.write("v5.model", framed(good, payload)));
+  EXPECT_EQ(back.encoder.visitCap, 1);
+  EXPECT_EQ(back.network.sizes(), m.network.sizes());
+}
+
+TEST(ModelFile, AVisitCapOutsideItsRangeIsRefused) {
+  TempDir dir;
+  saveModel(sample(), dir.file("m.model"));
+  std::string good = bytesOf(dir.file("m.model"));
+  std::string payload = good.substr(20, good.size() - 24);
+  const std::int32_t bad = kMaxVisitCap + 1;
+  std::memcpy(payload.data() + (kVisitCap - 20), &bad, 4);
+  expectRejected(dir.write("cap.model", framed(good, payload)), "visit cap must be in [1, 64]");
 }

@@ -232,9 +232,10 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("obstacles"), "0-75");
   EXPECT_EQ(m.at("fixed_corners"), "1");
   EXPECT_EQ(m.at("distance_scale"), "32");
+  EXPECT_EQ(m.at("visit_cap"), "1");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 58u);
+  EXPECT_EQ(d.size(), 59u);
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {

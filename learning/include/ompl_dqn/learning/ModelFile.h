@@ -26,10 +26,10 @@ struct Model {
 };
 
 /// \brief Current format version.
-inline constexpr std::uint32_t kModelVersion = 5;  // 2: coarse view; 3: canonical frame; 4: window prior;
-                                                   // 5: network head (plain or dueling)
+inline constexpr std::uint32_t kModelVersion = 6;  // 2: coarse view; 3: canonical frame; 4: window prior;
+                                                   // 5: network head (plain or dueling); 6: visit cap
 /// \brief Oldest version read (version 2 files load with canonicalFrame = false, versions before 4 with
-/// windowPrior = false, before 5 with the plain head).
+/// windowPrior = false, before 5 with the plain head, before 6 with visitCap = 1).
 inline constexpr std::uint32_t kOldestModelVersion = 2;
 
 /// \brief The loader's limits: layers of a network, and rows or columns of one layer.

@@ -14,12 +14,20 @@ inline constexpr double kPriorVisitedPenalty = 0.5;
 /// \brief The window prior's lowest value, cells.
 inline constexpr float kPriorFloor = 8.0f;
 
+/// \brief The largest EncoderConfig::visitCap.
+inline constexpr int kMaxVisitCap = 64;
+
 /// \brief What the encoder puts in an observation. Stored inside the model file.
 struct EncoderConfig {
   /// \brief Window radius R: a (2R+1) x (2R+1) egocentric window of occupancy (out of bounds = obstacle).
   int radius{4};
   /// \brief A second window channel: 1 where the cell was already visited in this episode.
   bool visitedChannel{true};
+  /// \brief Visits at which the visited channel saturates: a cell visited n times reads min(n, visitCap) /
+  /// visitCap (1: the binary channel, 1 where visited). Above 1 the network sees how often a cell was
+  /// entered, as the window prior's visited penalty and the visit-charging labels do, so that it can tell a
+  /// loop it is caught in from a first pass.
+  int visitCap{1};
   /// \brief Distance in cells at which the goal-distance feature saturates at 1.
   double distanceScale{32.0};
   /// \brief A coarse view of a larger area: (2 * coarseRadius + 1)^2 blocks of coarseBlock x coarseBlock
@@ -50,7 +58,7 @@ struct EncoderConfig {
   int priorOffset() const { return windowPrior ? size() - kActions : -1; }
   /// \brief Same fields.
   friend bool operator==(const EncoderConfig& a, const EncoderConfig& b) {
-    return a.radius == b.radius && a.visitedChannel == b.visitedChannel &&
+    return a.radius == b.radius && a.visitedChannel == b.visitedChannel && a.visitCap == b.visitCap &&
            a.distanceScale == b.distanceScale && a.coarseRadius == b.coarseRadius &&
            a.coarseBlock == b.coarseBlock && a.canonicalFrame == b.canonicalFrame &&
            a.windowPrior == b.windowPrior;
