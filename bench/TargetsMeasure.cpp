@@ -5,7 +5,10 @@
 //   the planner's safeguards (no fallback).
 // - T2/T4: N maps per generated family at each side, one query each over free space (drawQuery, at least
 //   side / 4 apart): success with safeguards, its spread over the 8 octants of the goal's direction, and with
-//   the fallback (weighted A*, w 1.5) the median and 95th-percentile length / optimal.
+//   the fallback (weighted A*, w 1.5) the median and 95th-percentile length / optimal. T4's direction balance
+//   is measured twice: over the drawn queries grouped by the octant of the goal's direction (each octant
+//   holds other queries), and over the same queries under the grid's 8 symmetries (each octant holds every
+//   query, turned into it: a policy that is exactly equivariant has one figure for all eight).
 // Run: build/bench/ompl_dqn_targets --model FILE[@SCALE] [--maps N] [--sides 32,64] [--seed S]
 // --seed S draws the test maps (default kGeneralTestSeed; choose between candidates on another seed than the
 // reported one). FILE@SCALE scales the network's last layer, the learned correction of a model with the
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/maps/MapFamilies.h"
@@ -39,46 +43,74 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
 }
 
-// The octant (0 east, counter-clockwise in the map's x right / y up frame) of the direction from a to b.
-int octant(maps::Cell a, maps::Cell b) {
-  const double angle = std::atan2(double(b.y - a.y), double(b.x - a.x));
-  const int k = static_cast<int>(std::floor((angle + M_PI) / (M_PI / 4)));
-  return (std::clamp(k, 0, 7) + 4) % 8;
+// The octants' success rates as "lo-hi %": reached[o] of total[o] queries.
+std::string octantSpread(const double reached[8], const double total[8]) {
+  double lo = 1.0, hi = 0.0;
+  for (int o = 0; o < 8; ++o)
+    if (total[o] > 0) {
+      const double r = reached[o] / total[o];
+      lo = std::min(lo, r), hi = std::max(hi, r);
+    }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f-%.1f %%", 100.0 * lo, 100.0 * hi);
+  return text;
 }
 
-// One row per policy on a query set: success with safeguards, its octant spread, and the complete mode's
-// median and 95th-percentile length / optimal.
+// Counts a query whose goal lies at offset (dx, dy) from its start in the octants whose closure holds that
+// direction: octant s is the one symmetry s takes into dx >= dy >= 0 (GridSymmetry.h). A direction on an
+// octant border (an axis or a diagonal) counts half in each of its two octants, so that the 8 symmetric
+// images of any query put weight 1 in every octant.
+void countInOctants(int dx, int dy, bool reached, double reachedIn[8], double totalIn[8]) {
+  const std::uint8_t set = canonicalSymmetries(dx, dy);
+  int n = 0;
+  for (int o = 0; o < 8; ++o) n += (set >> o) & 1;
+  for (int o = 0; o < 8; ++o)
+    if ((set >> o) & 1) {
+      totalIn[o] += 1.0 / n;
+      if (reached) reachedIn[o] += 1.0 / n;
+    }
+}
+
+// One row per policy on a query set: success with safeguards, its spread over the 8 octants of the goal's
+// direction (the drawn queries, then the same queries under all 8 symmetries of the grid, so that every
+// octant holds every query, turned into it), and the complete mode's median and 95th-percentile length /
+// optimal.
 void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& worlds,
                const std::vector<TestedPolicy>& policies) {
+  std::vector<maps::RandomWorld> turned;  // world k under symmetry s at 8 k + s
+  turned.reserve(8 * worlds.size());
+  for (const maps::RandomWorld& w : worlds)
+    for (int s = 0; s < kSymmetries; ++s) {
+      const int width = w.grid.width(), height = w.grid.height();
+      turned.push_back({transformGrid(w.grid, s), transformCell(s, w.start, width, height),
+                        transformCell(s, w.goal, width, height)});
+    }
   for (const TestedPolicy& p : policies) {
-    int reached[8] = {0}, total[8] = {0}, successes = 0;
-    for (const maps::RandomWorld& w : worlds) {
-      const int o = octant(w.start, w.goal);
+    double reached[8] = {0}, total[8] = {0}, turnedReached[8] = {0}, turnedTotal[8] = {0};
+    int successes = 0;
+    for (std::size_t k = 0; k < turned.size(); ++k) {
+      const maps::RandomWorld& w = turned[k];
       const bool ok = rollout(w.grid, w.start, w.goal, p.score, p.with(plannerSafeguards())).reached;
-      reached[o] += ok;
-      ++total[o];
+      const int dx = w.goal.x - w.start.x, dy = w.goal.y - w.start.y;
+      countInOctants(dx, dy, ok, turnedReached, turnedTotal);
+      if (k % 8 != 0) continue;  // the identity: the drawn query
+      countInOctants(dx, dy, ok, reached, total);
       successes += ok;
     }
-    double lo = 1.0, hi = 0.0;
-    for (int o = 0; o < 8; ++o)
-      if (total[o] > 0) {
-        const double r = static_cast<double>(reached[o]) / total[o];
-        lo = std::min(lo, r), hi = std::max(hi, r);
-      }
     RolloutOptions fb = p.with(plannerSafeguards());
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
-    std::printf("| %s | %s | %.1f %% | %.1f-%.1f %% | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
-                100.0 * successes / static_cast<double>(worlds.size()), 100.0 * lo, 100.0 * hi,
-                100.0 * complete.successRate(), complete.medianLengthRatio(),
-                percentile(complete.lengthRatios, 0.95));
+    std::printf("| %s | %s | %.1f %% | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
+                100.0 * successes / static_cast<double>(worlds.size()), octantSpread(reached, total).c_str(),
+                octantSpread(turnedReached, turnedTotal).c_str(), 100.0 * complete.successRate(),
+                complete.medianLengthRatio(), percentile(complete.lengthRatios, 0.95));
     std::fflush(stdout);
   }
 }
 
 const char* kQueryHeader =
-    "| set | policy | with safeguards | octant min-max | complete mode | median length / optimal | 95th "
-    "percentile |\n|---|---|---|---|---|---|---|\n";
+    "| set | policy | with safeguards | octant min-max | 8 symmetries: octant min-max | complete mode | "
+    "median length / optimal | 95th percentile |\n|---|---|---|---|---|---|---|---|\n";
 
 }  // namespace
 

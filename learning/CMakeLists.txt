@@ -8,6 +8,7 @@ ompl_dqn_library(learning
   src/ExperimentReport.cpp
   src/ExperimentSchedule.cpp
   src/GridMdp.cpp
+  src/GridSymmetry.cpp
   src/Hindsight.cpp
   src/MapMixture.cpp
   src/Mlp.cpp

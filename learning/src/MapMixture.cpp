@@ -66,20 +66,6 @@ maps::OccupancyGrid crop(const maps::OccupancyGrid& grid, maps::Rng& rng) {
 
 }  // namespace
 
-maps::OccupancyGrid transformGrid(const maps::OccupancyGrid& grid, int s) {
-  const int w = grid.width(), h = grid.height();
-  maps::OccupancyGrid out((s & 4) ? h : w, (s & 4) ? w : h, grid.resolution());
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const int a = (s & 1) ? w - 1 - x : x, b = (s & 2) ? h - 1 - y : y;
-      if (s & 4)
-        out.set(b, a, grid.at(x, y));
-      else
-        out.set(a, b, grid.at(x, y));
-    }
-  return out;
-}
-
 MapMixture::MapMixture(const TrainingMaps& maps) : config_(maps) {
   for (const std::string& f : maps.userFiles) user_.push_back(readUserMap(f, maps.projection));
   geb079_ = readGeb079(geb079Projection_);

@@ -21,17 +21,9 @@ using namespace ompl_dqn::learning;
 namespace {
 
 // Symmetry s applied to cell c of an n x n map (about the map's centre).
-maps::Cell transformed(int s, maps::Cell c, int n) {
-  const Offset o = applySymmetry(s, 2 * c.x - (n - 1), 2 * c.y - (n - 1));
-  return {(o.x + n - 1) / 2, (o.y + n - 1) / 2};
-}
+maps::Cell transformed(int s, maps::Cell c, int n) { return transformCell(s, c, n, n); }
 
-maps::OccupancyGrid transformed(int s, const maps::OccupancyGrid& g) {
-  maps::OccupancyGrid t(g.width(), g.height());
-  for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) t.set(transformed(s, {x, y}, g.width()), g.at(x, y));
-  return t;
-}
+maps::OccupancyGrid transformed(int s, const maps::OccupancyGrid& g) { return transformGrid(g, s); }
 
 // Paths of the safeguarded rollout of a fixed-seed untrained network on 8 transforms of one query; true when
 // each is the transformed path of the identity's, cell for cell.
@@ -65,6 +57,38 @@ bool equivariant(const maps::RandomWorld& w, maps::Cell start, maps::Cell goal, 
 }
 
 }  // namespace
+
+TEST(GridSymmetry, ATransformedRectangularGridHoldsEachCellWhereTheSymmetryTakesIt) {
+  maps::OccupancyGrid g(3, 2, 0.5);
+  g.set(0, 0, maps::CellState::Occupied);  // bottom-left
+  g.set(2, 1, maps::CellState::Unknown);   // top-right
+  // Swap x and y (s = 4): 2 x 3, (0, 0) stays, (2, 1) goes to (1, 2).
+  const maps::OccupancyGrid t = transformGrid(g, 4);
+  ASSERT_EQ(t.width(), 2);
+  ASSERT_EQ(t.height(), 3);
+  EXPECT_EQ(t.resolution(), 0.5);
+  EXPECT_EQ(t.at(0, 0), maps::CellState::Occupied);
+  EXPECT_EQ(t.at(1, 2), maps::CellState::Unknown);
+  // Negate x (s = 1): (0, 0) goes to (2, 0), (2, 1) to (0, 1).
+  const maps::OccupancyGrid m = transformGrid(g, 1);
+  EXPECT_EQ(m.at(2, 0), maps::CellState::Occupied);
+  EXPECT_EQ(m.at(0, 1), maps::CellState::Unknown);
+  // Every symmetry moves every cell; differences of cells transform as offsets.
+  for (int s = 0; s < kSymmetries; ++s) {
+    const maps::OccupancyGrid u = transformGrid(g, s);
+    int moved = 0;
+    for (int y = 0; y < 2; ++y)
+      for (int x = 0; x < 3; ++x) {
+        const maps::Cell c = transformCell(s, {x, y}, 3, 2), o = transformCell(s, {0, 0}, 3, 2);
+        EXPECT_EQ(u.at(c), g.at(x, y)) << s;
+        const Offset d = applySymmetry(s, x, y);
+        EXPECT_EQ(c.x - o.x, d.x) << s;
+        EXPECT_EQ(c.y - o.y, d.y) << s;
+        moved += c.x != x || c.y != y;
+      }
+    EXPECT_EQ(moved > 0, s != 0) << s;
+  }
+}
 
 TEST(GridSymmetry, InverseUndoesAndActionsFollowTheirOffsets) {
   for (int s = 0; s < kSymmetries; ++s)

@@ -15,19 +15,14 @@ namespace ob = ompl::base;
 
 namespace {
 
-maps::Cell transformed(int s, maps::Cell c, int n) {
-  const learning::Offset o = learning::applySymmetry(s, 2 * c.x - (n - 1), 2 * c.y - (n - 1));
-  return {(o.x + n - 1) / 2, (o.y + n - 1) / 2};
-}
+maps::Cell transformed(int s, maps::Cell c, int n) { return learning::transformCell(s, c, n, n); }
 
 // The status and cells of DQNPlanner's path (exact, or approximate to the visited cell nearest the goal) for
 // (start, goal) on the map transformed by s.
 std::pair<ob::PlannerStatus::StatusType, std::vector<maps::Cell>> plannedCells(
     const std::string& model, const maps::OccupancyGrid& world, int s, maps::Cell start, maps::Cell goal) {
   const int n = world.width();
-  auto grid = std::make_shared<maps::OccupancyGrid>(n, n);
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) grid->set(transformed(s, {x, y}, n), world.at(x, y));
+  auto grid = std::make_shared<maps::OccupancyGrid>(learning::transformGrid(world, s));
   auto ss = plugin::makeGridSetup(grid, transformed(s, start, n), transformed(s, goal, n));
   auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
   planner->setModel(model);

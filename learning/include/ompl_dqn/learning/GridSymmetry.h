@@ -12,6 +12,7 @@
 
 #include "ompl_dqn/learning/GridMdp.h"
 #include "ompl_dqn/maps/GridSearch.h"
+#include "ompl_dqn/maps/OccupancyGrid.h"
 
 namespace ompl_dqn::learning {
 
@@ -92,5 +93,18 @@ constexpr std::uint8_t canonicalSymmetries(int dx, int dy) {
 inline void scoresToWorld(int s, const float canonical[kActions], float world[kActions]) {
   for (int a = 0; a < kActions; ++a) world[a] = canonical[applySymmetryToAction(s, a)];
 }
+
+/// \brief Symmetry \p s applied to cell \p c of a \p width x \p height grid, about the grid's centre: the
+/// cell of the transformed grid (transformGrid) that holds what \p c holds. Differences of cells transform
+/// as offsets do (applySymmetry).
+constexpr maps::Cell transformCell(int s, maps::Cell c, int width, int height) {
+  const Offset o = applySymmetry(s, 2 * c.x - (width - 1), 2 * c.y - (height - 1));
+  const int w = (s & 4) ? height : width, h = (s & 4) ? width : height;
+  return {(o.x + w - 1) / 2, (o.y + h - 1) / 2};
+}
+
+/// \brief The grid transformed by symmetry \p s about its centre (width and height swap when s swaps x and
+/// y); same resolution and origin.
+maps::OccupancyGrid transformGrid(const maps::OccupancyGrid& grid, int s);
 
 }  // namespace ompl_dqn::learning

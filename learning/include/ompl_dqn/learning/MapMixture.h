@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/TrainerConfig.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
 #include "ompl_dqn/maps/Random.h"
@@ -25,9 +26,6 @@ struct MixtureMap {
   std::string file;                                 ///< The user's file (user maps only).
   std::string projection{};  ///< How the file was projected (maps::describeProjection; user maps only).
 };
-
-/// \brief \p grid under symmetry \p s of GridSymmetry.h (bit 0 mirrors x, bit 1 mirrors y, bit 2 swaps them).
-maps::OccupancyGrid transformGrid(const maps::OccupancyGrid& grid, int s);
 
 /// \brief The general map set of a training run.
 class MapMixture {
