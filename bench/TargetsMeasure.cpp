@@ -10,6 +10,7 @@
 //   holds other queries), and over the same queries under the grid's 8 symmetries (each octant holds every
 //   query, turned into it: a policy that is exactly equivariant has one figure for all eight).
 // Run: build/bench/ompl_dqn_targets --model FILE[@SCALE] [--maps N] [--sides 32,64] [--seed S]
+// [--symmetries K] (K: the queries of each set also run under the 8 symmetries, default 200)
 // --seed S draws the test maps (default kGeneralTestSeed; choose between candidates on another seed than the
 // reported one). FILE@SCALE scales the network's last layer, the learned correction of a model with the
 // window prior (0: the prior alone, GridWindow penalty 0.5): a diagnostic of what the correction adds.
@@ -36,6 +37,7 @@ using namespace ompl_dqn::learning;
 namespace {
 
 std::uint64_t testSeed = kGeneralTestSeed;  // --seed
+int symmetryQueries = 200;                  // --symmetries
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -77,10 +79,13 @@ void countInOctants(int dx, int dy, bool reached, double reachedIn[8], double to
 // optimal.
 void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& worlds,
                const std::vector<TestedPolicy>& policies) {
-  std::vector<maps::RandomWorld> turned;  // world k under symmetry s at 8 k + s
-  turned.reserve(8 * worlds.size());
-  for (const maps::RandomWorld& w : worlds)
+  // The first --symmetries worlds, world k under symmetry s at 8 k + s.
+  const std::size_t turnedWorlds = std::min(worlds.size(), static_cast<std::size_t>(symmetryQueries));
+  std::vector<maps::RandomWorld> turned;
+  turned.reserve(8 * turnedWorlds);
+  for (std::size_t k = 0; k < turnedWorlds; ++k)
     for (int s = 0; s < kSymmetries; ++s) {
+      const maps::RandomWorld& w = worlds[k];
       const int width = w.grid.width(), height = w.grid.height();
       turned.push_back({transformGrid(w.grid, s), transformCell(s, w.start, width, height),
                         transformCell(s, w.goal, width, height)});
@@ -88,15 +93,16 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
   for (const TestedPolicy& p : policies) {
     double reached[8] = {0}, total[8] = {0}, turnedReached[8] = {0}, turnedTotal[8] = {0};
     int successes = 0;
-    for (std::size_t k = 0; k < turned.size(); ++k) {
-      const maps::RandomWorld& w = turned[k];
-      const bool ok = rollout(w.grid, w.start, w.goal, p.score, p.with(plannerSafeguards())).reached;
-      const int dx = w.goal.x - w.start.x, dy = w.goal.y - w.start.y;
-      countInOctants(dx, dy, ok, turnedReached, turnedTotal);
-      if (k % 8 != 0) continue;  // the identity: the drawn query
-      countInOctants(dx, dy, ok, reached, total);
+    const auto run = [&](const maps::RandomWorld& w) {
+      return rollout(w.grid, w.start, w.goal, p.score, p.with(plannerSafeguards())).reached;
+    };
+    for (const maps::RandomWorld& w : worlds) {
+      const bool ok = run(w);
+      countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, ok, reached, total);
       successes += ok;
     }
+    for (const maps::RandomWorld& w : turned)
+      countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, run(w), turnedReached, turnedTotal);
     RolloutOptions fb = p.with(plannerSafeguards());
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
@@ -112,6 +118,17 @@ const char* kQueryHeader =
     "| set | policy | with safeguards | octant min-max | 8 symmetries: octant min-max | complete mode | "
     "median length / optimal | 95th percentile |\n|---|---|---|---|---|---|---|---|\n";
 
+// What the columns of kQueryHeader hold.
+void printQueryLegend() {
+  std::printf(
+      "Octant min-max: the drawn queries grouped by the octant of the goal's direction. 8 symmetries: the "
+      "first %d queries of the set under each of the grid's 8 rotations and reflections, so that every octant "
+      "holds every one of them once (a query on an octant's border counts half in each of its two "
+      "octants); an exactly equivariant policy has one figure for all eight. Complete mode: with the "
+      "fallback (weighted A*, w 1.5).\n\n",
+      symmetryQueries);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,6 +141,8 @@ int main(int argc, char** argv) {
       count = std::atoi(argv[++i]);
     } else if (a == "--model" && i + 1 < argc) {
       models.push_back(argv[++i]);
+    } else if (a == "--symmetries" && i + 1 < argc) {
+      symmetryQueries = std::atoi(argv[++i]);
     } else if (a == "--seed" && i + 1 < argc) {
       testSeed = std::strtoull(argv[++i], nullptr, 10);
     } else if (a == "--sides" && i + 1 < argc) {
@@ -136,9 +155,14 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(
           stderr,
-          "usage: ompl_dqn_targets [--model FILE[@SCALE]]... [--maps N] [--sides 32,64] [--seed S]\n");
+          "usage: ompl_dqn_targets [--model FILE[@SCALE]]... [--maps N] [--sides 32,64] [--seed S] "
+          "[--symmetries K]\n");
       return 2;
     }
+  }
+  if (symmetryQueries < 0 || symmetryQueries > 100000) {
+    std::fprintf(stderr, "ompl_dqn_targets: --symmetries must be in [0, 100000]\n");
+    return 2;
   }
   if (count < 1 || count > 100000) {
     std::fprintf(stderr, "ompl_dqn_targets: --maps must be in [1, 100000]\n");
@@ -198,6 +222,7 @@ int main(int argc, char** argv) {
 
   std::printf("\n## T2, T4: generated families, %d maps each, one query over free space (seed %llu)\n\n",
               count, static_cast<unsigned long long>(testSeed));
+  printQueryLegend();
   std::printf("%s", kQueryHeader);
   for (int side : sides)
     for (maps::MapFamily family : maps::allMapFamilies()) {

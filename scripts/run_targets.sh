@@ -8,6 +8,7 @@
 #   no_regret     --regret-weight 0 (TD and screened replay alone)
 #   margin        --regret-weight 0 --margin-weight 10 (DQfD's large-margin loss instead)
 #   no_visits     --label-visit-penalty 0 (exact-cost labels blind to the visited cells)
+#   binary_visits --visit-cap 1 (a visited channel that says only whether a cell was visited)
 # then writes results/general/TARGETS.md with build/bench/ompl_dqn_targets on test seed SEED (2026, the
 # tool's default; the defaults were chosen on seed 77). MAPS=N (1000) sets the test maps per set; REUSE=1 keeps arms already trained.
 # About 25 minutes on 2 cores.
@@ -20,10 +21,10 @@ bash "$root/scripts/install_deps.sh"
 bash "$root/scripts/build.sh"
 bin=$root/build/demos/ompl_dqn
 mkdir -p "$out" "$root/results/general"
-names=(no_prior no_canonical no_regret margin no_visits)
+names=(no_prior no_canonical no_regret margin no_visits binary_visits)
 declare -A arms=([no_prior]="--window-prior off" [no_canonical]="--canonical-frame off"
   [no_regret]="--regret-weight 0" [margin]="--regret-weight 0 --margin-weight 10"
-  [no_visits]="--label-visit-penalty 0")
+  [no_visits]="--label-visit-penalty 0" [binary_visits]="--visit-cap 1")
 pids=()
 for arm in "${names[@]}"; do
   if [ "${REUSE:-0}" != 1 ] || [ ! -f "$out/$arm.model" ]; then

@@ -37,6 +37,7 @@ const std::vector<AblationArm>& generalAblationArms() {
       {"label-visit-penalty=0", [](TrainerConfig& c) { c.agent.labelVisitPenalty = 0.0; }},
       {"window-prior=off", [](TrainerConfig& c) { c.encoder.windowPrior = false; }},
       {"canonical-frame=off", [](TrainerConfig& c) { c.encoder.canonicalFrame = false; }},
+      {"visit-cap=1", [](TrainerConfig& c) { c.encoder.visitCap = 1; }},
       {"step-cost=0.01", [](TrainerConfig& c) { c.mdp.stepCost = 0.01; }},
       {"coarse-radius=2", [](TrainerConfig& c) { c.encoder.coarseRadius = 2; }},
       {"dueling=on", [](TrainerConfig& c) { c.agent.dueling = true; }}};

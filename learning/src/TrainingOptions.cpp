@@ -323,6 +323,7 @@ std::vector<TrainingOption> makeTable() {
   t.push_back(integer("visit-cap", "visit_cap", FIELD(encoder.visitCap), 1, kMaxVisitCap, kEnvironment,
                       "visits at which the visited channel saturates: it reads min(visits, N) / N (1: 1 "
                       "where visited)"));
+  t.back().paper = "1";
   t.push_back(real("distance-scale", "distance_scale", FIELD(encoder.distanceScale), 0, kBig, true, false,
                    kEnvironment, "distance (cells) at which the goal-distance feature saturates"));
   t.push_back(integer("coarse-radius", "coarse_radius", FIELD(encoder.coarseRadius), 0, 16, kEnvironment,

@@ -22,7 +22,7 @@ grep -q "^## Setting: general" "$md" || fail "no section for the general setting
 grep -q "^## Setting: \(paper\|curriculum\|defaults\)" "$md" && fail "a setting that was not asked for has a section"
 for row in "general | uniform (1 seeds)" "general | screened (1 seeds)" "general | \*\*screened - uniform\*\* (paired)" \
   "regret-weight=0 | screened (1 seeds)" "margin-loss | screened (1 seeds)" "label-visit-penalty=0 | screened (1 seeds)" "window-prior=off | screened (1 seeds)" \
-  "canonical-frame=off | screened (1 seeds)" "step-cost=0.01 | screened (1 seeds)" "coarse-radius=2 | screened (1 seeds)" "dueling=on | screened (1 seeds)" "GridGreedy | (no learning)" "GridWindow | (no learning)" \
+  "canonical-frame=off | screened (1 seeds)" "visit-cap=1 | screened (1 seeds)" "step-cost=0.01 | screened (1 seeds)" "coarse-radius=2 | screened (1 seeds)" "dueling=on | screened (1 seeds)" "GridGreedy | (no learning)" "GridWindow | (no learning)" \
   "GridWindow penalty 0.5 | (no learning)"; do
   grep -q "^| $row |" "$md" || fail "no '$row' row"
 done
@@ -35,12 +35,12 @@ grep -q "reproduce/figure3_general_mixture.png" "$md" || fail "no loss figure fo
 
 csv=$tmp/r/reproduce/runs.csv
 rows=$(wc -l <"$csv")
-[ "$rows" = 11 ] || fail "runs.csv has $rows lines, expected 11 (a header, 2 replays, 8 arms)"
+[ "$rows" = 12 ] || fail "runs.csv has $rows lines, expected 12 (a header, 2 replays, 9 arms)"
 head -1 "$csv" | grep -q ",complex_plain,complex_safeguards,simple_plain,simple_safeguards,random_safeguards,rooms_safeguards,mazes_safeguards,corridors_safeguards,offices_safeguards$" ||
   fail "runs.csv lacks the general columns: $(head -1 "$csv")"
 for run in general_mixture_uniform_s1,general general_mixture_screened_s1,general \
   regret-weight_0_mixture_screened_s1,regret-weight=0 margin-loss_mixture_screened_s1,margin-loss label-visit-penalty_0_mixture_screened_s1,label-visit-penalty=0 window-prior_off_mixture_screened_s1,window-prior=off \
-  canonical-frame_off_mixture_screened_s1,canonical-frame=off step-cost_0.01_mixture_screened_s1,step-cost=0.01 \
+  canonical-frame_off_mixture_screened_s1,canonical-frame=off visit-cap_1_mixture_screened_s1,visit-cap=1 step-cost_0.01_mixture_screened_s1,step-cost=0.01 \
   coarse-radius_2_mixture_screened_s1,coarse-radius=2 dueling_on_mixture_screened_s1,dueling=on; do
   grep -q "^$run,mixture," "$csv" || fail "runs.csv has no row $run"
 done

@@ -282,7 +282,7 @@ TEST(ExperimentReport, AblationTableListsTheDefaultsThenEachArm) {
 TEST(ExperimentSchedule, GeneralTrainsOncePerSeedAndReplayOnTheMixtureThenItsArms) {
   using ompl_dqn::learning::scheduleRuns;
   const auto runs = scheduleRuns(planOf({"general"}, 2, 1));
-  ASSERT_EQ(runs.size(), 4u + 8u);  // 2 replays x 2 seeds, not per kind; + 8 arms x 1 seed
+  ASSERT_EQ(runs.size(), 4u + 9u);  // 2 replays x 2 seeds, not per kind; + 9 arms x 1 seed
   EXPECT_EQ(runs[0].name(), "general_mixture_uniform_s1");
   EXPECT_EQ(runs[1].name(), "general_mixture_uniform_s2");
   EXPECT_EQ(runs[2].name(), "general_mixture_screened_s1");
@@ -290,13 +290,14 @@ TEST(ExperimentSchedule, GeneralTrainsOncePerSeedAndReplayOnTheMixtureThenItsArm
   EXPECT_EQ(runs[5].name(), "margin-loss_mixture_screened_s1");
   EXPECT_EQ(runs[6].name(), "label-visit-penalty_0_mixture_screened_s1");
   EXPECT_EQ(runs[7].name(), "window-prior_off_mixture_screened_s1");
-  EXPECT_EQ(runs[9].name(), "step-cost_0.01_mixture_screened_s1");
-  EXPECT_EQ(runs[10].name(), "coarse-radius_2_mixture_screened_s1");
   EXPECT_EQ(runs[8].name(), "canonical-frame_off_mixture_screened_s1");
-  EXPECT_EQ(runs[11].name(), "dueling_on_mixture_screened_s1");
+  EXPECT_EQ(runs[9].name(), "visit-cap_1_mixture_screened_s1");
+  EXPECT_EQ(runs[10].name(), "step-cost_0.01_mixture_screened_s1");
+  EXPECT_EQ(runs[11].name(), "coarse-radius_2_mixture_screened_s1");
+  EXPECT_EQ(runs[12].name(), "dueling_on_mixture_screened_s1");
   EXPECT_EQ(scheduleRuns(planOf({"general"}, 2, 0)).size(), 4u);  // --ablation-seeds 0
-  // Each setting's arms follow it: 4 defaults + 4 defaults' arms + 2 general + 8 general arms.
-  EXPECT_EQ(scheduleRuns(planOf({"defaults", "general"}, 1, 1)).size(), 18u);
+  // Each setting's arms follow it: 4 defaults + 4 defaults' arms + 2 general + 9 general arms.
+  EXPECT_EQ(scheduleRuns(planOf({"defaults", "general"}, 1, 1)).size(), 19u);
   EXPECT_EQ(scheduleRuns(planOf({"paper", "curriculum", "defaults"}, 5)).size(), 72u);
 }
 
@@ -310,6 +311,7 @@ TEST(AblationArms, EachArmChangesOnlyWhatItNamesOfTheSettingItVaries) {
       {"label-visit-penalty=0", {{"label_visit_penalty", "0"}}},
       {"window-prior=off", {{"window_prior", "0"}}},
       {"canonical-frame=off", {{"canonical_frame", "0"}}},
+      {"visit-cap=1", {{"visit_cap", "1"}}},
       {"step-cost=0.01", {{"step_cost", "0.01"}}},
       {"coarse-radius=2", {{"coarse_radius", "2"}}},
       {"dueling=on", {{"dueling", "1"}}}};

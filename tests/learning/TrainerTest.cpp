@@ -213,11 +213,13 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_EQ(p.agent.labelVisitPenalty, 0.0);
   EXPECT_FALSE(p.encoder.canonicalFrame);
   EXPECT_FALSE(p.encoder.windowPrior);
+  EXPECT_EQ(p.encoder.visitCap, 1);
+  EXPECT_EQ(TrainerConfig{}.encoder.visitCap, 4);
   EXPECT_EQ(p.mdp.stepCost, 0.0);
   EXPECT_EQ(p.maps.mapSet, "paper");
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 19);
+  EXPECT_EQ(paperOptions, 20);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {

@@ -40,11 +40,16 @@ struct TrainingMaps {
   void validate() const;
 };
 
-/// \brief The general planner's observation: the canonical frame and the window prior.
+/// \brief The general planner's observation: the canonical frame, the window prior and a visited channel
+/// that counts up to 4 visits. The count was chosen on evaluation maps (ompl_dqn_targets --seed 77, 200 maps
+/// a set): against the binary channel it raised mazes from 33.5 to 49.0 % (32 x 32) and 7.0 to 20.5 %
+/// (64 x 64) and corridors from 88.0 to 98.0 % and 80.5 to 99.0 %, where the binary channel left the policy
+/// caught in loops it could not see; a cap of 8 did no better (mazes 49.5 / 16.0 %).
 inline EncoderConfig generalEncoder() {
   EncoderConfig e;
   e.canonicalFrame = true;
   e.windowPrior = true;
+  e.visitCap = 4;
   return e;
 }
 
