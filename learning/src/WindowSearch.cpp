@@ -11,20 +11,27 @@ namespace ompl_dqn::learning {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-}
+constexpr int kBuckets = 32;  // unit-width buckets above the base; costs beyond wait in an overflow list
+}  // namespace
 
 WindowSearchScorer::WindowSearchScorer(int radius, double visitedPenalty)
-    : radius_(radius), side_(2 * radius + 1), penalty_(visitedPenalty) {
+    : radius_(radius), side_(2 * radius + 1), stride_(2 * radius + 3), penalty_(visitedPenalty) {
   if (radius < 1 || radius > 32) throw std::invalid_argument("radius must be in [1, 32]");
   if (!(visitedPenalty >= 0.0) || !std::isfinite(visitedPenalty))
     throw std::invalid_argument("visited_penalty must be >= 0");
   // Window-local arrays with a blocked one-cell frame, so that neighbours need no bounds checks.
-  const std::size_t n = static_cast<std::size_t>(side_ + 2) * (side_ + 2);
+  const std::size_t n = static_cast<std::size_t>(stride_) * stride_;
   cost_.assign(n, kInf);
   entering_.assign(n, 0.0);
   free_.assign(n, 0);
   closed_.assign(n, 0);
-  heap_.reserve(8 * n);
+  fromCentre_.assign(n, -1);
+  const int centre = (radius_ + 1) * (stride_ + 1);
+  for (int a = 0; a < kActions; ++a) fromCentre_[centre + maps::kMoveDx[a] + maps::kMoveDy[a] * stride_] = a;
+  // Each cell enters once as a target and once per neighbour that lowers its cost.
+  const std::size_t cells = static_cast<std::size_t>(side_) * side_;
+  entryCell_.assign(9 * cells, 0);
+  entryNext_.assign(9 * cells, -1);
 }
 
 void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
@@ -32,56 +39,111 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   // One multi-source Dijkstra backwards from the targets (each starting at its octile distance to the goal)
   // gives every window cell's least cost-to-target; a move scores its step, its target cell's penalty and
   // that cell's cost-to-target. The best move is then the first move of the best in-window path.
-  const int r = radius_, side = side_, ps = side + 2;
-  const auto cmp = [](const Entry& a, const Entry& b) { return a.cost > b.cost; };
-  heap_.clear();
-  for (int v = 0; v < side; ++v)
+  //
+  // Every step costs at least 1, so open cells whose costs share their integer part cannot lower each
+  // other's: such a bucket is closed in any order (Dial's buckets, of the least step's width), no heap. A
+  // cell's cost is the same sum of the same doubles whatever that order: the least, over its neighbours
+  // closed before it, of their cost plus the step. The search stops once the centre's neighbours that a
+  // move reaches are closed.
+  const int r = radius_, side = side_, ps = stride_, width = grid.width(), height = grid.height();
+  const maps::CellState* const cells = grid.cells().data();
+  const std::uint16_t* const visited = visits.data();
+  double* const cost = cost_.data();
+  double* const entering = entering_.data();
+  std::uint8_t* const isFree = free_.data();
+  std::uint8_t* const closed = closed_.data();
+  const std::int8_t* const fromCentre = fromCentre_.data();
+  int* const entryCell = entryCell_.data();
+  int* const entryNext = entryNext_.data();
+
+  // Singly linked bucket lists of entries; a cell enters again each time its cost drops, and its stale
+  // entries are skipped (it is closed by then). head[kBuckets] is the overflow list.
+  int head[kBuckets + 1];
+  std::fill(head, head + kBuckets + 1, -1);
+  int entries = 0;
+  std::int64_t base = std::numeric_limits<std::int64_t>::min() / 2;  // the targets enter the overflow list
+  const auto bucketOf = [&](int k) {
+    const std::int64_t key = static_cast<std::int64_t>(cost[k]) - base;  // floor: costs are >= 0
+    return key < kBuckets ? static_cast<int>(key) : kBuckets;
+  };
+  const auto push = [&](int k) {
+    const int b = bucketOf(k), e = entries++;
+    entryCell[e] = k;
+    entryNext[e] = head[b];
+    head[b] = e;
+  };
+
+  for (int v = 0; v < side; ++v) {
+    const int y = agent.y + v - r;
+    const bool rowInside = y >= 0 && y < height;
     for (int u = 0; u < side; ++u) {
-      const int k = (u + 1) + (v + 1) * ps;
-      const maps::Cell c{agent.x + u - r, agent.y + v - r};
-      free_[k] = grid.isFree(c);
-      cost_[k] = kInf;
-      closed_[k] = 0;
-      if (!free_[k]) continue;
-      entering_[k] = penalty_ * visits[grid.index(c.x, c.y)];
-      const bool border = u == 0 || v == 0 || u == side - 1 || v == side - 1;
-      if (border || c == goal) {
-        cost_[k] = c == goal ? 0.0 : maps::octileDistance(c, goal);
-        heap_.push_back({cost_[k], k});
+      const int k = (u + 1) + (v + 1) * ps, x = agent.x + u - r;
+      const std::size_t i = static_cast<std::size_t>(y) * width + x;
+      const bool f = rowInside && x >= 0 && x < width && cells[i] == maps::CellState::Free;
+      isFree[k] = f;
+      if (!f) continue;  // a blocked cell's cost is never read
+      cost[k] = kInf;
+      closed[k] = 0;
+      entering[k] = penalty_ * visited[i];
+      const maps::Cell c{x, y};
+      if (c == goal || u == 0 || v == 0 || u == side - 1 || v == side - 1) {
+        cost[k] = c == goal ? 0.0 : maps::octileDistance(c, goal);
+        push(k);
       }
     }
-  std::make_heap(heap_.begin(), heap_.end(), cmp);
+  }
   int offset[kActions];
   for (int a = 0; a < kActions; ++a) offset[a] = maps::kMoveDx[a] + maps::kMoveDy[a] * ps;
-  // The step from window cell k by move a, or infinity when it leaves the window or collides.
-  const auto step = [&](int k, int a) {
-    if (!free_[k + offset[a]]) return kInf;
-    if (!(a & 1)) return 1.0;  // N, E, S, W
-    return free_[k + maps::kMoveDx[a]] && free_[k + maps::kMoveDy[a] * ps] ? maps::kSqrt2 : kInf;  // corner
+  // Whether the step from window cell k by move a stays inside the window on free cells without cutting a
+  // corner; straight steps cost 1, diagonal ones sqrt 2.
+  const auto allowed = [&](int k, int a) {
+    if (!isFree[k + offset[a]]) return false;
+    return !(a & 1) || (isFree[k + maps::kMoveDx[a]] && isFree[k + maps::kMoveDy[a] * ps]);
   };
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const Entry e = heap_.back();
-    heap_.pop_back();
-    if (closed_[e.index]) continue;
-    closed_[e.index] = 1;
-    const double base = e.cost + entering_[e.index];  // a path that moves into this cell pays its penalty
-    for (int a = 0; a < kActions; ++a) {
-      const int n = e.index + offset[a];
-      if (closed_[n]) continue;
-      const double d = step(e.index, a);
-      if (d == kInf || base + d >= cost_[n]) continue;
-      cost_[n] = base + d;
-      heap_.push_back({cost_[n], n});
-      std::push_heap(heap_.begin(), heap_.end(), cmp);
+  const int centre = (r + 1) * (ps + 1);
+  unsigned wanted = 0;  // the moves whose target cell is still open
+  for (int a = 0; a < kActions; ++a)
+    if (allowed(centre, a)) wanted |= 1u << a;
+  while (wanted && head[kBuckets] >= 0) {
+    // Rebase on the least open cost of the overflow list and move what now fits into the buckets.
+    std::int64_t least = std::numeric_limits<std::int64_t>::max();
+    for (int e = head[kBuckets]; e >= 0; e = entryNext[e])
+      if (!closed[entryCell[e]]) least = std::min(least, static_cast<std::int64_t>(cost[entryCell[e]]));
+    if (least == std::numeric_limits<std::int64_t>::max()) break;
+    base = least;
+    const int overflow = head[kBuckets];
+    head[kBuckets] = -1;
+    for (int e = overflow, next; e >= 0; e = next) {
+      next = entryNext[e];
+      if (closed[entryCell[e]]) continue;
+      const int b = bucketOf(entryCell[e]);
+      entryNext[e] = head[b];
+      head[b] = e;
+    }
+    for (int b = 0; b < kBuckets && wanted; ++b) {
+      for (int e = head[b]; e >= 0 && wanted; e = entryNext[e]) {
+        const int k = entryCell[e];
+        if (closed[k]) continue;
+        closed[k] = 1;
+        if (fromCentre[k] >= 0) wanted &= ~(1u << fromCentre[k]);
+        const double through = cost[k] + entering[k];  // a path that moves into this cell pays its penalty
+        for (int a = 0; a < kActions; ++a) {
+          const int n = k + offset[a];
+          if (closed[n] || !allowed(k, a)) continue;
+          const double c = through + ((a & 1) ? maps::kSqrt2 : 1.0);
+          if (!(c < cost[n])) continue;
+          cost[n] = c;
+          push(n);  // into a later bucket: c >= cost[k] + 1
+        }
+      }
+      head[b] = -1;
     }
   }
-  const int centre = (r + 1) + (r + 1) * ps;
   for (int a = 0; a < kActions; ++a) {
-    const double d = step(centre, a);
     const int n = centre + offset[a];
-    scores[a] = d == kInf ? -std::numeric_limits<float>::infinity()
-                          : static_cast<float>(-(d + entering_[n] + cost_[n]));
+    scores[a] = !allowed(centre, a)
+                    ? -std::numeric_limits<float>::infinity()
+                    : static_cast<float>(-(((a & 1) ? maps::kSqrt2 : 1.0) + entering[n] + cost[n]));
   }
 }
 

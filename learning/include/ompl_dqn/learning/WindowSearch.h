@@ -28,17 +28,15 @@ class WindowSearchScorer {
                   const std::vector<std::uint16_t>& visits, float scores[kActions]);
 
  private:
-  struct Entry {
-    double cost;
-    int index;
-  };
-  int radius_, side_;
+  int radius_, side_, stride_;
   double penalty_;
-  // Window-local, row-major with a blocked frame: index (u + 1) + (v + 1) (side + 2).
+  // Window-local, row-major with a blocked frame: index (u + 1) + (v + 1) stride_, stride_ = side + 2.
   std::vector<double> cost_;      // least cost to a target and on to the goal
   std::vector<double> entering_;  // the visited penalty of moving into the cell
   std::vector<std::uint8_t> free_, closed_;
-  std::vector<Entry> heap_;
+  std::vector<std::int8_t> fromCentre_;  // the move from the centre to the cell, -1 for cells not beside it
+  // The pool of the open cells' bucket entries (a cell, the next entry of its bucket).
+  std::vector<int> entryCell_, entryNext_;
 };
 
 }  // namespace ompl_dqn::learning
