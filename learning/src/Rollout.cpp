@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/maps/GridSearch.h"
@@ -15,22 +14,54 @@ namespace {
 
 double euclid(maps::Cell a, maps::Cell b) { return std::hypot(double(a.x - b.x), double(a.y - b.y)); }
 
-// Actions in descending score order; ties: lower action first, of the frame tieFrame gives if one is set.
-void ranked(const float scores[kActions], int order[kActions], const RolloutOptions& options,
-            const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
-            const std::vector<std::uint16_t>& visits) {
-  std::iota(order, order + kActions, 0);
-  std::stable_sort(order, order + kActions, [&](int a, int b) { return scores[a] > scores[b]; });
-  if (!options.tieFrame) return;
-  bool tie = false;
-  for (int k = 1; k < kActions && !tie; ++k) tie = scores[order[k]] == scores[order[k - 1]];
-  if (!tie) return;
-  const int s = options.tieFrame(grid, agent, goal, visits);
-  std::sort(order, order + kActions, [&](int a, int b) {
-    if (scores[a] != scores[b]) return scores[a] > scores[b];
-    return applySymmetryToAction(s, a) < applySymmetryToAction(s, b);
-  });
+std::int64_t squaredDistance(maps::Cell a, maps::Cell b) {
+  const std::int64_t dx = a.x - b.x, dy = a.y - b.y;
+  return dx * dx + dy * dy;
 }
+
+// The actions in descending score order, one at a time (a step mostly asks for one or two, so no sort).
+// Ties: lower action first, of the frame tieFrame gives if one is set; the frame is asked only when a
+// comparison meets equal scores (whether the best remaining moves tie), which orders them as a full sort
+// that asks it on any tie would.
+class MoveOrder {
+ public:
+  MoveOrder(const float scores[kActions], const RolloutOptions& options, const maps::OccupancyGrid& grid,
+            maps::Cell agent, maps::Cell goal, const std::vector<std::uint16_t>& visits)
+      : scores_(scores), options_(options), grid_(grid), agent_(agent), goal_(goal), visits_(visits) {
+    for (int a = 0; a < kActions; ++a) rank_[a] = a;
+  }
+
+  // The best action not returned yet (kActions calls at most).
+  int next() {
+    int best = -1;
+    for (int a = 0; a < kActions; ++a) {
+      if (taken_ & (1u << a)) continue;
+      if (best < 0 || before(a, best)) best = a;
+    }
+    taken_ |= 1u << best;
+    return best;
+  }
+
+ private:
+  bool before(int a, int b) {
+    if (scores_[a] != scores_[b]) return scores_[a] > scores_[b];
+    if (!framed_ && options_.tieFrame) {
+      const int s = options_.tieFrame(grid_, agent_, goal_, visits_);
+      for (int c = 0; c < kActions; ++c) rank_[c] = applySymmetryToAction(s, c);
+    }
+    framed_ = true;
+    return rank_[a] < rank_[b];
+  }
+
+  const float* scores_;
+  const RolloutOptions& options_;
+  const maps::OccupancyGrid& grid_;
+  maps::Cell agent_, goal_;
+  const std::vector<std::uint16_t>& visits_;
+  int rank_[kActions];
+  unsigned taken_{0};
+  bool framed_{false};
+};
 
 maps::Cell moved(maps::Cell c, int a) { return {c.x + maps::kMoveDx[a], c.y + maps::kMoveDy[a]}; }
 
@@ -63,7 +94,6 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
   g[s] = 0.0;
   open.push_back({w * maps::octileDistance(start, goal), 0, pushes++, s});
   float scores[kActions];
-  int order[kActions];
   while (!open.empty()) {
     if (stop && stop()) {
       r.stopped = true;
@@ -78,9 +108,9 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
     if (e.index == t) break;
     const maps::Cell c = grid.cellOf(e.index);
     score(grid, c, goal, noVisits, scores);
-    ranked(scores, order, options, grid, c, goal, noVisits);
+    MoveOrder order(scores, options, grid, c, goal, noVisits);
     for (int k = 0; k < kActions; ++k) {
-      const int a = order[k];
+      const int a = order.next();
       if (!maps::moveAllowed(grid, c, maps::kMoveDx[a], maps::kMoveDy[a])) continue;
       const maps::Cell n = moved(c, a);
       const std::size_t ni = grid.index(n.x, n.y);
@@ -122,7 +152,6 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
   visits[grid.index(start.x, start.y)] = 1;
   maps::Cell agent = start;
   float scores[kActions];
-  int order[kActions];
   const double budget = options.fallback && options.detourLimit > 0.0
                             ? options.detourLimit * maps::octileDistance(start, goal)
                             : std::numeric_limits<double>::infinity();
@@ -133,10 +162,11 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
       break;
     }
     score(grid, agent, goal, visits, scores);
-    ranked(scores, order, options, grid, agent, goal, visits);
-    int chosen = -1, firstValid = -1;
+    MoveOrder order(scores, options, grid, agent, goal, visits);
+    int chosen = -1, firstValid = -1, best = -1;
     for (int k = 0; k < kActions; ++k) {
-      const int a = order[k];
+      const int a = order.next();
+      if (k == 0) best = a;
       const bool valid = maps::moveAllowed(grid, agent, maps::kMoveDx[a], maps::kMoveDy[a]);
       if (!valid && options.maskInvalid) continue;
       if (firstValid < 0) firstValid = a;
@@ -150,8 +180,8 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
     }
     if (chosen < 0) chosen = firstValid;
     if (chosen < 0) break;  // every move collides
-    if (options.maskInvalid && chosen != order[0]) {
-      const bool bestValid = maps::moveAllowed(grid, agent, maps::kMoveDx[order[0]], maps::kMoveDy[order[0]]);
+    if (options.maskInvalid && chosen != best) {
+      const bool bestValid = maps::moveAllowed(grid, agent, maps::kMoveDx[best], maps::kMoveDy[best]);
       if (!bestValid) ++r.maskedMoves;
     }
     ++r.steps;
@@ -165,7 +195,7 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
     if (v > 0) ++r.revisits;
     if (v < 65535) ++v;
     r.path.push_back(agent);
-    if (euclid(agent, goal) < euclid(r.closest, goal)) r.closest = agent;
+    if (squaredDistance(agent, goal) < squaredDistance(r.closest, goal)) r.closest = agent;
     if (agent == goal) {
       r.reached = true;
       return r;

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <limits>
+#include <numeric>
 
 #include "../HandGrid.h"
+#include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/Rollout.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -49,7 +53,97 @@ std::pair<maps::Cell, maps::Cell> freePair(const maps::OccupancyGrid& grid, maps
   return {a, b};
 }
 
+// The rollout's choice as first written, kept as the reference of its move order: all 8 moves stable-sorted
+// by score, re-sorted in the frame's action order when any two scores tie, then the first the safeguards
+// accept. \p masked: whether the best move was masked.
+int referenceChoice(const float scores[kActions], const RolloutOptions& options,
+                    const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
+                    const std::vector<std::uint16_t>& visits, bool& masked) {
+  int order[kActions];
+  std::iota(order, order + kActions, 0);
+  std::stable_sort(order, order + kActions, [&](int a, int b) { return scores[a] > scores[b]; });
+  bool tie = false;
+  for (int k = 1; k < kActions; ++k) tie = tie || scores[order[k]] == scores[order[k - 1]];
+  if (tie && options.tieFrame) {
+    const int s = options.tieFrame(grid, agent, goal, visits);
+    std::sort(order, order + kActions, [&](int a, int b) {
+      if (scores[a] != scores[b]) return scores[a] > scores[b];
+      return applySymmetryToAction(s, a) < applySymmetryToAction(s, b);
+    });
+  }
+  int chosen = -1, firstValid = -1;
+  for (int a : order) {
+    const bool valid = maps::moveAllowed(grid, agent, maps::kMoveDx[a], maps::kMoveDy[a]);
+    if (!valid && options.maskInvalid) continue;
+    if (firstValid < 0) firstValid = a;
+    if (!options.avoidRevisits) break;
+    if (valid && visits[grid.index(agent.x + maps::kMoveDx[a], agent.y + maps::kMoveDy[a])] == 0) {
+      chosen = a;
+      break;
+    }
+    if (!valid) break;
+  }
+  if (chosen < 0) chosen = firstValid;
+  masked = options.maskInvalid && chosen >= 0 && chosen != order[0] &&
+           !maps::moveAllowed(grid, agent, maps::kMoveDx[order[0]], maps::kMoveDy[order[0]]);
+  return chosen;
+}
+
 }  // namespace
+
+TEST(Rollout, EveryStepTakesTheMoveOfAFullSortOfTheScores) {
+  // Scores of three levels (and -infinity), so that ties are everywhere; every combination of the
+  // safeguards, with and without a tie frame; the move of each step must be the reference's.
+  maps::Rng rng(21);
+  maps::RandomWorldOptions wo;
+  wo.width = wo.height = 9;
+  wo.obstacles = 16;
+  int steps = 0, masked = 0, framed = 0;
+  for (int i = 0; i < 400; ++i) {
+    const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
+    const auto [start, goal] = freePair(w.grid, rng);
+    RolloutOptions options;
+    options.maskInvalid = i & 1;
+    options.avoidRevisits = i & 2;
+    options.maxSteps = 30;
+    if (i & 4)
+      options.tieFrame = [&](const maps::OccupancyGrid&, maps::Cell a, maps::Cell,
+                             const std::vector<std::uint16_t>&) {
+        ++framed;
+        return (3 * a.x + 5 * a.y + i) % kSymmetries;
+      };
+    std::vector<int> expected;
+    int expectedMasked = 0;
+    const ActionScorer levels = [&](const maps::OccupancyGrid& g, maps::Cell agent, maps::Cell t,
+                                    const std::vector<std::uint16_t>& visits, float scores[kActions]) {
+      for (int a = 0; a < kActions; ++a) {
+        const std::uint64_t level = maps::uniformBelow(rng, 4);
+        scores[a] = level == 3 ? -std::numeric_limits<float>::infinity() : static_cast<float>(level);
+      }
+      bool m = false;
+      expected.push_back(referenceChoice(scores, options, g, agent, t, visits, m));
+      expectedMasked += m;
+    };
+    const RolloutResult r = rollout(w.grid, start, goal, levels, options);
+    ASSERT_GE(expected.size(), r.path.size() - 1) << "world " << i;
+    for (std::size_t k = 1; k < r.path.size(); ++k) {
+      const int a = expected[k - 1];
+      ASSERT_GE(a, 0) << "world " << i << " step " << k;
+      EXPECT_EQ(r.path[k],
+                (maps::Cell{r.path[k - 1].x + maps::kMoveDx[a], r.path[k - 1].y + maps::kMoveDy[a]}))
+          << "world " << i << " step " << k;
+    }
+    EXPECT_EQ(r.maskedMoves, expectedMasked) << "world " << i;
+    if (r.collided) {
+      EXPECT_EQ(expected.size(), r.path.size()) << "world " << i;
+    }
+    steps += r.steps;
+    masked += r.maskedMoves;
+  }
+  EXPECT_GT(steps, 2000);
+  EXPECT_GT(masked, 200);
+  EXPECT_GT(framed, 1000);
+}
 
 TEST(Rollout, PlainGreedyWalksStraightToAnOpenGoal) {
   maps::OccupancyGrid g(6, 6);
