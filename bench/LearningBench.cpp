@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "ompl_dqn/learning/DqnAgent.h"
+#include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
 #include "ompl_dqn/learning/Policy.h"
 #include "ompl_dqn/learning/Screening.h"
@@ -88,6 +89,27 @@ void plannerStep(benchmark::State& state) {
   }
 }
 
+// The learned planner's step inside its rollout (scores, move order, safeguards, bookkeeping): the shipped
+// model rolled out with DQNPlanner's safeguards over 50 paper worlds (complex, seed 4), corner to corner; the
+// counter step is the time per rollout step.
+void plannerRollout(benchmark::State& state) {
+  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL);
+  const std::vector<maps::RandomWorld> worlds = protocolMaps(75, 50, 4);
+  RolloutOptions options = plannerSafeguards();
+  options.tieFrame = policy.tieFrame();
+  const ActionScorer scorer = policy.scorer();
+  std::size_t i = 0;
+  double steps = 0.0;
+  for (auto _ : state) {
+    const maps::RandomWorld& w = worlds[i++ % worlds.size()];
+    const RolloutResult r = rollout(w.grid, w.start, w.goal, scorer, options);
+    steps += r.steps;
+    benchmark::DoNotOptimize(r.path.data());
+  }
+  state.counters["step"] =
+      benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 // One encode of the default observation: arg 0 the world frame; 1 the canonical frame off the octant borders
 // (one symmetry qualifies); 2 the canonical frame on a border (the paper's corner query lies on the
 // diagonal: two views are compared).
@@ -166,5 +188,6 @@ BENCHMARK(forwardBatch)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax")->ArgName("dueling")->Arg(0)->Arg(1);
 BENCHMARK(plannerStep)->Name("PlannerStep/shipped_model");
+BENCHMARK(plannerRollout)->Name("PlannerStep/rollout_shipped_model")->Unit(benchmark::kMicrosecond);
 BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");
 BENCHMARK(sample<true>)->Name("Sample/screened_batch64");

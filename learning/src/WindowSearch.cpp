@@ -24,7 +24,7 @@ WindowSearchScorer::WindowSearchScorer(int radius, double visitedPenalty)
   cost_.assign(n, kInf);
   entering_.assign(n, 0.0);
   free_.assign(n, 0);
-  closed_.assign(n, 0);
+  open_.assign(n, 0);
   fromCentre_.assign(n, -1);
   const int centre = (radius_ + 1) * (stride_ + 1);
   for (int a = 0; a < kActions; ++a) fromCentre_[centre + maps::kMoveDx[a] + maps::kMoveDy[a] * stride_] = a;
@@ -51,7 +51,7 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   double* const cost = cost_.data();
   double* const entering = entering_.data();
   std::uint8_t* const isFree = free_.data();
-  std::uint8_t* const closed = closed_.data();
+  std::uint8_t* const open = open_.data();  // free and not closed yet
   const std::int8_t* const fromCentre = fromCentre_.data();
   int* const entryCell = entryCell_.data();
   int* const entryNext = entryNext_.data();
@@ -80,10 +80,9 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
       const int k = (u + 1) + (v + 1) * ps, x = agent.x + u - r;
       const std::size_t i = static_cast<std::size_t>(y) * width + x;
       const bool f = rowInside && x >= 0 && x < width && cells[i] == maps::CellState::Free;
-      isFree[k] = f;
+      isFree[k] = open[k] = f;
       if (!f) continue;  // a blocked cell's cost is never read
       cost[k] = kInf;
-      closed[k] = 0;
       entering[k] = penalty_ * visited[i];
       const maps::Cell c{x, y};
       if (c == goal || u == 0 || v == 0 || u == side - 1 || v == side - 1) {
@@ -93,29 +92,35 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
     }
   }
   int offset[kActions];
-  for (int a = 0; a < kActions; ++a) offset[a] = maps::kMoveDx[a] + maps::kMoveDy[a] * ps;
-  // Whether the step from window cell k by move a stays inside the window on free cells without cutting a
-  // corner; straight steps cost 1, diagonal ones sqrt 2.
-  const auto allowed = [&](int k, int a) {
-    if (!isFree[k + offset[a]]) return false;
-    return !(a & 1) || (isFree[k + maps::kMoveDx[a]] && isFree[k + maps::kMoveDy[a] * ps]);
+  // Bit a set when cell k's neighbour by move a has its flag set.
+  const auto around = [ps](const std::uint8_t* flag, int k) {
+    return static_cast<unsigned>(flag[k + ps] | flag[k + ps + 1] << 1 | flag[k + 1] << 2 |
+                                 flag[k - ps + 1] << 3 | flag[k - ps] << 4 | flag[k - ps - 1] << 5 |
+                                 flag[k - 1] << 6 | flag[k + ps - 1] << 7);
   };
+  // The moves from window cell k that stay inside the window on free cells (bit a for move a): straight
+  // ones (even bits, cost 1), and diagonal ones (cost sqrt 2) when both straight moves beside them are free:
+  // no corner cutting.
+  const auto moves = [&](int k) {
+    const unsigned f = around(isFree, k), straight = f & 0x55u;
+    return f & (straight | ((straight << 1) & ((straight >> 1) | (straight << 7)) & 0xAAu));
+  };
+  for (int a = 0; a < kActions; ++a) offset[a] = maps::kMoveDx[a] + maps::kMoveDy[a] * ps;
   const int centre = (r + 1) * (ps + 1);
-  unsigned wanted = 0;  // the moves whose target cell is still open
-  for (int a = 0; a < kActions; ++a)
-    if (allowed(centre, a)) wanted |= 1u << a;
+  const unsigned centreMoves = moves(centre);
+  unsigned wanted = centreMoves;  // the moves whose target cell is still open
   while (wanted && head[kBuckets] >= 0) {
     // Rebase on the least open cost of the overflow list and move what now fits into the buckets.
     std::int64_t least = std::numeric_limits<std::int64_t>::max();
     for (int e = head[kBuckets]; e >= 0; e = entryNext[e])
-      if (!closed[entryCell[e]]) least = std::min(least, static_cast<std::int64_t>(cost[entryCell[e]]));
+      if (open[entryCell[e]]) least = std::min(least, static_cast<std::int64_t>(cost[entryCell[e]]));
     if (least == std::numeric_limits<std::int64_t>::max()) break;
     base = least;
     const int overflow = head[kBuckets];
     head[kBuckets] = -1;
     for (int e = overflow, next; e >= 0; e = next) {
       next = entryNext[e];
-      if (closed[entryCell[e]]) continue;
+      if (!open[entryCell[e]]) continue;
       const int b = bucketOf(entryCell[e]);
       entryNext[e] = head[b];
       head[b] = e;
@@ -123,13 +128,12 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
     for (int b = 0; b < kBuckets && wanted; ++b) {
       for (int e = head[b]; e >= 0 && wanted; e = entryNext[e]) {
         const int k = entryCell[e];
-        if (closed[k]) continue;
-        closed[k] = 1;
+        if (!open[k]) continue;
+        open[k] = 0;
         if (fromCentre[k] >= 0) wanted &= ~(1u << fromCentre[k]);
         const double through = cost[k] + entering[k];  // a path that moves into this cell pays its penalty
-        for (int a = 0; a < kActions; ++a) {
-          const int n = k + offset[a];
-          if (closed[n] || !allowed(k, a)) continue;
+        for (unsigned m = moves(k) & around(open, k); m; m &= m - 1) {
+          const int a = __builtin_ctz(m), n = k + offset[a];
           const double c = through + ((a & 1) ? maps::kSqrt2 : 1.0);
           if (!(c < cost[n])) continue;
           cost[n] = c;
@@ -141,7 +145,7 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   }
   for (int a = 0; a < kActions; ++a) {
     const int n = centre + offset[a];
-    scores[a] = !allowed(centre, a)
+    scores[a] = !((centreMoves >> a) & 1)
                     ? -std::numeric_limits<float>::infinity()
                     : static_cast<float>(-(((a & 1) ? maps::kSqrt2 : 1.0) + entering[n] + cost[n]));
   }

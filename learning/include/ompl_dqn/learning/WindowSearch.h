@@ -31,10 +31,10 @@ class WindowSearchScorer {
   int radius_, side_, stride_;
   double penalty_;
   // Window-local, row-major with a blocked frame: index (u + 1) + (v + 1) stride_, stride_ = side + 2.
-  std::vector<double> cost_;      // least cost to a target and on to the goal
-  std::vector<double> entering_;  // the visited penalty of moving into the cell
-  std::vector<std::uint8_t> free_, closed_;
-  std::vector<std::int8_t> fromCentre_;  // the move from the centre to the cell, -1 for cells not beside it
+  std::vector<double> cost_;               // least cost to a target and on to the goal
+  std::vector<double> entering_;           // the visited penalty of moving into the cell
+  std::vector<std::uint8_t> free_, open_;  // open: free and not closed yet
+  std::vector<std::int8_t> fromCentre_;    // the move from the centre to the cell, -1 for cells not beside it
   // The pool of the open cells' bucket entries (a cell, the next entry of its bucket).
   std::vector<int> entryCell_, entryNext_;
 };
