@@ -29,6 +29,8 @@ TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
   const learning::EncoderConfig& e = m.encoder;
   EXPECT_EQ(recorded(m, "window_radius"), std::to_string(e.radius));
   EXPECT_EQ(recorded(m, "visited_channel"), e.visitedChannel ? "1" : "0");
+  EXPECT_EQ(recorded(m, "visit_cap"), std::to_string(e.visitCap));
+  EXPECT_EQ(recorded(m, "format"), "ompl_dqn model v" + std::to_string(learning::kModelVersion));
   EXPECT_EQ(recorded(m, "coarse_radius"), std::to_string(e.coarseRadius));
   EXPECT_EQ(recorded(m, "coarse_block"), std::to_string(e.coarseBlock));
   EXPECT_DOUBLE_EQ(std::stod(recorded(m, "distance_scale")), e.distanceScale);
