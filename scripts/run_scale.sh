@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The learned planner at scale (issue 12, item 4): 10 solvable worlds at 256 x 256 and at 1024 x 1024 with 15 %
+# obstacle cells, each twice: corner to corner (--random, start top-left, goal bottom-right) and one random
+# far pair per map (--family random --density 0.15, at least side / 4 apart). Planners: GridAStar (optimal
+# A*), DQN (the shipped model with its safeguards, no fallback) and dqn_fallback (the complete mode: the
+# rollout, then weighted A* w 1.5 ordered by the model when the rollout fails or leaves the 1.5 x detour
+# bound). One run each (the grid planners are deterministic), 60 s limit. Writes out/scale/ (OUT=DIR to
+# change) and copies the summaries (PREFIX.md: success, both clocks' medians, length / optimal) into
+# results/scale/ (RESULTS=DIR). SIDES="256 1024" and MAPS=10 pass through. About 10 minutes on 2 cores.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${OUT:-$root/out}/scale
+results=${RESULTS:-$root/results}/scale
+maps=${MAPS:-10}
+sides=${SIDES:-256 1024}
+bash "$root/scripts/install_deps.sh"
+bash "$root/scripts/build.sh"
+cd "$root"  # relative paths in the summaries' "Made by" lines
+mkdir -p "$out" "$results"
+o=$(realpath --relative-to="$root" "$out")
+planners=GridAStar,DQN,dqn_fallback
+for side in $sides; do
+  obstacles=$((side * side * 15 / 100))
+  echo "== $side x $side, $obstacles obstacle cells: corner to corner"
+  build/demos/ompl_dqn benchmark --random "$obstacles" --size "$side" --maps "$maps" --seed 11 \
+    --planners "$planners" --runs 1 --time 60 --output "$o/corners_$side"
+  echo "== $side x $side, 15 % obstacles: one random far pair a map"
+  build/demos/ompl_dqn benchmark --family random --density 0.15 --size "$side" --maps "$maps" --seed 12 \
+    --planners "$planners" --runs 1 --time 60 --output "$o/far_$side"
+done
+for f in "$out"/*.md; do cp "$f" "$results/"; done
+echo "run_scale wrote:"
+ls -1 "$results"
