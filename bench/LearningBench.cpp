@@ -4,8 +4,10 @@
 
 #include "ompl_dqn/learning/DqnAgent.h"
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
 #include "ompl_dqn/learning/Policy.h"
+#include "ompl_dqn/learning/QuantizedNetwork.h"
 #include "ompl_dqn/learning/Screening.h"
 #include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -75,10 +77,57 @@ void greedyAction(benchmark::State& state) {
   }
 }
 
+// Arg: 0 Precision::Float32 (the reference), 1 Precision::Int8 (the planner's default).
+Precision precisionArg(const benchmark::State& state) {
+  return state.range(0) != 0 ? Precision::Int8 : Precision::Float32;
+}
+
+// The shipped model's observation at a paper world's start cell (canonical frame, window prior).
+std::vector<float> shippedObservation(const ObservationEncoder& enc) {
+  maps::Rng wr(4);
+  const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
+  const std::vector<std::uint16_t> visits(w.grid.size(), 0);
+  std::vector<float> o(enc.size());
+  enc.encode(w.grid, w.start, w.goal, visits, o.data());
+  return o;
+}
+
+// The shipped model's forward pass alone on one observation: arg 0 the fp32 Mlp::predictSample, 1 the int8
+// QuantizedNetwork on the portable kernel, 2 on the AVX2 kernel (skipped where the CPU lacks it).
+void forwardShipped(benchmark::State& state) {
+  const Model model = loadModel(OMPL_DQN_SHIPPED_MODEL);
+  const ObservationEncoder enc(model.encoder);
+  const std::vector<float> o = shippedObservation(enc);
+  float q[kActions];
+  if (state.range(0) == 0) {
+    std::vector<Matrix> layers;
+    Matrix last;
+    for (auto _ : state) {
+      model.network.predictSample(o.data(), q, layers, last);
+      benchmark::DoNotOptimize(q);
+    }
+    return;
+  }
+  QuantizedNetwork net(model.network);
+  const auto kernel =
+      state.range(0) == 1 ? QuantizedNetwork::Kernel::Portable : QuantizedNetwork::Kernel::Avx2;
+  if (!QuantizedNetwork::kernelAvailable(kernel)) {
+    state.SkipWithError("this CPU has no AVX2");
+    return;
+  }
+  net.setKernel(kernel);
+  for (auto _ : state) {
+    net.predictSample(o.data(), q);
+    benchmark::DoNotOptimize(q);
+  }
+  state.counters["weight_KB"] = static_cast<double>(net.parameterBytes()) / 1024.0;
+}
+
 // The learned planner's step as DQNPlanner takes it: Policy::scores (encode in the canonical frame with the
-// window prior, forward, map back to world moves) of the shipped model, on a paper world's start cell.
+// window prior, forward, map back to world moves) of the shipped model, on a paper world's start cell; arg:
+// the precision (precisionArg).
 void plannerStep(benchmark::State& state) {
-  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL);
+  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL, precisionArg(state));
   maps::Rng wr(4);
   const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
   const std::vector<std::uint16_t> visits(w.grid.size(), 0);
@@ -91,9 +140,9 @@ void plannerStep(benchmark::State& state) {
 
 // The learned planner's step inside its rollout (scores, move order, safeguards, bookkeeping): the shipped
 // model rolled out with DQNPlanner's safeguards over 50 paper worlds (complex, seed 4), corner to corner; the
-// counter step is the time per rollout step.
+// counter step is the time per rollout step; arg: the precision (precisionArg).
 void plannerRollout(benchmark::State& state) {
-  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL);
+  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL, precisionArg(state));
   const std::vector<maps::RandomWorld> worlds = protocolMaps(75, 50, 4);
   RolloutOptions options = plannerSafeguards();
   options.tieFrame = policy.tieFrame();
@@ -187,7 +236,16 @@ BENCHMARK(forwardBatch)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(greedyAction)->Name("GreedyAction/encode+forward+argmax")->ArgName("dueling")->Arg(0)->Arg(1);
-BENCHMARK(plannerStep)->Name("PlannerStep/shipped_model");
-BENCHMARK(plannerRollout)->Name("PlannerStep/rollout_shipped_model")->Unit(benchmark::kMicrosecond);
+BENCHMARK(forwardShipped)
+    ->Name("Forward/shipped_model")
+    ->ArgName("fp32_int8portable_int8avx2")
+    ->DenseRange(0, 2);
+BENCHMARK(plannerStep)->Name("PlannerStep/shipped_model")->ArgName("int8")->Arg(0)->Arg(1);
+BENCHMARK(plannerRollout)
+    ->Name("PlannerStep/rollout_shipped_model")
+    ->ArgName("int8")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");
 BENCHMARK(sample<true>)->Name("Sample/screened_batch64");

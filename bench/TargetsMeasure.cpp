@@ -14,6 +14,8 @@
 // --seed S draws the test maps (default kGeneralTestSeed; choose between candidates on another seed than the
 // reported one). FILE@SCALE scales the network's last layer, the learned correction of a model with the
 // window prior (0: the prior alone, GridWindow penalty 0.5): a diagnostic of what the correction adds.
+// FILE[@SCALE]:int8 or :float32 chooses the forward pass (default float32, the reference; DQNPlanner runs
+// int8): give the model twice, e.g. --model M:float32 --model M:int8, for both rows in one table.
 
 #include <algorithm>
 #include <cmath>
@@ -122,7 +124,8 @@ const char* kQueryHeader =
 void printQueryLegend() {
   std::printf(
       "Octant min-max: the drawn queries grouped by the octant of the goal's direction. 8 symmetries: the "
-      "first %d queries of the set under each of the grid's 8 rotations and reflections, so that every octant "
+      "first %d queries of the set under each of the grid's 8 rotations and reflections, so that every "
+      "octant "
       "holds every one of them once (a query on an octant's border counts half in each of its two "
       "octants); an exactly equivariant policy has one figure for all eight. Complete mode: with the "
       "fallback (weighted A*, w 1.5).\n\n",
@@ -153,10 +156,10 @@ int main(int argc, char** argv) {
         if (*p == ',') ++p;
       }
     } else {
-      std::fprintf(
-          stderr,
-          "usage: ompl_dqn_targets [--model FILE[@SCALE]]... [--maps N] [--sides 32,64] [--seed S] "
-          "[--symmetries K]\n");
+      std::fprintf(stderr,
+                   "usage: ompl_dqn_targets [--model FILE[@SCALE][:int8|:float32]]... [--maps N] [--sides "
+                   "32,64] [--seed S] "
+                   "[--symmetries K]\n");
       return 2;
     }
   }
@@ -174,10 +177,17 @@ int main(int argc, char** argv) {
       return 2;
     }
   std::vector<Model> loaded;
+  std::vector<Precision> precisions;
   std::vector<ObservationEncoder> encoders;
   std::vector<DqnAgent> agents;
   try {
-    for (const std::string& f : models) {
+    for (std::string f : models) {
+      const auto colon = f.rfind(':');
+      precisions.push_back(Precision::Float32);
+      if (colon != std::string::npos) {
+        precisions.back() = parsePrecision(f.substr(colon + 1));
+        f = f.substr(0, colon);
+      }
       const auto at = f.find('@');
       loaded.push_back(loadModel(f.substr(0, at)));
       if (at != std::string::npos) {
@@ -197,7 +207,7 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < loaded.size(); ++k) {
     encoders.emplace_back(loaded[k].encoder);
     agents.emplace_back(loaded[k].network, AgentConfig{});
-    policies.push_back(modelPolicy(models[k], agents.back(), encoders.back()));
+    policies.push_back(modelPolicy(models[k], agents.back(), encoders.back(), precisions[k]));
   }
 
   std::string command = "build/bench/ompl_dqn_targets";

@@ -16,6 +16,7 @@ ompl_dqn_library(learning
   src/NStepReturns.cpp
   src/ObservationEncoder.cpp
   src/Policy.cpp
+  src/QuantizedNetwork.cpp
   src/Replay.cpp
   src/Rollout.cpp
   src/Screening.cpp
@@ -30,3 +31,6 @@ ompl_dqn_library(learning
 # compile with Eigen's alignment as the library was built (OMPL_DQN_NATIVE: -march=native); Mlp.h makes a
 # mismatch a link error naming the alignment instead of a crash.
 target_link_libraries(ompl_dqn_learning PUBLIC ompl_dqn::maps Eigen3::Eigen PRIVATE Boost::boost)
+# The int8 forward pass's kernels (portable and AVX2) do the same IEEE operations in the same order: no fused
+# multiply-add contraction, so that their outputs agree bit for bit on every build.
+set_source_files_properties(src/QuantizedNetwork.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

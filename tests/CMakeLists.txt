@@ -35,6 +35,7 @@ ompl_dqn_test(test_learning
   learning/MapMixtureTest.cpp
   learning/ModelFileTest.cpp
   learning/NetworkTest.cpp
+  learning/QuantizedNetworkTest.cpp
   learning/RolloutTest.cpp
   learning/ScreeningTest.cpp
   learning/TrainerTest.cpp
@@ -42,6 +43,7 @@ ompl_dqn_test(test_learning
   learning/WindowSearchTest.cpp
   learning/ValueIterationTest.cpp)
 target_link_libraries(test_learning PRIVATE ompl_dqn::learning)
+target_compile_definitions(test_learning PRIVATE OMPL_DQN_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
 
 ompl_dqn_test(test_plugin
   plugin/GridSetupTest.cpp

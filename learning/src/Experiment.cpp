@@ -1,7 +1,5 @@
 #include "ompl_dqn/learning/Experiment.h"
 
-#include "ompl_dqn/learning/Policy.h"
-
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
+#include "ompl_dqn/learning/Policy.h"
 #include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/GridSearch.h"
 
@@ -77,12 +76,11 @@ RolloutOptions plainGreedy() {
 
 RolloutOptions plannerSafeguards() { return RolloutOptions{}; }
 
-ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& encoder) {
-  auto policy = std::make_shared<const Policy>(agent.online(), encoder.config());
+ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& encoder, Precision precision) {
+  auto policy = std::make_shared<const Policy>(agent.online(), encoder.config(), precision);
   return [policy](const maps::OccupancyGrid& grid, maps::Cell cell, maps::Cell goal,
-                  const std::vector<std::uint16_t>& visits, float scores[kActions]) {
-    policy->scores(grid, cell, goal, visits, scores);
-  };
+                  const std::vector<std::uint16_t>& visits,
+                  float scores[kActions]) { policy->scores(grid, cell, goal, visits, scores); };
 }
 
 RolloutOptions TestedPolicy::with(RolloutOptions options) const {
@@ -90,8 +88,9 @@ RolloutOptions TestedPolicy::with(RolloutOptions options) const {
   return options;
 }
 
-TestedPolicy modelPolicy(const std::string& name, const DqnAgent& agent, const ObservationEncoder& encoder) {
-  TestedPolicy p{name, networkScorer(agent, encoder), {}};
+TestedPolicy modelPolicy(const std::string& name, const DqnAgent& agent, const ObservationEncoder& encoder,
+                         Precision precision) {
+  TestedPolicy p{name, networkScorer(agent, encoder, precision), {}};
   if (encoder.config().canonicalFrame)
     p.frame = [&encoder](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
                          const std::vector<std::uint16_t>& v) { return encoder.frame(g, a, t, v); };

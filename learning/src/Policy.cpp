@@ -6,18 +6,29 @@
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/Mlp.h"
 #include "ompl_dqn/learning/ModelFile.h"
+#include "ompl_dqn/learning/QuantizedNetwork.h"
 
 namespace ompl_dqn::learning {
+
+const char* precisionName(Precision precision) { return precision == Precision::Int8 ? "int8" : "float32"; }
+
+Precision parsePrecision(const std::string& name) {
+  if (name == "int8") return Precision::Int8;
+  if (name == "float32") return Precision::Float32;
+  throw std::invalid_argument("precision must be int8 or float32, got '" + name + "'");
+}
 
 struct Policy::Impl {
   Mlp network;
   ObservationEncoder encoder;
+  Precision precision;
+  QuantizedNetwork quantized;  // empty unless precision is Int8
   // Scratch of one evaluation: the observation, each layer's output and the Q-values (sized once).
   mutable std::vector<float> observation;
   mutable std::vector<Matrix> layerOutputs;
   mutable Matrix q;
 
-  Impl(const Mlp& net, const EncoderConfig& config) : network(net), encoder(config) {
+  Impl(const Mlp& net, const EncoderConfig& config, Precision p) : network(net), encoder(config) {
     if (network.inputSize() != encoder.size())
       throw std::invalid_argument("the network reads " + std::to_string(network.inputSize()) +
                                   " inputs, the encoder writes " + std::to_string(encoder.size()));
@@ -25,15 +36,23 @@ struct Policy::Impl {
       throw std::invalid_argument("the network has " + std::to_string(network.outputSize()) +
                                   " outputs, not one per move (" + std::to_string(kActions) + ")");
     observation.resize(static_cast<std::size_t>(encoder.size()));
+    setPrecision(p);
+  }
+
+  void setPrecision(Precision p) {
+    precision = p;
+    quantized = p == Precision::Int8 ? QuantizedNetwork(network) : QuantizedNetwork();
   }
 };
 
-Policy Policy::load(const std::string& file) { return Policy(loadModel(file)); }
+Policy Policy::load(const std::string& file, Precision precision) {
+  return Policy(loadModel(file), precision);
+}
 
-Policy::Policy(const Model& model) : Policy(model.network, model.encoder) {}
+Policy::Policy(const Model& model, Precision precision) : Policy(model.network, model.encoder, precision) {}
 
-Policy::Policy(const Mlp& network, const EncoderConfig& encoder)
-    : impl_(std::make_unique<Impl>(network, encoder)) {}
+Policy::Policy(const Mlp& network, const EncoderConfig& encoder, Precision precision)
+    : impl_(std::make_unique<Impl>(network, encoder, precision)) {}
 
 Policy::Policy(const Policy& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
 
@@ -46,6 +65,10 @@ Policy::Policy(Policy&&) noexcept = default;
 Policy& Policy::operator=(Policy&&) noexcept = default;
 Policy::~Policy() = default;
 
+Precision Policy::precision() const { return impl_->precision; }
+
+void Policy::setPrecision(Precision precision) { impl_->setPrecision(precision); }
+
 const EncoderConfig& Policy::encoderConfig() const { return impl_->encoder.config(); }
 
 const ObservationEncoder& Policy::encoder() const { return impl_->encoder; }
@@ -56,7 +79,10 @@ int Policy::revealRadius() const {
 }
 
 void Policy::qValues(const float* observation, float q[kActions]) const {
-  impl_->network.predictSample(observation, q, impl_->layerOutputs, impl_->q);
+  if (impl_->precision == Precision::Int8)
+    impl_->quantized.predictSample(observation, q);
+  else
+    impl_->network.predictSample(observation, q, impl_->layerOutputs, impl_->q);
 }
 
 void Policy::scores(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
@@ -77,16 +103,17 @@ int Policy::greedyMove(const maps::OccupancyGrid& grid, maps::Cell agent, maps::
 
 ActionScorer Policy::scorer() const {
   return [this](const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
-                const std::vector<std::uint16_t>& visits, float world[kActions]) {
-    scores(grid, agent, goal, visits, world);
-  };
+                const std::vector<std::uint16_t>& visits,
+                float world[kActions]) { scores(grid, agent, goal, visits, world); };
 }
 
 FrameFn Policy::tieFrame() const {
   if (!encoderConfig().canonicalFrame) return {};
   const ObservationEncoder* encoder = &impl_->encoder;
   return [encoder](const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
-                   const std::vector<std::uint16_t>& visits) { return encoder->frame(grid, agent, goal, visits); };
+                   const std::vector<std::uint16_t>& visits) {
+    return encoder->frame(grid, agent, goal, visits);
+  };
 }
 
 }  // namespace ompl_dqn::learning

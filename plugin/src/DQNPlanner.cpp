@@ -9,12 +9,23 @@ namespace ompl_dqn::plugin {
 DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::string& name)
     : RolloutPlanner(si, name) {
   declareCheckedParam<std::string>(params_, "model", this, &DQNPlanner::setModel, &DQNPlanner::getModel);
+  declareCheckedParam<std::string>(params_, "precision", this, &DQNPlanner::setPrecision,
+                                   &DQNPlanner::getPrecision, "int8,float32");
+}
+
+void DQNPlanner::setPrecision(const std::string& precision) {
+  try {
+    precision_ = learning::parsePrecision(precision);
+  } catch (const std::invalid_argument& e) {
+    throw ompl::Exception(getName(), e.what());
+  }
+  if (policy_) policy_->setPrecision(precision_);
 }
 
 void DQNPlanner::setModel(const std::string& file) {
   if (file == modelFile_ && policy_) return;  // loaded once
   try {
-    policy_ = std::make_unique<learning::Policy>(learning::Policy::load(file));
+    policy_ = std::make_unique<learning::Policy>(learning::Policy::load(file, precision_));
   } catch (const std::exception& e) {
     throw ompl::Exception(getName(), std::string("cannot load the model: ") + e.what());
   }

@@ -9,6 +9,7 @@
 
 #include "ompl_dqn/learning/DqnAgent.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
+#include "ompl_dqn/learning/Policy.h"
 #include "ompl_dqn/learning/Rollout.h"
 #include "ompl_dqn/learning/Trainer.h"
 #include "ompl_dqn/maps/MapFamilies.h"
@@ -48,8 +49,10 @@ RolloutOptions plainGreedy();
 RolloutOptions plannerSafeguards();
 
 /// \brief The scores DQNPlanner gives moves: the network's Q-values of the encoded state. \p agent and
-/// \p encoder must outlive the scorer; one scorer per thread.
-ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& encoder);
+/// \p encoder must outlive the scorer; one scorer per thread. \p precision: the forward pass's (the
+/// evaluations' default is the fp32 reference; DQNPlanner's is int8).
+ActionScorer networkScorer(const DqnAgent& agent, const ObservationEncoder& encoder,
+                           Precision precision = Precision::Float32);
 
 /// \brief A policy under test: its move scores and, for a model in the canonical frame, the frame its ties
 /// break in (as DQNPlanner's).
@@ -63,7 +66,8 @@ struct TestedPolicy {
 
 /// \brief The network as DQNPlanner rolls it out: networkScorer() and, when \p encoder uses the canonical
 /// frame, its frame for ties. \p agent and \p encoder must outlive the policy.
-TestedPolicy modelPolicy(const std::string& name, const DqnAgent& agent, const ObservationEncoder& encoder);
+TestedPolicy modelPolicy(const std::string& name, const DqnAgent& agent, const ObservationEncoder& encoder,
+                         Precision precision = Precision::Float32);
 
 /// \brief The non-learned controls: GridGreedy, GridWindow (a window of \p windowRadius) and GridWindow
 /// penalty 0.5 (the same with a visited-cell penalty of 0.5 in its search).

@@ -18,23 +18,38 @@ template <typename S>
 class MlpT;
 struct Model;
 
+/// \brief The arithmetic of Policy's forward pass.
+enum class Precision {
+  Float32,  ///< The network as trained (Mlp::predictSample): the reference.
+  Int8      ///< Int8 weights with per-row scales (QuantizedNetwork): the planner's default.
+};
+
+/// \brief "float32" or "int8".
+const char* precisionName(Precision precision);
+/// \brief The Precision named \p name ("float32", "int8"); throws std::invalid_argument otherwise.
+Precision parsePrecision(const std::string& name);
+
 /// \brief A Q-network with its observation encoder, read-only. Holds its own scratch buffers: one Policy per
 /// thread (copies are cheap, about the size of the weights).
 class Policy {
  public:
   /// \brief Reads a model file (loadModel); throws ModelFileError naming the file and the fault.
-  static Policy load(const std::string& file);
+  static Policy load(const std::string& file, Precision precision = Precision::Int8);
   /// \brief The model's network and encoder.
-  explicit Policy(const Model& model);
+  explicit Policy(const Model& model, Precision precision = Precision::Int8);
   /// \brief \p network (as the trainer holds it) with \p encoder; throws std::invalid_argument when the
   /// network's input or output size does not match the encoder's observation or the 8 moves.
-  Policy(const MlpT<float>& network, const EncoderConfig& encoder);
+  Policy(const MlpT<float>& network, const EncoderConfig& encoder, Precision precision = Precision::Int8);
   Policy(const Policy& other);
   Policy& operator=(const Policy& other);
   Policy(Policy&&) noexcept;
   Policy& operator=(Policy&&) noexcept;
   ~Policy();
 
+  /// \brief The forward pass's arithmetic.
+  Precision precision() const;
+  /// \brief Switches the forward pass to \p precision (the fp32 weights are kept: switching back is exact).
+  void setPrecision(Precision precision);
   /// \brief How observations are made.
   const EncoderConfig& encoderConfig() const;
   /// \brief The encoder.

@@ -23,6 +23,11 @@ class DQNPlanner : public RolloutPlanner {
   void setModel(const std::string& file);
   /// \brief The model file.
   const std::string& getModel() const { return modelFile_; }
+  /// \brief The forward pass's arithmetic: "int8" (the default, QuantizedNetwork) or "float32" (the network
+  /// as trained); throws ompl::Exception on another name.
+  void setPrecision(const std::string& precision);
+  /// \brief "int8" or "float32".
+  std::string getPrecision() const { return learning::precisionName(precision_); }
   /// \brief As RolloutPlanner::setup(), and throws ompl::Exception when no model is loaded.
   void setup() override;
 
@@ -33,6 +38,7 @@ class DQNPlanner : public RolloutPlanner {
 
  private:
   std::string modelFile_;
+  learning::Precision precision_{learning::Precision::Int8};
   std::unique_ptr<learning::Policy> policy_;
 };
 
