@@ -10,7 +10,7 @@ DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::str
     : RolloutPlanner(si, name) {
   declareCheckedParam<std::string>(params_, "model", this, &DQNPlanner::setModel, &DQNPlanner::getModel);
   declareCheckedParam<std::string>(params_, "precision", this, &DQNPlanner::setPrecision,
-                                   &DQNPlanner::getPrecision, "int8,float32");
+                                   &DQNPlanner::getPrecision, "float32,int8");
 }
 
 void DQNPlanner::setPrecision(const std::string& precision) {

@@ -64,3 +64,25 @@ TEST(ShippedModel, PlansEverySolvablePaperWorldWithTheSearchFallback) {
     EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
   }
 }
+
+TEST(ShippedModel, ThePrecisionParameterSwitchesTheForwardPassAndRefusesOtherNames) {
+  // float32 by default; int8 on request through OMPL's parameters, on the same solvable worlds the fallback
+  // plans; a name other than the two leaves the value unchanged and setParam returns false.
+  maps::Rng rng(8);
+  for (int i = 0; i < 10; ++i) {
+    maps::RandomWorldOptions o = maps::complexWorld();
+    o.solvableOnly = true;
+    const maps::RandomWorld w = maps::generateRandomWorld(o, rng);
+    auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
+    auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
+    EXPECT_EQ(planner->params().getParam("precision")->getValue(), "float32");
+    planner->setModel(kShipped);
+    EXPECT_TRUE(planner->params().setParam("precision", "int8"));
+    EXPECT_FALSE(planner->params().setParam("precision", "fp16"));
+    EXPECT_EQ(planner->getPrecision(), "int8");
+    planner->setFallback("search");
+    ss->setPlanner(planner);
+    ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "world " << i;
+    EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
+  }
+}

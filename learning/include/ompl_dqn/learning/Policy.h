@@ -20,8 +20,10 @@ struct Model;
 
 /// \brief The arithmetic of Policy's forward pass.
 enum class Precision {
-  Float32,  ///< The network as trained (Mlp::predictSample): the reference.
-  Int8      ///< Int8 weights with per-row scales (QuantizedNetwork): the planner's default.
+  Float32,  ///< The network as trained (Mlp::predictSample): the reference and the default.
+  /// \brief Int8 weights with per-row scales (QuantizedNetwork): about 1.7 x faster a forward pass, an
+  /// opt-in: on the shipped model its success moves by more than the 0.5 points allowed on some map sets.
+  Int8
 };
 
 /// \brief "float32" or "int8".
@@ -34,12 +36,12 @@ Precision parsePrecision(const std::string& name);
 class Policy {
  public:
   /// \brief Reads a model file (loadModel); throws ModelFileError naming the file and the fault.
-  static Policy load(const std::string& file, Precision precision = Precision::Int8);
+  static Policy load(const std::string& file, Precision precision = Precision::Float32);
   /// \brief The model's network and encoder.
-  explicit Policy(const Model& model, Precision precision = Precision::Int8);
+  explicit Policy(const Model& model, Precision precision = Precision::Float32);
   /// \brief \p network (as the trainer holds it) with \p encoder; throws std::invalid_argument when the
   /// network's input or output size does not match the encoder's observation or the 8 moves.
-  Policy(const MlpT<float>& network, const EncoderConfig& encoder, Precision precision = Precision::Int8);
+  Policy(const MlpT<float>& network, const EncoderConfig& encoder, Precision precision = Precision::Float32);
   Policy(const Policy& other);
   Policy& operator=(const Policy& other);
   Policy(Policy&&) noexcept;

@@ -23,8 +23,8 @@ class DQNPlanner : public RolloutPlanner {
   void setModel(const std::string& file);
   /// \brief The model file.
   const std::string& getModel() const { return modelFile_; }
-  /// \brief The forward pass's arithmetic: "int8" (the default, QuantizedNetwork) or "float32" (the network
-  /// as trained); throws ompl::Exception on another name.
+  /// \brief The forward pass's arithmetic: "float32" (the default, the network as trained) or "int8"
+  /// (QuantizedNetwork, faster, an opt-in); throws ompl::Exception on another name.
   void setPrecision(const std::string& precision);
   /// \brief "int8" or "float32".
   std::string getPrecision() const { return learning::precisionName(precision_); }
@@ -38,7 +38,7 @@ class DQNPlanner : public RolloutPlanner {
 
  private:
   std::string modelFile_;
-  learning::Precision precision_{learning::Precision::Int8};
+  learning::Precision precision_{learning::Precision::Float32};
   std::unique_ptr<learning::Policy> policy_;
 };
 
