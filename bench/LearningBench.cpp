@@ -159,6 +159,34 @@ void plannerRollout(benchmark::State& state) {
       benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The same rollout on side x side worlds at 15 % obstacles, corner to corner (4 solvable worlds): the time
+// per step must not grow with the map (no per-step allocation, no O(map) work per step; the rollout's visit
+// counts, O(map), are set up once per rollout and counted in).
+void plannerRolloutLarge(benchmark::State& state) {
+  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL);
+  const int side = static_cast<int>(state.range(0));
+  maps::RandomWorldOptions o;
+  o.width = o.height = side;
+  o.obstacles = side * side * 15 / 100;
+  o.solvableOnly = true;
+  maps::Rng rng(9);
+  std::vector<maps::RandomWorld> worlds;
+  for (int k = 0; k < 4; ++k) worlds.push_back(maps::generateRandomWorld(o, rng));
+  RolloutOptions options = plannerSafeguards();
+  options.tieFrame = policy.tieFrame();
+  const ActionScorer scorer = policy.scorer();
+  std::size_t i = 0;
+  double steps = 0.0;
+  for (auto _ : state) {
+    const maps::RandomWorld& w = worlds[i++ % worlds.size()];
+    const RolloutResult r = rollout(w.grid, w.start, w.goal, scorer, options);
+    steps += r.steps;
+    benchmark::DoNotOptimize(r.path.data());
+  }
+  state.counters["step"] =
+      benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 // One encode of the default observation: arg 0 the world frame; 1 the canonical frame off the octant borders
 // (one symmetry qualifies); 2 the canonical frame on a border (the paper's corner query lies on the
 // diagonal: two views are compared).
@@ -247,5 +275,12 @@ BENCHMARK(plannerRollout)
     ->Arg(0)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(plannerRolloutLarge)
+    ->Name("PlannerStep/rollout_15pct")
+    ->ArgName("side")
+    ->Arg(20)
+    ->Arg(256)
+    ->Arg(1024)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(sample<false>)->Name("Sample/uniform_batch64");
 BENCHMARK(sample<true>)->Name("Sample/screened_batch64");
