@@ -18,15 +18,15 @@ bash "$root/scripts/build.sh"
 cd "$root"  # relative paths in the summaries' "Made by" lines
 mkdir -p "$out" "$results"
 o=$(realpath --relative-to="$root" "$out")
-planners=GridAStar,DQN,dqn_fallback
+config=demos/experiments/scale.ini  # GridAStar, dqn, dqn_fallback; 60 s, one run
 for side in $sides; do
   obstacles=$((side * side * 15 / 100))
   echo "== $side x $side, $obstacles obstacle cells: corner to corner"
   build/demos/ompl_dqn benchmark --random "$obstacles" --size "$side" --maps "$maps" --seed 11 \
-    --planners "$planners" --runs 1 --time 60 --output "$o/corners_$side"
+    --config "$config" --output "$o/corners_$side"
   echo "== $side x $side, 15 % obstacles: one random far pair a map"
   build/demos/ompl_dqn benchmark --family random --density 0.15 --size "$side" --maps "$maps" --seed 12 \
-    --planners "$planners" --runs 1 --time 60 --output "$o/far_$side"
+    --config "$config" --output "$o/far_$side"
 done
 for f in "$out"/*.md; do cp "$f" "$results/"; done
 echo "run_scale wrote:"
