@@ -16,6 +16,8 @@
 #include <sstream>
 #include <thread>
 
+#include <boost/crc.hpp>
+
 #include "Cli.h"
 #include "Figures.h"
 #include "ompl_dqn/learning/Experiment.h"
@@ -114,13 +116,20 @@ learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::
   return c;
 }
 
-// The options a stored result depends on beyond the training config (which the checkpoint checks).
+// What a stored result depends on: the reproduce options and the run's whole training configuration.
 std::string signature(const RunSpec& r, const Options& o, const fs::path& runs) {
   const learning::TrainerConfig c = configFor(r, o, runs);
   std::ostringstream s;
   s << "episodes=" << c.episodes << ";protocol=" << o.protocolMaps << ";test=" << o.testMaps
     << ";eval=" << o.evalMaps << "/" << o.evalEvery << ";replay=" << c.replay << ";seed=" << c.seed;
   if (isGeneral(r)) s << ";family=" << o.familyMaps << "@" << learning::kGeneralTestSide;
+  // The whole training configuration (its CRC-32: the signature is one word), so that a run stored before a
+  // default changed is trained again instead of reported under the new configuration.
+  std::string config;
+  for (const auto& [key, value] : learning::describeConfig(c)) config += key + "=" + value + "\n";
+  boost::crc_32_type crc;
+  crc.process_bytes(config.data(), config.size());
+  s << ";config=" << std::hex << crc.checksum();
   return s.str();
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `ompl_dqn reproduce --quick` in two shards, then the collecting run: every file is written, the shards'
-# runs are reused (nothing retrained), and each table in RESULTS.md is well formed. The numbers themselves are
+# runs are reused (nothing retrained) but not under another training configuration, and each table in RESULTS.md is well formed. The numbers themselves are
 # measurements and are not checked here. REPRODUCE_TEST_SCALE=small (the sanitized build) trains and tests
 # the same runs on fewer episodes and maps.
 set -u
@@ -18,6 +18,13 @@ done
 [ ! -e "$tmp/r/RESULTS.md" ] || fail "a shard wrote RESULTS.md"
 "$bin" reproduce --quick "${scale[@]}" --output "$tmp/r" >"$tmp/out" 2>"$tmp/err" || { fail "collecting run"; cat "$tmp/err"; }
 grep -q " 0 to train" "$tmp/err" || { fail "the collecting run retrained shards' runs"; cat "$tmp/err"; }
+# A stored result is reused only under the same training configuration: its signature holds the config's
+# CRC, and one stored under another configuration is trained again (exactly that one).
+res=$(ls "$tmp"/r/reproduce/runs/*.result | head -1)
+grep -q "^signature .*;config=[0-9a-f]*$" "$res" || fail "the signature of $res lacks the training configuration"
+sed -i 's/;config=[0-9a-f]*$/;config=0/' "$res"
+"$bin" reproduce --quick "${scale[@]}" --output "$tmp/r" >"$tmp/out" 2>"$tmp/err" || { fail "the rerun"; cat "$tmp/err"; }
+grep -q " 1 to train" "$tmp/err" || { fail "a result stored under another configuration was reused"; cat "$tmp/err"; }
 
 md=$tmp/r/RESULTS.md
 [ -s "$md" ] || fail "no RESULTS.md"
