@@ -138,12 +138,10 @@ void plannerStep(benchmark::State& state) {
   }
 }
 
-// The learned planner's step inside its rollout (scores, move order, safeguards, bookkeeping): the shipped
-// model rolled out with DQNPlanner's safeguards over 50 paper worlds (complex, seed 4), corner to corner; the
-// counter step is the time per rollout step; arg: the precision (precisionArg).
-void plannerRollout(benchmark::State& state) {
-  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL, precisionArg(state));
-  const std::vector<maps::RandomWorld> worlds = protocolMaps(75, 50, 4);
+// Rolls \p policy out with DQNPlanner's safeguards on \p worlds in turn, one rollout an iteration, and
+// reports the time per rollout step (counter "step").
+void rolloutSteps(benchmark::State& state, const Policy& policy,
+                  const std::vector<maps::RandomWorld>& worlds) {
   RolloutOptions options = plannerSafeguards();
   options.tieFrame = policy.tieFrame();
   const ActionScorer scorer = policy.scorer();
@@ -159,11 +157,17 @@ void plannerRollout(benchmark::State& state) {
       benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The learned planner's step inside its rollout (scores, move order, safeguards, bookkeeping): the shipped
+// model rolled out with DQNPlanner's safeguards over 50 paper worlds (complex, seed 4), corner to corner; the
+// counter step is the time per rollout step; arg: the precision (precisionArg).
+void plannerRollout(benchmark::State& state) {
+  rolloutSteps(state, Policy::load(OMPL_DQN_SHIPPED_MODEL, precisionArg(state)), protocolMaps(75, 50, 4));
+}
+
 // The same rollout on side x side worlds at 15 % obstacles, corner to corner (4 solvable worlds): the time
 // per step must not grow with the map (no per-step allocation, no O(map) work per step; the rollout's visit
 // counts, O(map), are set up once per rollout and counted in).
 void plannerRolloutLarge(benchmark::State& state) {
-  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL);
   const int side = static_cast<int>(state.range(0));
   maps::RandomWorldOptions o;
   o.width = o.height = side;
@@ -172,19 +176,7 @@ void plannerRolloutLarge(benchmark::State& state) {
   maps::Rng rng(9);
   std::vector<maps::RandomWorld> worlds;
   for (int k = 0; k < 4; ++k) worlds.push_back(maps::generateRandomWorld(o, rng));
-  RolloutOptions options = plannerSafeguards();
-  options.tieFrame = policy.tieFrame();
-  const ActionScorer scorer = policy.scorer();
-  std::size_t i = 0;
-  double steps = 0.0;
-  for (auto _ : state) {
-    const maps::RandomWorld& w = worlds[i++ % worlds.size()];
-    const RolloutResult r = rollout(w.grid, w.start, w.goal, scorer, options);
-    steps += r.steps;
-    benchmark::DoNotOptimize(r.path.data());
-  }
-  state.counters["step"] =
-      benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  rolloutSteps(state, Policy::load(OMPL_DQN_SHIPPED_MODEL), worlds);
 }
 
 // One encode of the default observation: arg 0 the world frame; 1 the canonical frame off the octant borders

@@ -22,6 +22,17 @@ std::string recorded(const learning::Model& m, const std::string& key) {
   return it == m.metadata.end() ? std::string("(not recorded)") : it->second;
 }
 
+// A SimpleSetup on world \p w whose planner is a DQNPlanner of the shipped model with the search fallback.
+std::pair<ompl::geometric::SimpleSetupPtr, std::shared_ptr<plugin::DQNPlanner>> shippedPlanner(
+    const maps::RandomWorld& w) {
+  auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
+  auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
+  planner->setModel(kShipped);
+  planner->setFallback("search");
+  ss->setPlanner(planner);
+  return {ss, planner};
+}
+
 }  // namespace
 
 TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
@@ -54,12 +65,7 @@ TEST(ShippedModel, PlansEverySolvablePaperWorldWithTheSearchFallback) {
   for (int i = 0; i < 20; ++i) {
     maps::RandomWorldOptions o = maps::complexWorld();
     o.solvableOnly = true;
-    const maps::RandomWorld w = maps::generateRandomWorld(o, rng);
-    auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
-    auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
-    planner->setModel(kShipped);
-    planner->setFallback("search");
-    ss->setPlanner(planner);
+    const auto [ss, planner] = shippedPlanner(maps::generateRandomWorld(o, rng));
     ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "world " << i;
     EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
   }
@@ -72,16 +78,11 @@ TEST(ShippedModel, ThePrecisionParameterSwitchesTheForwardPassAndRefusesOtherNam
   for (int i = 0; i < 10; ++i) {
     maps::RandomWorldOptions o = maps::complexWorld();
     o.solvableOnly = true;
-    const maps::RandomWorld w = maps::generateRandomWorld(o, rng);
-    auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
-    auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
+    const auto [ss, planner] = shippedPlanner(maps::generateRandomWorld(o, rng));
     EXPECT_EQ(planner->params().getParam("precision")->getValue(), "float32");
-    planner->setModel(kShipped);
     EXPECT_TRUE(planner->params().setParam("precision", "int8"));
     EXPECT_FALSE(planner->params().setParam("precision", "fp16"));
     EXPECT_EQ(planner->getPrecision(), "int8");
-    planner->setFallback("search");
-    ss->setPlanner(planner);
     ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "world " << i;
     EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
   }
