@@ -86,7 +86,9 @@ TEST(QuantizedNetwork, ThePortableAndTheAvx2KernelsAgreeBitForBit) {
   // The default shape with sizes that are not multiples of the blocks, the dueling head and the residual
   // input (three input segments).
   Mlp net({173, 127, 61, 9}, rng);
-  for (auto& l : net.layers()) l.b.setRandom();
+  std::uniform_real_distribution<float> bias(-1.0f, 1.0f);
+  for (auto& l : net.layers())
+    for (Eigen::Index i = 0; i < l.b.size(); ++i) l.b(i) = bias(rng);
   net.setDueling(true);
   net.setInputSkip(165);
   QuantizedNetwork portable(net), avx2(net);
