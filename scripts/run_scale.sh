@@ -5,8 +5,9 @@
 # A*), DQN (the shipped model with its safeguards, no fallback) and dqn_fallback (the complete mode: the
 # rollout, then weighted A* w 1.5 ordered by the model when the rollout fails or leaves the 1.5 x detour
 # bound). One run each (the grid planners are deterministic), 60 s limit. Writes out/scale/ (OUT=DIR to
-# change) and copies the summaries (PREFIX.md: success, both clocks' medians, length / optimal) into
-# results/scale/ (RESULTS=DIR). SIDES="256 1024" and MAPS=10 pass through. About 10 minutes on 2 cores.
+# change) and copies the summaries (PREFIX.md: success, both clocks' medians, length / optimal) and their
+# figures into results/scale/ (RESULTS=DIR). SIDES="256 1024" and MAPS=10 pass through. About a minute on 2
+# cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${OUT:-$root/out}/scale
@@ -28,6 +29,6 @@ for side in $sides; do
   build/demos/ompl_dqn benchmark --family random --density 0.15 --size "$side" --maps "$maps" --seed 12 \
     --config "$config" --output "$o/far_$side"
 done
-for f in "$out"/*.md; do cp "$f" "$results/"; done
+for f in "$out"/*.md "$out"/*.png; do cp "$f" "$results/"; done
 echo "run_scale wrote:"
 ls -1 "$results"
