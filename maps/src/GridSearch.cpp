@@ -43,6 +43,10 @@ void GridSearch::reset(const OccupancyGrid& grid) {
     const CellState* src = cells + static_cast<std::size_t>(y) * grid.width();
     for (int x = 0; x < grid.width(); ++x) row[x] = src[x] == CellState::Free;
   }
+  begin();
+}
+
+void GridSearch::begin() {
   if (++current_ == 0) {  // stamp wrapped: clear once every 2^32 searches
     std::fill(stamp_.begin(), stamp_.end(), 0);
     current_ = 1;
@@ -62,6 +66,44 @@ SearchResult GridSearch::run(const OccupancyGrid& grid, Cell start, Cell goal, b
     return result;
   }
   reset(grid);
+  return search(grid, start, goal, toAll, weight, stop);
+}
+
+SearchResult GridSearch::astarWithin(const OccupancyGrid& grid, const std::vector<Cell>& corridor, int band,
+                                     const StopFn& stop) {
+  SearchResult result;
+  if (corridor.empty() || band < 0 || !grid.isFree(corridor.front())) {
+    result.status = SearchStatus::InvalidStart;
+    return result;
+  }
+  if (!grid.isFree(corridor.back())) {
+    result.status = SearchStatus::InvalidGoal;
+    return result;
+  }
+  // Passable: the free cells of the band (the rest, border included, blocked).
+  reserve(grid);
+  std::fill(free_.begin(), free_.end(), 0);
+  const int pw = grid.width() + 2;
+  const auto pass = [&](int x, int y) {
+    if (grid.inBounds(x, y))
+      free_[static_cast<std::size_t>(x + 1) + static_cast<std::size_t>(y + 1) * pw] = grid.isFree(x, y);
+  };
+  for (std::size_t i = 0; i < corridor.size(); ++i) {
+    const Cell& c = corridor[i];
+    for (int y = c.y - band; y <= c.y + band; ++y)
+      for (int x = c.x - band; x <= c.x + band; ++x) pass(x, y);
+    if (i > 0) {  // the two cells beside a diagonal move, so that the corridor's own moves stay allowed
+      pass(corridor[i - 1].x, c.y);
+      pass(c.x, corridor[i - 1].y);
+    }
+  }
+  begin();
+  return search(grid, corridor.front(), corridor.back(), false, 1.0, stop);
+}
+
+SearchResult GridSearch::search(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight,
+                                const StopFn& stop) {
+  SearchResult result;
   const int pw = grid.width() + 2;
   int offset[8];
   for (int m = 0; m < 8; ++m) offset[m] = kMoveDx[m] + kMoveDy[m] * pw;

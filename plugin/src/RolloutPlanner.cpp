@@ -16,6 +16,18 @@ namespace ompl_dqn::plugin {
 
 namespace ob = ompl::base;
 
+namespace {
+
+// Length in cells of a path of 8-connected moves.
+double cellPathLength(const std::vector<maps::Cell>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    length += (path[i].x != path[i - 1].x && path[i].y != path[i - 1].y) ? maps::kSqrt2 : 1.0;
+  return length;
+}
+
+}  // namespace
+
 RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::string& name)
     : ob::Planner(si, name) {
   specs_.approximateSolutions = true;
@@ -33,6 +45,8 @@ RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::str
                               &RolloutPlanner::getFallbackWeight, "1.:0.1:10.");
   declareCheckedParam<double>(params_, "detour_limit", this, &RolloutPlanner::setDetourLimit,
                               &RolloutPlanner::getDetourLimit, "0.:0.1:100.");
+  declareCheckedParam<int>(params_, "shorten_band", this, &RolloutPlanner::setShortenBand,
+                           &RolloutPlanner::getShortenBand, "0:1:64");
   declareCheckedParam<double>(params_, "cell_size", this, &RolloutPlanner::setCellSize,
                               &RolloutPlanner::getCellSize, "0.:0.01:100.");
 }
@@ -60,6 +74,11 @@ void RolloutPlanner::setDetourLimit(double limit) {
   options_.detourLimit = limit;
 }
 
+void RolloutPlanner::setShortenBand(int band) {
+  if (band < 0 || band > 64) throw ompl::Exception(getName(), "shorten_band must be in [0, 64] (0: off)");
+  shortenBand_ = band;
+}
+
 void RolloutPlanner::setCellSize(double size) {
   if (!(size > 0.0) || !std::isfinite(size)) throw ompl::Exception(getName(), "cell_size must be positive");
   cellSize_ = size;
@@ -71,12 +90,17 @@ void RolloutPlanner::setup() {
   const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si_->getStateSpace().get());
   if (space == nullptr || space->getDimension() != 2)
     throw ompl::Exception(getName(), "needs a 2D RealVectorStateSpace");
+  // The shortening's buffers are sized here, outside the time limit (a grid from a foreign checker grows
+  // them in its first solve).
+  if (shortenBand_ > 0)
+    if (const GridStateValidityChecker* c = gridChecker(*si_)) search_.reserve(c->grid());
 }
 
 void RolloutPlanner::clear() {
   ob::Planner::clear();
   lastPath_.reset();
   last_ = {};
+  rolloutLength_ = 0.0;
   lazy_.reset();
 }
 
@@ -104,6 +128,7 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   checkValidity();
   lastPath_.reset();
   last_ = {};
+  rolloutLength_ = 0.0;
   const ob::State* start = nullptr;
   ob::ScopedState<> goal(si_);
   if (const auto fault = detail::readEndpoints(*this, start, goal)) return *fault;
@@ -165,6 +190,11 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   for (int attempt = 0; attempt < 32; ++attempt) {
     last_ = learning::rollout(grid, sc, gc, scored, options, [&] { return ptc(); });
     if (!last_.reached) break;
+    rolloutLength_ = cellPathLength(last_.path) * grid.resolution();
+    if (shortenBand_ > 0) {
+      maps::SearchResult shorter = search_.astarWithin(grid, last_.path, shortenBand_, [&] { return ptc(); });
+      if (shorter.solved()) last_.path = std::move(shorter.path);
+    }
     lastPath_ = toPath(last_.path.size(), true);
     std::size_t bad = 0;
     for (std::size_t i = 1; i < lastPath_->getStateCount() && bad == 0; ++i)
@@ -197,6 +227,7 @@ void RolloutPlanner::getPlannerData(ob::PlannerData& data) const {
   data.properties["revisits INTEGER"] = std::to_string(last_.revisits);
   data.properties["fallback used BOOLEAN"] = last_.fallbackUsed ? "1" : "0";
   data.properties["expansions INTEGER"] = std::to_string(last_.expansions);
+  data.properties["rollout length REAL"] = std::to_string(rolloutLength_);
   if (!lastPath_) return;
   const std::vector<ob::State*>& states = lastPath_->getStates();
   std::vector<unsigned int> ids;

@@ -142,3 +142,86 @@ TEST(GridSearch, ReusedOnTwoShapesOfOnePaddedSizeGivesEachItsOwnDistances) {
     EXPECT_EQ(reused.dijkstra(g, goal, far).length, GridSearch().dijkstra(g, goal, far).length);
   }
 }
+
+namespace {
+// Length in cells of a path, asserting that every move is allowed.
+double checkedLength(const OccupancyGrid& g, const std::vector<Cell>& path) {
+  double len = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const int dx = path[k].x - path[k - 1].x, dy = path[k].y - path[k - 1].y;
+    EXPECT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && moveAllowed(g, path[k - 1], dx, dy)) << "move " << k;
+    len += (dx != 0 && dy != 0) ? kSqrt2 : 1.0;
+  }
+  return len;
+}
+}  // namespace
+
+TEST(GridSearch, ABandAroundADetourHoldsTheShortcutThatTheDetourPassedBy) {
+  // The corridor goes east along the bottom row, up the east column and back west along the top row to
+  // (0, 4): length 4 + 4 + 4 = 12. The straight way up the west column (4) is one cell beside the start.
+  OccupancyGrid g(5, 5);
+  std::vector<Cell> corridor;
+  for (int x = 0; x <= 4; ++x) corridor.push_back({x, 0});
+  for (int y = 1; y <= 4; ++y) corridor.push_back({4, y});
+  for (int x = 3; x >= 0; --x) corridor.push_back({x, 4});
+  GridSearch search;
+  const SearchResult own = search.astarWithin(g, corridor, 0);
+  ASSERT_TRUE(own.solved());
+  EXPECT_DOUBLE_EQ(own.length, 12.0);  // band 0: the corridor's own cells, whose best path is itself
+  const SearchResult one = search.astarWithin(g, corridor, 1);
+  ASSERT_TRUE(one.solved());
+  // Within one cell of the corridor: every cell but (0, 2), (1, 2) and (2, 2), so the west column is cut
+  // and the way round passes x = 3. Expected: the optimum on the band taken as a map of its own (the rest
+  // blocked, corner rule included).
+  OccupancyGrid bandOnly(5, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 5; ++x) {
+      bool near = false;  // (the corridor has no diagonal move: the band is the cells within one)
+      for (const Cell& c : corridor) near = near || (std::abs(c.x - x) <= 1 && std::abs(c.y - y) <= 1);
+      if (!near) bandOnly.set(x, y, CellState::Occupied);
+    }
+  EXPECT_DOUBLE_EQ(one.length, dijkstra(bandOnly, {0, 0}, {0, 4}).length);
+  EXPECT_LT(one.length, 12.0);
+  const SearchResult wide = search.astarWithin(g, corridor, 4);
+  ASSERT_TRUE(wide.solved());
+  EXPECT_DOUBLE_EQ(wide.length, 4.0);  // the band covers the map: the optimum
+  EXPECT_DOUBLE_EQ(checkedLength(g, wide.path), 4.0);
+  EXPECT_EQ(wide.path.front(), (Cell{0, 0}));
+  EXPECT_EQ(wide.path.back(), (Cell{0, 4}));
+  // The searches after it see the whole grid again.
+  EXPECT_DOUBLE_EQ(search.astar(g, {0, 0}, {4, 4}).length, 4 * kSqrt2);
+}
+
+TEST(GridSearch, ABandSearchIsNeverLongerThanItsCorridorNorShorterThanTheOptimum) {
+  // Corridors: the paths of weighted A* (weight 3), made of allowed moves, on 300 random worlds.
+  Rng rng(11);
+  GridSearch search, band;
+  int checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    const RandomWorld w = generateRandomWorld(i % 2 ? complexWorld() : simpleWorld(), rng);
+    const SearchResult detour = search.astar(w.grid, w.start, w.goal, 3.0);
+    if (!detour.solved()) continue;
+    ++checked;
+    const double optimum = search.astar(w.grid, w.start, w.goal).length;
+    for (int b : {0, 1, 2}) {
+      const SearchResult s = band.astarWithin(w.grid, detour.path, b);
+      ASSERT_TRUE(s.solved()) << "world " << i << " band " << b;
+      EXPECT_LE(s.length, detour.length + 1e-9) << "world " << i << " band " << b;
+      EXPECT_GE(s.length, optimum - 1e-9) << "world " << i << " band " << b;
+      EXPECT_NEAR(checkedLength(w.grid, s.path), s.length, 1e-9);
+      EXPECT_EQ(s.path.front(), w.start);
+      EXPECT_EQ(s.path.back(), w.goal);
+    }
+    EXPECT_NEAR(band.astarWithin(w.grid, detour.path, 20).length, optimum, 1e-9) << "world " << i;
+  }
+  EXPECT_GT(checked, 150);
+}
+
+TEST(GridSearch, ABandSearchRefusesAnEmptyCorridorOrBlockedEnds) {
+  OccupancyGrid g(4, 4);
+  g.set(3, 3, CellState::Occupied);
+  GridSearch search;
+  EXPECT_EQ(search.astarWithin(g, {}, 1).status, SearchStatus::InvalidStart);
+  EXPECT_EQ(search.astarWithin(g, {{0, 0}, {1, 1}}, -1).status, SearchStatus::InvalidStart);
+  EXPECT_EQ(search.astarWithin(g, {{0, 0}, {3, 3}}, 1).status, SearchStatus::InvalidGoal);
+}

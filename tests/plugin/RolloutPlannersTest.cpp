@@ -72,6 +72,45 @@ TEST(GridGreedy, StatusesParametersAndPlannerData) {
   EXPECT_THROW(planner->setMaxSteps(-1), ompl::Exception);
 }
 
+TEST(GridGreedy, ShortenBandReplacesTheDetourWithTheOptimumNearIt) {
+  // A wall at x = 4, y in [1, 5], between start (0, 3) and goal (8, 3): the greedy rollout walks east to
+  // (3, 3), climbs beside the wall to (3, 6) and goes round its top end: 3 + 3 + 2 + 3 sqrt 2. The optimum
+  // climbs diagonally from the start instead: 3 sqrt 2 up to (3, 6), 2 along the top row, 3 sqrt 2 down.
+  // Within one cell of the rollout, the climb's diagonal (1, 4) -> (2, 5) is not allowed ((1, 5) is two
+  // cells away): 1 + 2 sqrt 2 + 1 to (3, 6), 4 + 5 sqrt 2 in all. Within two, the optimum.
+  auto grid = std::make_shared<maps::OccupancyGrid>(9, 7);
+  for (int y = 1; y <= 5; ++y) grid->set(4, y, maps::CellState::Occupied);
+  const double optimum = 2.0 + 6.0 * maps::kSqrt2;
+  ASSERT_NEAR(maps::dijkstra(*grid, {0, 3}, {8, 3}).length, optimum, 1e-12);
+  auto ss = plugin::makeGridSetup(grid, maps::Cell{0, 3}, maps::Cell{8, 3});
+  auto planner = std::make_shared<plugin::GridGreedy>(ss->getSpaceInformation());
+  ss->setPlanner(planner);
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  const double rolled = ss->getSolutionPath().length();
+  EXPECT_NEAR(rolled, 8.0 + 3.0 * maps::kSqrt2, 1e-9);
+  ob::PlannerData off(ss->getSpaceInformation());
+  planner->getPlannerData(off);
+  EXPECT_NEAR(std::stod(off.properties.at("rollout length REAL")), rolled, 1e-6);
+
+  EXPECT_TRUE(planner->params().setParam("shorten_band", "1"));
+  EXPECT_EQ(planner->getShortenBand(), 1);
+  ss->clear();
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_NEAR(ss->getSolutionPath().length(), 4.0 + 5.0 * maps::kSqrt2, 1e-9);
+  planner->setShortenBand(2);
+  ss->clear();
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_NEAR(ss->getSolutionPath().length(), optimum, 1e-9);
+  EXPECT_TRUE(ss->getSolutionPath().check());
+  ob::PlannerData on(ss->getSpaceInformation());
+  planner->getPlannerData(on);
+  EXPECT_NEAR(std::stod(on.properties.at("rollout length REAL")), rolled, 1e-6);  // the rollout's own
+  EXPECT_EQ(on.numVertices(), 9u);  // the optimum's cells: 3 diagonal, 2 straight, 3 diagonal moves
+
+  EXPECT_FALSE(planner->params().setParam("shorten_band", "-1"));
+  EXPECT_THROW(planner->setShortenBand(65), ompl::Exception);
+}
+
 TEST(GridGreedy, PlainGreedyFallsShortWithAnApproximateSolution) {
   auto grid = std::make_shared<maps::OccupancyGrid>(5, 3);
   grid->set(2, 1, maps::CellState::Occupied);

@@ -68,6 +68,13 @@ class GridSearch {
   /// at most weight x optimal).
   SearchResult astar(const OccupancyGrid& grid, Cell start, Cell goal, double weight = 1.0,
                      const StopFn& stop = {});
+  /// \brief A* restricted to a band around a path: the optimal path from \p corridor's first cell to its
+  /// last over the free cells within Chebyshev distance \p band of some corridor cell and the cells beside
+  /// its diagonal moves (band >= 0; a diagonal move needs both cells beside it free and in the band). When
+  /// the corridor is itself a path of allowed moves, the result is solved and no longer than it. Cost O(corridor (2 band + 1)^2) to mark the
+  /// band, plus the band's cells, plus one pass over the grid's extent to clear it.
+  SearchResult astarWithin(const OccupancyGrid& grid, const std::vector<Cell>& corridor, int band,
+                           const StopFn& stop = {});
   /// \brief Optimal distance in cells from \p source to every cell (infinity where unreachable or blocked),
   /// row-major. Empty when \p source is not free.
   std::vector<double> distancesFrom(const OccupancyGrid& grid, Cell source);
@@ -81,7 +88,13 @@ class GridSearch {
   // toAll: ignore goal and settle every reachable cell (distancesFrom).
   SearchResult run(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight,
                    const StopFn& stop);
+  // The search itself, on the passability array free_ as it stands.
+  SearchResult search(const OccupancyGrid& grid, Cell start, Cell goal, bool toAll, double weight,
+                      const StopFn& stop);
+  // Copies the grid into free_, then begins a search.
   void reset(const OccupancyGrid& grid);
+  // A new stamp and an empty heap.
+  void begin();
 
   std::vector<double> g_;
   std::vector<std::int32_t> parent_;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ompl_dqn/learning/Rollout.h"
+#include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
 
 namespace ompl_dqn::plugin {
@@ -26,14 +27,18 @@ namespace ompl_dqn::plugin {
 /// on the grid, at most `fallback_weight` (default 1.5, >= 1) times optimal), `detour_limit` (with the
 /// fallback, the rollout hands over to it once its length plus the octile distance left exceeds this times
 /// the start-goal octile distance, so every path is at most max(detour_limit, fallback_weight) times
-/// optimal; default 1.5, 0: none), `cell_size` (metres, for
+/// optimal; default 1.5, 0: none), `shorten_band` (cells, default 0: off; above 0 a path that reaches the
+/// goal is replaced by the optimal path among the cells within that Chebyshev distance of it, never longer:
+/// a post-processing step like OMPL's path simplification, the rollout's own length kept in the run
+/// property "rollout length REAL"), `cell_size` (metres, for
 /// problems without a grid checker; the bounds may span at most kMaxLazyCells of them, else solve() returns
 /// ABORT with an error naming cell_size). With every safeguard off it is the plain greedy policy. Statuses:
 /// INVALID_START / INVALID_GOAL for blocked or outside endpoints, UNRECOGNIZED_GOAL_TYPE for goals that
 /// cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
 /// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
 /// PlannerData holds the last path; its properties "steps INTEGER", "masked moves INTEGER", "revisits
-/// INTEGER", "fallback used BOOLEAN" and "expansions INTEGER" go into OMPL benchmark logs.
+/// INTEGER", "fallback used BOOLEAN", "expansions INTEGER" and "rollout length REAL" (metres, before
+/// shorten_band) go into OMPL benchmark logs.
 class RolloutPlanner : public ompl::base::Planner {
  public:
   /// \brief The most cells of side `cell_size` a problem without a grid checker may span (256 MB of cells).
@@ -75,6 +80,10 @@ class RolloutPlanner : public ompl::base::Planner {
   void setDetourLimit(double limit);
   /// \brief The rollout's length limit in the complete mode.
   double getDetourLimit() const { return options_.detourLimit; }
+  /// \brief Band (cells) of the path shortening, 0: off; throws ompl::Exception unless in [0, 64].
+  void setShortenBand(int band);
+  /// \brief Band of the path shortening.
+  int getShortenBand() const { return shortenBand_; }
   /// \brief Cell side in metres for problems without a grid checker; throws ompl::Exception unless > 0.
   void setCellSize(double size);
   /// \brief Cell side for problems without a grid checker.
@@ -92,6 +101,9 @@ class RolloutPlanner : public ompl::base::Planner {
   const maps::OccupancyGrid* cells();
   learning::RolloutOptions options_;
   double cellSize_{0.1};
+  int shortenBand_{0};
+  double rolloutLength_{0.0};  // metres, the rollout's path before shortening (0 without a path to the goal)
+  maps::GridSearch search_;    // the shortening's buffers, reused from solve to solve
   std::shared_ptr<maps::OccupancyGrid> lazy_;  // cells asked of a foreign validity checker (Unknown: not yet)
   std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
   learning::RolloutResult last_;
