@@ -6,7 +6,7 @@ option(OMPL_DQN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_DQN_BUILD_BENCHMARKS "Build the Google Benchmark programs under bench/" ON)
 option(OMPL_DQN_BUILD_DEMOS "Build the ompl_dqn command-line tool and example programs" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
-option(OMPL_DQN_NATIVE "Compile the learning hot paths for this machine's CPU (-march=native)" ON)
+option(OMPL_DQN_NATIVE "Compile everything for this machine's CPU (-march=native) instead of any x86-64" OFF)
 option(OMPL_DQN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMPL_DQN_BUILD_FUZZERS "Build the libFuzzer targets under tests/fuzz (clang; implies OMPL_DQN_SANITIZE)" OFF)
 
@@ -42,9 +42,10 @@ target_compile_options(ompl_dqn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 # GCC 12 reports false "may be used uninitialized" inside its own AVX-512 intrinsics headers (via Eigen).
 target_compile_options(ompl_dqn_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
-# -march=native for every translation unit of this build (Eigen's vectorisation and alignment must agree across
-# all code that shares its matrices). It does not travel with the installed package: the planner's headers hold
-# no Eigen type (see learning/).
+# The default build runs on any x86-64 (the hot kernels dispatch at run time: learning/src/Kernels.h). The
+# opt-in OMPL_DQN_NATIVE compiles every translation unit with -march=native (Eigen's vectorisation and
+# alignment must agree across all code that shares its matrices); the binaries then run on this CPU only. The
+# flag does not travel with the installed package: the planner's headers hold no Eigen type (see learning/).
 if(OMPL_DQN_NATIVE)
   add_compile_options(-march=native)
 endif()

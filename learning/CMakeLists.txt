@@ -10,6 +10,8 @@ ompl_dqn_library(learning
   src/GridMdp.cpp
   src/GridSymmetry.cpp
   src/Hindsight.cpp
+  src/KernelDispatch.cpp
+  src/Kernels.cpp
   src/MapMixture.cpp
   src/Mlp.cpp
   src/ModelFile.cpp
@@ -26,11 +28,35 @@ ompl_dqn_library(learning
   src/TrainingOptions.cpp
   src/WindowSearch.cpp)
 # Eigen is public for the learner's own headers (Mlp.h, DqnAgent.h: the network's matrices); no OMPL here. The
-# planner's headers (plugin/, learning/Policy.h) hold no Eigen type, so the exported targets carry no
+# planner's headers (plugin/, learning/Policy.h) hold no Eigen type, and the exported targets carry no
 # architecture flag: a program that includes only those builds with any flags. One that includes Mlp.h must
-# compile with Eigen's alignment as the library was built (OMPL_DQN_NATIVE: -march=native); Mlp.h makes a
-# mismatch a link error naming the alignment instead of a crash.
+# compile with Eigen's alignment as the library was built (the default build: no -m flag; OMPL_DQN_NATIVE:
+# -march=native); Mlp.h makes a mismatch a link error naming the alignment instead of a crash.
 target_link_libraries(ompl_dqn_learning PUBLIC ompl_dqn::maps Eigen3::Eigen PRIVATE Boost::boost)
+if(OMPL_DQN_NATIVE)
+  target_compile_definitions(ompl_dqn_learning PRIVATE OMPL_DQN_KERNELS_NAME="native")
+else()
+  target_compile_definitions(ompl_dqn_learning PRIVATE OMPL_DQN_KERNELS_NAME="portable")
+endif()
+# The default build runs on any x86-64; its hot kernels (src/Kernels.h: the network's products, the ReLU's
+# gradient, Adam) come a second time for AVX2 + FMA in a shared library of their own, chosen at run time. Its
+# own library, symbols hidden and only its table exported (src/KernelsAvx2.map): Eigen's templates instantiated
+# for AVX2 there are never merged with the portable library's by the linker.
+if(NOT OMPL_DQN_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_library(ompl_dqn_kernels_avx2 SHARED src/Kernels.cpp)
+  set_target_properties(ompl_dqn_kernels_avx2 PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                                         EXPORT_NAME kernels_avx2)
+  target_compile_definitions(ompl_dqn_kernels_avx2 PRIVATE OMPL_DQN_KERNELS_AVX2 OMPL_DQN_KERNELS_NAME="avx2")
+  target_compile_options(ompl_dqn_kernels_avx2 PRIVATE -mavx2 -mfma)
+  target_link_options(ompl_dqn_kernels_avx2 PRIVATE
+                      "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/KernelsAvx2.map")
+  target_link_libraries(ompl_dqn_kernels_avx2 PRIVATE Eigen3::Eigen $<BUILD_INTERFACE:ompl_dqn_warnings>)
+  install(TARGETS ompl_dqn_kernels_avx2 EXPORT ompl_dqnTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  target_link_libraries(ompl_dqn_learning PRIVATE ompl_dqn_kernels_avx2)
+  target_compile_definitions(ompl_dqn_learning PRIVATE OMPL_DQN_AVX2_KERNELS)
+endif()
 # The int8 forward pass's kernels (portable and AVX2) do the same IEEE operations in the same order: no fused
 # multiply-add contraction, so that their outputs agree bit for bit on every build.
 set_source_files_properties(src/QuantizedNetwork.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

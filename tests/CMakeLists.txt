@@ -32,6 +32,7 @@ ompl_dqn_test(test_learning
   learning/ExactCostTest.cpp
   learning/ExperimentTest.cpp
   learning/GridMdpTest.cpp
+  learning/KernelsTest.cpp
   learning/MapMixtureTest.cpp
   learning/ModelFileTest.cpp
   learning/NetworkTest.cpp

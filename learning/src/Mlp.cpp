@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
+#include "Kernels.h"
 #include "ompl_dqn/maps/Random.h"
 
 namespace ompl_dqn::learning {
@@ -10,6 +12,35 @@ namespace ompl_dqn::learning {
 namespace detail {
 const int OMPL_DQN_EIGEN_ABI_NAME(EIGEN_MAX_ALIGN_BYTES) = EIGEN_MAX_ALIGN_BYTES;
 }  // namespace detail
+
+namespace {
+
+template <typename S>
+using MatrixOf = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+
+// c = op(a) op(b) (op: the transpose where asked; c aliases neither): the float network's products on the
+// kernels this CPU runs best (Kernels.h), the double one's (gradient checks) on Eigen here.
+template <typename S>
+void multiply(const Eigen::Ref<const MatrixOf<S>>& a, bool transA, const Eigen::Ref<const MatrixOf<S>>& b,
+              bool transB, MatrixOf<S>& c) {
+  const Eigen::Index m = transA ? a.cols() : a.rows(), k = transA ? a.rows() : a.cols();
+  const Eigen::Index n = transB ? b.rows() : b.cols();
+  c.resize(m, n);
+  if constexpr (std::is_same_v<S, float>) {
+    kernels::active().gemm(transA, transB, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(),
+                           c.data());
+  } else if (!transA && !transB) {
+    c.noalias() = a * b;
+  } else if (!transA) {
+    c.noalias() = a * b.transpose();
+  } else if (!transB) {
+    c.noalias() = a.transpose() * b;
+  } else {
+    c.noalias() = a.transpose() * b.transpose();
+  }
+}
+
+}  // namespace
 
 template <typename S>
 MlpT<S>::MlpT(const std::vector<int>& sizes, std::mt19937_64& rng) {
@@ -64,9 +95,9 @@ void MlpT<S>::propagate(const Eigen::Ref<const Matrix>& x, Matrix* layerOutputs,
   for (std::size_t k = 0; k < layers_.size(); ++k) {
     Matrix& y = layerOutputs[k];
     if (k == 0)
-      y.noalias() = layers_[0].w * x;
+      multiply<S>(layers_[0].w, false, x, false, y);
     else
-      y.noalias() = layers_[k].w * layerOutputs[k - 1];
+      multiply<S>(layers_[k].w, false, layerOutputs[k - 1], false, y);
     y.colwise() += layers_[k].b;
     if (k + 1 < layers_.size()) y = y.cwiseMax(S(0));
   }
@@ -132,12 +163,17 @@ void MlpT<S>::backward(const Matrix& gradOutput, Gradients& grads) {
     delta_ = gradOutput;
   }
   for (std::size_t k = layers_.size(); k-- > 0;) {
-    grads[k].w.noalias() = delta_ * activations_[k].transpose();
+    multiply<S>(delta_, false, activations_[k], true, grads[k].w);
     grads[k].b = delta_.rowwise().sum();
     if (k == 0) break;
-    next_.noalias() = layers_[k].w.transpose() * delta_;
+    multiply<S>(layers_[k].w, true, delta_, false, next_);
     // ReLU derivative: pass where the hidden activation was positive.
-    delta_ = (activations_[k].array() > S(0)).select(next_, S(0));
+    if constexpr (std::is_same_v<S, float>) {
+      delta_.resize(next_.rows(), next_.cols());
+      kernels::active().reluGrad(next_.size(), activations_[k].data(), next_.data(), delta_.data());
+    } else {
+      delta_ = (activations_[k].array() > S(0)).select(next_, S(0));
+    }
   }
 }
 
@@ -183,9 +219,7 @@ void Adam::step(Mlp& net, const Gradients& grads) {
   const float eps = static_cast<float>(config_.epsilon * std::sqrt(c2));
   auto& layers = net.layers();
   const auto update = [&](auto& p, auto& m, auto& v, const auto& g) {
-    m = b1 * m + (1.0f - b1) * g;
-    v = b2 * v + (1.0f - b2) * g.cwiseProduct(g);
-    p.array() -= lr * m.array() / (v.array().sqrt() + eps);
+    kernels::active().adam(p.size(), p.data(), m.data(), v.data(), g.data(), b1, b2, lr, eps);
   };
   for (std::size_t k = 0; k < layers.size(); ++k) {
     update(layers[k].w, m_[k].w, v_[k].w, grads[k].w);

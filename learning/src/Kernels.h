@@ -1,0 +1,36 @@
+#pragma once
+// The learner's hot kernels (the matrix products of Mlp's forward and backward pass, the ReLU's gradient and
+// Adam's step) behind a plain function interface: raw pointers and sizes, no Eigen type, so that one table
+// can come from a library compiled for another instruction set.
+//
+// Kernels.cpp holds their bodies (Eigen on maps of the pointers). The library compiles it with its own flags
+// (the portable table, or -march=native with OMPL_DQN_NATIVE); a build for any x86-64 compiles it a second
+// time into the shared library ompl_dqn_kernels_avx2 with -mavx2 -mfma, every symbol but its table local to
+// it (so that no AVX2 instantiation of an Eigen or standard template can stand in for the library's own).
+// KernelDispatch.cpp chooses the table once: AVX2 where the CPU has AVX2 and FMA, the portable one otherwise.
+
+#include <cstddef>
+
+namespace ompl_dqn::learning::kernels {
+
+/// The kernels of one instruction set. Matrices are column-major floats.
+struct Table {
+  /// C (m x n, contiguous) = op(A) * op(B), op(A) m x k, op(B) k x n; op(X) is X or, when \p transX, its
+  /// transpose; lda and ldb are the stored matrices' column strides.
+  void (*gemm)(bool transA, bool transB, long m, long n, long k, const float* a, long lda, const float* b,
+               long ldb, float* c);
+  /// out[i] = activation[i] > 0 ? grad[i] : 0 for i < n (the ReLU's transpose).
+  void (*reluGrad)(long n, const float* activation, const float* grad, float* out);
+  /// One Adam step on n parameters: m = b1 m + (1 - b1) g, v = b2 v + (1 - b2) g^2, p -= lr m / (sqrt(v) +
+  /// eps).
+  void (*adam)(long n, float* p, float* m, float* v, const float* g, float b1, float b2, float lr, float eps);
+  /// What the table was compiled for: "portable", "native" or "avx2".
+  const char* name;
+};
+
+/// The table compiled with the library's flags.
+const Table& builtIn();
+/// The table in use: chosen once, on the first call (see the file comment).
+const Table& active();
+
+}  // namespace ompl_dqn::learning::kernels

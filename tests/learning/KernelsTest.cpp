@@ -1,0 +1,97 @@
+// The learner's hot kernels (learning/src/Kernels.h): the table in use (AVX2 + FMA where the default build
+// runs on a CPU that has them) and the table built with the library's flags both compute the products, the
+// ReLU's gradient and Adam's step of a plain double-precision loop, within float rounding.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../../learning/src/Kernels.h"
+#include "ompl_dqn/maps/Random.h"
+
+namespace kernels = ompl_dqn::learning::kernels;
+
+namespace {
+
+std::vector<float> randomValues(std::size_t n, std::mt19937_64& rng) {
+  std::vector<float> v(n);
+  for (float& x : v) x = static_cast<float>(2.0 * ompl_dqn::maps::uniform01(rng) - 1.0);
+  return v;
+}
+
+const kernels::Table* const kTables[] = {&kernels::builtIn(), &kernels::active()};
+
+}  // namespace
+
+TEST(Kernels, TheTableInUseIsTheBuiltInOneOrAvx2OnACpuThatHasIt) {
+  const std::string name = kernels::active().name;
+  if (name == "avx2") {
+    EXPECT_TRUE(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+    EXPECT_STREQ(kernels::builtIn().name, "portable");
+  } else {
+    EXPECT_EQ(&kernels::active(), &kernels::builtIn());
+  }
+}
+
+TEST(Kernels, ProductsInEveryTranspositionEqualADoubleLoop) {
+  std::mt19937_64 rng(11);
+  // Odd sizes (no multiple of any vector width), a column stride past the rows, a single column (the
+  // planner's one observation).
+  for (const auto& [m, n, k] : std::vector<std::array<long, 3>>{{37, 5, 29}, {128, 64, 173}, {9, 1, 130}})
+    for (int t = 0; t < 4; ++t) {
+      const bool ta = t & 1, tb = t & 2;
+      const long aRows = ta ? k : m, aCols = ta ? m : k, bRows = tb ? n : k, bCols = tb ? k : n;
+      const long lda = aRows + 3, ldb = bRows + 1;
+      const std::vector<float> a = randomValues(static_cast<std::size_t>(lda * aCols), rng);
+      const std::vector<float> b = randomValues(static_cast<std::size_t>(ldb * bCols), rng);
+      for (const kernels::Table* table : kTables) {
+        std::vector<float> c(static_cast<std::size_t>(m * n), 99.0f);
+        table->gemm(ta, tb, m, n, k, a.data(), lda, b.data(), ldb, c.data());
+        for (long i = 0; i < m; ++i)
+          for (long j = 0; j < n; ++j) {
+            double want = 0.0;
+            for (long p = 0; p < k; ++p)
+              want += static_cast<double>(ta ? a[p + i * lda] : a[i + p * lda]) *
+                      static_cast<double>(tb ? b[j + p * ldb] : b[p + j * ldb]);
+            ASSERT_NEAR(c[i + j * m], want, 1e-5 * k) << table->name << " m " << m << " n " << n << " k " << k
+                                                      << " transposes " << t << " at " << i << "," << j;
+          }
+      }
+    }
+}
+
+TEST(Kernels, ReluGradientPassesExactlyWhereTheActivationIsPositive) {
+  std::mt19937_64 rng(12);
+  const long n = 203;
+  std::vector<float> act = randomValues(n, rng), grad = randomValues(n, rng);
+  act[0] = 0.0f;  // the ReLU's output at its kink: no gradient
+  for (const kernels::Table* table : kTables) {
+    std::vector<float> out(n, 99.0f);
+    table->reluGrad(n, act.data(), grad.data(), out.data());
+    for (long i = 0; i < n; ++i) ASSERT_EQ(out[i], act[i] > 0.0f ? grad[i] : 0.0f) << table->name << " " << i;
+  }
+}
+
+TEST(Kernels, AdamStepEqualsItsFormulaInDouble) {
+  std::mt19937_64 rng(13);
+  const long n = 1031;
+  const std::vector<float> p0 = randomValues(n, rng), m0 = randomValues(n, rng), g = randomValues(n, rng);
+  std::vector<float> v0 = randomValues(n, rng);
+  for (float& x : v0) x = x * x;
+  const float b1 = 0.9f, b2 = 0.999f, lr = 1e-3f, eps = 1e-8f;
+  for (const kernels::Table* table : kTables) {
+    std::vector<float> p = p0, m = m0, v = v0;
+    table->adam(n, p.data(), m.data(), v.data(), g.data(), b1, b2, lr, eps);
+    for (long i = 0; i < n; ++i) {
+      const double mi = b1 * static_cast<double>(m0[i]) + (1.0 - b1) * g[i];
+      const double vi = b2 * static_cast<double>(v0[i]) + (1.0 - b2) * static_cast<double>(g[i]) * g[i];
+      ASSERT_NEAR(m[i], mi, 1e-6) << table->name << " " << i;
+      ASSERT_NEAR(v[i], vi, 1e-6) << table->name << " " << i;
+      const double step = lr * mi / (std::sqrt(vi) + eps);
+      ASSERT_NEAR(p[i], p0[i] - step, 1e-6 + 1e-5 * std::abs(step)) << table->name << " " << i;
+    }
+  }
+}
