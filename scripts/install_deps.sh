@@ -15,6 +15,7 @@ packages=(
   clang-format
   clang libclang-rt-14-dev
   slurm-wlm munge
+  valgrind
 )
 
 missing=()

@@ -111,6 +111,14 @@ if(OMPL_DQN_BUILD_DEMOS)
   set_tests_properties(reproduce_general_setting_and_its_ablations PROPERTIES ENVIRONMENT "${reproduce_env}")
 endif()
 
+if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE AND NOT OMPL_DQN_NATIVE)
+  # valgrind runs the default build (an OMPL_DQN_NATIVE build may use instructions valgrind lacks, AVX-512);
+  # skipped, exit 77, where valgrind is missing. Not under the sanitizers, which valgrind does not run.
+  add_test(NAME callgrind_runs_on_the_default_build
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/callgrind_test.sh $<TARGET_FILE:ompl_dqn>)
+  set_tests_properties(callgrind_runs_on_the_default_build PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
+
 if(OMPL_DQN_BUILD_DEMOS AND NOT OMPL_DQN_SANITIZE)
   # A downstream project finds the installed package and links ompl_dqn::plugin.
   add_test(NAME cmake_export
