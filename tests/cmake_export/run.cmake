@@ -20,7 +20,8 @@ foreach(f ${exported})
     message(FATAL_ERROR "${f} exports an architecture flag: ${CMAKE_MATCH_0}")
   endif()
 endforeach()
-run("configuring the downstream project" ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
+run("configuring the downstream project" ${CMAKE_COMMAND} -E env --unset=CXXFLAGS
+    ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build"
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" "-DEXAMPLES_DIR=${EXAMPLES_DIR}")
 run("building the downstream project" ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("the downstream program" "${WORK_DIR}/build/downstream")
