@@ -29,7 +29,9 @@ const kernels::Table* const kTables[] = {&kernels::builtIn(), &kernels::active()
 TEST(Kernels, TheTableInUseIsTheBuiltInOneOrAvx2OnACpuThatHasIt) {
   const std::string name = kernels::active().name;
   if (name == "avx2") {
+#if defined(__x86_64__)
     EXPECT_TRUE(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+#endif
     EXPECT_STREQ(kernels::builtIn().name, "portable");
   } else {
     EXPECT_EQ(&kernels::active(), &kernels::builtIn());
