@@ -46,8 +46,14 @@ if(NOT OMPL_DQN_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)
   add_library(ompl_dqn_kernels_avx2 SHARED src/Kernels.cpp)
   set_target_properties(ompl_dqn_kernels_avx2 PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                                          EXPORT_NAME kernels_avx2)
-  target_compile_definitions(ompl_dqn_kernels_avx2 PRIVATE OMPL_DQN_KERNELS_AVX2 OMPL_DQN_KERNELS_NAME="avx2")
-  target_compile_options(ompl_dqn_kernels_avx2 PRIVATE -mavx2 -mfma)
+  # Eigen does an unaligned map's first elements (up to its address mod 32) one by one and the rest in vectors;
+  # both must round alike, or a result would depend on where the heap put the matrix and the same seed would
+  # no longer give the same model. So: no contraction to FMA outside Eigen's own kernels, and an exact vector
+  # square root (EIGEN_FAST_MATH=0: not AVX's approximate rsqrt and a Newton step) in Adam's step, and every
+  # product on Eigen's GEMM or GEMV kernels, never its coefficient-wise path for small sizes (peeled alike).
+  target_compile_definitions(ompl_dqn_kernels_avx2 PRIVATE OMPL_DQN_KERNELS_AVX2 OMPL_DQN_KERNELS_NAME="avx2"
+                                                           EIGEN_FAST_MATH=0 EIGEN_GEMM_TO_COEFFBASED_THRESHOLD=1)
+  target_compile_options(ompl_dqn_kernels_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off)
   target_link_options(ompl_dqn_kernels_avx2 PRIVATE
                       "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/KernelsAvx2.map")
   target_link_libraries(ompl_dqn_kernels_avx2 PRIVATE Eigen3::Eigen $<BUILD_INTERFACE:ompl_dqn_warnings>)

@@ -97,3 +97,40 @@ TEST(Kernels, AdamStepEqualsItsFormulaInDouble) {
     }
   }
 }
+
+// Eigen does an unaligned array's first elements one by one and the rest in vectors: both must round alike,
+// or the same seed would train another model wherever the heap put a matrix. The data at every offset of 0..7
+// floats gives the same bits.
+TEST(Kernels, ResultsDoNotDependOnTheDatasAlignment) {
+  std::mt19937_64 rng(14);
+  for (const auto& [m, n, k] : std::vector<std::array<long, 3>>{{9, 1, 8}, {3, 2, 5}, {37, 5, 29}}) {
+    const std::vector<float> a = randomValues(static_cast<std::size_t>(m * k), rng);
+    const std::vector<float> b = randomValues(static_cast<std::size_t>(k * n), rng);
+    const std::vector<float> p0 = randomValues(static_cast<std::size_t>(m * k), rng);
+    for (const kernels::Table* table : kTables) {
+      std::vector<float> firstC, firstP;
+      for (long off = 0; off < 8; ++off) {
+        std::vector<float> as(off, 0.0f), bs(off, 0.0f), cs(static_cast<std::size_t>(off + m * n));
+        as.insert(as.end(), a.begin(), a.end());
+        bs.insert(bs.end(), b.begin(), b.end());
+        table->gemm(false, false, m, n, k, as.data() + off, m, bs.data() + off, k, cs.data() + off);
+        std::vector<float> ps = as, ms = bs, vs = as;
+        ps.insert(ps.begin() + off, p0.begin(), p0.end());
+        ms = ps;
+        vs = ps;
+        for (float& v : vs) v = v * v;
+        table->adam(m * k, ps.data() + off, ms.data() + off, vs.data() + off, as.data() + off, 0.9f, 0.999f,
+                    1e-3f, 1e-8f);
+        const std::vector<float> c(cs.begin() + off, cs.end());
+        const std::vector<float> p(ps.begin() + off, ps.begin() + off + m * k);
+        if (off == 0) {
+          firstC = c;
+          firstP = p;
+        }
+        EXPECT_EQ(c, firstC) << table->name << " product " << m << "x" << n << "x" << k << " at offset "
+                             << off;
+        EXPECT_EQ(p, firstP) << table->name << " adam at offset " << off;
+      }
+    }
+  }
+}
