@@ -39,29 +39,37 @@ else()
   target_compile_definitions(ompl_dqn_learning PRIVATE OMPL_DQN_KERNELS_NAME="portable")
 endif()
 # The default build runs on any x86-64; its hot kernels (src/Kernels.h: the network's products, the ReLU's
-# gradient, Adam) come a second time for AVX2 + FMA in a shared library of their own, chosen at run time. Its
-# own library, symbols hidden and only its table exported (src/KernelsAvx2.map): Eigen's templates instantiated
-# for AVX2 there are never merged with the portable library's by the linker.
-if(NOT OMPL_DQN_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  add_library(ompl_dqn_kernels_avx2 SHARED src/Kernels.cpp)
-  set_target_properties(ompl_dqn_kernels_avx2 PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-                                                         EXPORT_NAME kernels_avx2)
-  # Eigen does an unaligned map's first elements (up to its address mod 32) one by one and the rest in vectors;
-  # both must round alike, or a result would depend on where the heap put the matrix and the same seed would
-  # no longer give the same model. So: no contraction to FMA outside Eigen's own kernels, and an exact vector
-  # square root (EIGEN_FAST_MATH=0: not AVX's approximate rsqrt and a Newton step) in Adam's step, and every
-  # product on Eigen's GEMM or GEMV kernels, never its coefficient-wise path for small sizes (peeled alike).
-  target_compile_definitions(ompl_dqn_kernels_avx2 PRIVATE OMPL_DQN_KERNELS_AVX2 OMPL_DQN_KERNELS_NAME="avx2"
-                                                           EIGEN_FAST_MATH=0 EIGEN_GEMM_TO_COEFFBASED_THRESHOLD=1)
-  target_compile_options(ompl_dqn_kernels_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off)
-  target_link_options(ompl_dqn_kernels_avx2 PRIVATE
-                      "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/KernelsAvx2.map")
-  target_link_libraries(ompl_dqn_kernels_avx2 PRIVATE Eigen3::Eigen $<BUILD_INTERFACE:ompl_dqn_warnings>)
-  install(TARGETS ompl_dqn_kernels_avx2 EXPORT ompl_dqnTargets
+# gradient, Adam) come again for AVX2 + FMA and for AVX-512, each in a shared library of its own, chosen at run
+# time. Each its own library, symbols hidden and only its table exported (a version script): Eigen's templates
+# instantiated for AVX2 or AVX-512 there are never merged with the portable library's by the linker.
+function(ompl_dqn_kernels isa)
+  set(target ompl_dqn_kernels_${isa})
+  add_library(${target} SHARED src/Kernels.cpp)
+  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                             EXPORT_NAME kernels_${isa})
+  # Eigen does an unaligned map's first elements (up to its address mod the vector width) one by one and the
+  # rest in vectors; both must round alike, or a result would depend on where the heap put the matrix and the
+  # same seed would no longer give the same model. So: no contraction to FMA outside Eigen's own kernels, an
+  # exact vector square root (EIGEN_FAST_MATH=0: not the approximate rsqrt and a Newton step) in Adam's step,
+  # and every product on Eigen's GEMM or GEMV kernels, never its coefficient-wise path for small sizes.
+  string(TOUPPER ${isa} ISA)
+  target_compile_definitions(${target} PRIVATE OMPL_DQN_KERNELS_EXPORT=${target} OMPL_DQN_KERNELS_NAME="${isa}"
+                                               EIGEN_FAST_MATH=0 EIGEN_GEMM_TO_COEFFBASED_THRESHOLD=1)
+  target_compile_options(${target} PRIVATE ${ARGN} -ffp-contract=off)
+  set(map ${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
+  file(WRITE ${map} "/* ${target} exports its table and nothing else. */\n{\n  global: ${target};\n  local: *;\n};\n")
+  target_link_options(${target} PRIVATE "LINKER:--version-script=${map}")
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${map})
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen $<BUILD_INTERFACE:ompl_dqn_warnings>)
+  install(TARGETS ${target} EXPORT ompl_dqnTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  target_link_libraries(ompl_dqn_learning PRIVATE ompl_dqn_kernels_avx2)
-  target_compile_definitions(ompl_dqn_learning PRIVATE OMPL_DQN_AVX2_KERNELS)
+  target_link_libraries(ompl_dqn_learning PRIVATE ${target})
+  target_compile_definitions(ompl_dqn_learning PRIVATE OMPL_DQN_${ISA}_KERNELS)
+endfunction()
+if(NOT OMPL_DQN_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  ompl_dqn_kernels(avx2 -mavx2 -mfma)
+  ompl_dqn_kernels(avx512 -mavx2 -mfma -mavx512f -mavx512cd -mavx512bw -mavx512dq -mavx512vl)
 endif()
 # The int8 forward pass's kernels (portable and AVX2) do the same IEEE operations in the same order: no fused
 # multiply-add contraction, so that their outputs agree bit for bit on every build.

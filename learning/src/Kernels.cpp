@@ -1,7 +1,8 @@
-// The bodies of the learner's hot kernels (Kernels.h), compiled twice: into ompl_dqn_learning with the
-// library's flags (builtIn()), and into ompl_dqn_kernels_avx2 with -mavx2 -mfma (OMPL_DQN_KERNELS_AVX2
-// defined; its one exported symbol is the C function ompl_dqn_kernels_avx2, see KernelsAvx2.map). The
-// expressions are those Mlp and Adam used inline before, so the built-in table computes what they computed.
+// The bodies of the learner's hot kernels (Kernels.h), compiled into ompl_dqn_learning with the library's
+// flags (builtIn()), and in the default build on x86-64 again into ompl_dqn_kernels_avx2 (-mavx2 -mfma) and
+// ompl_dqn_kernels_avx512 (AVX-512 F/CD/BW/DQ/VL as well), OMPL_DQN_KERNELS_EXPORT naming each one's only
+// exported symbol (see KernelsIsa.map.in). The expressions are those Mlp and Adam used inline before, so the
+// built-in table computes what they computed.
 #include "Kernels.h"
 
 #include <Eigen/Core>
@@ -45,15 +46,16 @@ constexpr Table kTable{gemm, reluGrad, adam, OMPL_DQN_KERNELS_NAME};
 
 }  // namespace
 
-#ifndef OMPL_DQN_KERNELS_AVX2
+#ifndef OMPL_DQN_KERNELS_EXPORT
 const Table& builtIn() { return kTable; }
 #endif
 
 }  // namespace ompl_dqn::learning::kernels
 
-#ifdef OMPL_DQN_KERNELS_AVX2
+#ifdef OMPL_DQN_KERNELS_EXPORT
+// The table's one exported symbol: ompl_dqn_kernels_avx2 or ompl_dqn_kernels_avx512 (learning/CMakeLists.txt).
 extern "C" __attribute__((visibility("default"))) const ompl_dqn::learning::kernels::Table*
-ompl_dqn_kernels_avx2() {
+OMPL_DQN_KERNELS_EXPORT() {
   return &ompl_dqn::learning::kernels::kTable;
 }
 #endif

@@ -4,12 +4,14 @@
 // can come from a library compiled for another instruction set.
 //
 // Kernels.cpp holds their bodies (Eigen on maps of the pointers). The library compiles it with its own flags
-// (the portable table, or -march=native with OMPL_DQN_NATIVE); a build for any x86-64 compiles it a second
-// time into the shared library ompl_dqn_kernels_avx2 with -mavx2 -mfma, every symbol but its table local to
-// it (so that no AVX2 instantiation of an Eigen or standard template can stand in for the library's own).
-// KernelDispatch.cpp chooses the table once: AVX2 where the CPU has AVX2 and FMA, the portable one otherwise.
+// (the portable table, or -march=native with OMPL_DQN_NATIVE); a build for any x86-64 compiles it again into
+// the shared libraries ompl_dqn_kernels_avx2 (-mavx2 -mfma) and ompl_dqn_kernels_avx512 (AVX-512 as well),
+// every symbol but their table local to them (so that no AVX2 or AVX-512 instantiation of an Eigen or
+// standard template can stand in for the library's own). KernelDispatch.cpp chooses the table once: the
+// widest the CPU runs, or the one the environment variable OMPL_DQN_KERNELS names (portable, avx2, avx512).
 
 #include <cstddef>
+#include <vector>
 
 namespace ompl_dqn::learning::kernels {
 
@@ -24,12 +26,14 @@ struct Table {
   /// One Adam step on n parameters: m = b1 m + (1 - b1) g, v = b2 v + (1 - b2) g^2, p -= lr m / (sqrt(v) +
   /// eps).
   void (*adam)(long n, float* p, float* m, float* v, const float* g, float b1, float b2, float lr, float eps);
-  /// What the table was compiled for: "portable", "native" or "avx2".
+  /// What the table was compiled for: "portable", "native", "avx2" or "avx512".
   const char* name;
 };
 
 /// The table compiled with the library's flags.
 const Table& builtIn();
+/// The tables this build has and this CPU runs, widest first, the built-in one last.
+std::vector<const Table*> available();
 /// The table in use: chosen once, on the first call (see the file comment).
 const Table& active();
 

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# valgrind's callgrind runs the default build (no instruction it does not know, as AVX-512 would be): a short
-# plan with the shipped default model on a 20 x 20 paper world under callgrind exits 0, writes its profile,
-# and prints the same plan and draws the same path as the run without valgrind. Skipped (exit 77) where
-# valgrind is not installed.
+# valgrind's callgrind runs the default build (no instruction it does not know, as -march=native's AVX-512
+# would be): a short plan with the shipped default model on a 20 x 20 paper world under callgrind exits 0,
+# writes its profile, and prints the same plan and draws the same path as the run without valgrind. Skipped
+# (exit 77) where valgrind is not installed.
 set -u
 bin="$1"
 command -v valgrind >/dev/null || { echo "valgrind is not installed: skipped"; exit 77; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 plan=(plan --random 40 --seed 3 --fallback search --time 60 --png "$tmp/path.png")
+# valgrind's CPU has no AVX-512: both runs take the AVX2 kernels (the portable ones where the CPU lacks AVX2),
+# so that they compute the same sums.
+if grep -qw avx2 /proc/cpuinfo 2>/dev/null; then export OMPL_DQN_KERNELS=avx2; else export OMPL_DQN_KERNELS=portable; fi
 fails=0
 fail() { echo "FAIL: $1"; fails=$((fails + 1)); }
 

@@ -1,10 +1,11 @@
-// The learner's hot kernels (learning/src/Kernels.h): the table in use (AVX2 + FMA where the default build
-// runs on a CPU that has them) and the table built with the library's flags both compute the products, the
+// The learner's hot kernels (learning/src/Kernels.h): every table this build has and this CPU runs (AVX-512,
+// AVX2 + FMA, the one built with the library's flags) computes the products, the
 // ReLU's gradient and Adam's step of a plain double-precision loop, within float rounding.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -22,19 +23,32 @@ std::vector<float> randomValues(std::size_t n, std::mt19937_64& rng) {
   return v;
 }
 
-const kernels::Table* const kTables[] = {&kernels::builtIn(), &kernels::active()};
+const std::vector<const kernels::Table*> kTables = kernels::available();
 
 }  // namespace
 
-TEST(Kernels, TheTableInUseIsTheBuiltInOneOrAvx2OnACpuThatHasIt) {
-  const std::string name = kernels::active().name;
-  if (name == "avx2") {
+TEST(Kernels, TheTableInUseIsTheWidestTheCpuRunsUnlessTheEnvironmentNamesAnother) {
+  ASSERT_FALSE(kTables.empty());
+  EXPECT_EQ(kTables.back(), &kernels::builtIn());
+  // OMPL_DQN_KERNELS names the table; one this build and CPU do not run leaves the widest (with a warning).
+  const char* wanted = std::getenv("OMPL_DQN_KERNELS");
+  const kernels::Table* expected = kTables.front();
+  for (const kernels::Table* t : kTables)
+    if (wanted != nullptr && std::string(wanted) == t->name) expected = t;
+  EXPECT_EQ(&kernels::active(), expected);
+  for (const kernels::Table* t : kTables) {
+    const std::string name = t->name;
 #if defined(__x86_64__)
-    EXPECT_TRUE(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+    if (name == "avx2" || name == "avx512") {
+      EXPECT_TRUE(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+    }
+    if (name == "avx512") {
+      EXPECT_TRUE(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw"));
+    }
 #endif
-    EXPECT_STREQ(kernels::builtIn().name, "portable");
-  } else {
-    EXPECT_EQ(&kernels::active(), &kernels::builtIn());
+    if (t != &kernels::builtIn()) {
+      EXPECT_STREQ(kernels::builtIn().name, "portable") << name;
+    }
   }
 }
 
