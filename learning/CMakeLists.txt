@@ -49,13 +49,13 @@ function(ompl_dqn_kernels isa)
                                              EXPORT_NAME kernels_${isa})
   # Eigen does an unaligned map's first elements (up to its address mod the vector width) one by one and the
   # rest in vectors; both must round alike, or a result would depend on where the heap put the matrix and the
-  # same seed would no longer give the same model. So: no contraction to FMA outside Eigen's own kernels, an
-  # exact vector square root (EIGEN_FAST_MATH=0: not the approximate rsqrt and a Newton step) in Adam's step,
-  # and every product on Eigen's GEMM or GEMV kernels, never its coefficient-wise path for small sizes.
+  # same seed would no longer give the same model. So: no contraction to FMA outside Eigen's own kernels (set
+  # on the source below, for every build of it), no approximate vector square root (EIGEN_FAST_MATH=0), and
+  # every product on Eigen's GEMM or GEMV kernels, never its coefficient-wise path for small sizes.
   string(TOUPPER ${isa} ISA)
   target_compile_definitions(${target} PRIVATE OMPL_DQN_KERNELS_EXPORT=${target} OMPL_DQN_KERNELS_NAME="${isa}"
                                                EIGEN_FAST_MATH=0 EIGEN_GEMM_TO_COEFFBASED_THRESHOLD=1)
-  target_compile_options(${target} PRIVATE ${ARGN} -ffp-contract=off)
+  target_compile_options(${target} PRIVATE ${ARGN})
   set(map ${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
   file(WRITE ${map} "/* ${target} exports its table and nothing else. */\n{\n  global: ${target};\n  local: *;\n};\n")
   target_link_options(${target} PRIVATE "LINKER:--version-script=${map}")
@@ -67,6 +67,9 @@ function(ompl_dqn_kernels isa)
   target_link_libraries(ompl_dqn_learning PRIVATE ${target})
   target_compile_definitions(ompl_dqn_learning PRIVATE OMPL_DQN_${ISA}_KERNELS)
 endfunction()
+# Every build of the kernels: no FMA contraction (a vector body and its scalar tail round alike) and no errno
+# from sqrt, so that Adam's square root vectorizes exactly.
+set_source_files_properties(src/Kernels.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 if(NOT OMPL_DQN_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   ompl_dqn_kernels(avx2 -mavx2 -mfma)
   ompl_dqn_kernels(avx512 -mavx2 -mfma -mavx512f -mavx512cd -mavx512bw -mavx512dq -mavx512vl)

@@ -5,6 +5,8 @@
 // built-in table computes what they computed.
 #include "Kernels.h"
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace ompl_dqn::learning::kernels {
@@ -34,12 +36,17 @@ void reluGrad(long n, const float* activation, const float* grad, float* out) {
   Array(out, n) = (ConstArray(activation, n) > 0.0f).select(ConstArray(grad, n), 0.0f);
 }
 
+// A plain loop, not an Eigen expression: Eigen vectorizes a float square root only with EIGEN_FAST_MATH (an
+// approximate one), so the exact one the kernel libraries need ran a lane at a time. The compiler vectorizes
+// this loop (Kernels.cpp is built with -fno-math-errno) with the exact square root of every lane, and its
+// scalar tail rounds as its vector body does.
 void adam(long n, float* p, float* m, float* v, const float* g, float b1, float b2, float lr, float eps) {
-  Array M(m, n), V(v, n);
-  const ConstArray G(g, n);
-  M = b1 * M + (1.0f - b1) * G;
-  V = b2 * V + (1.0f - b2) * G * G;
-  Array(p, n) -= lr * M / (V.sqrt() + eps);
+  const float a1 = 1.0f - b1, a2 = 1.0f - b2;
+  for (long i = 0; i < n; ++i) {
+    m[i] = b1 * m[i] + a1 * g[i];
+    v[i] = b2 * v[i] + a2 * g[i] * g[i];
+    p[i] -= lr * m[i] / (std::sqrt(v[i]) + eps);
+  }
 }
 
 constexpr Table kTable{gemm, reluGrad, adam, OMPL_DQN_KERNELS_NAME};
