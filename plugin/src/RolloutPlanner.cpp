@@ -10,23 +10,12 @@
 
 #include "CheckedParam.h"
 #include "QueryEndpoints.h"
+#include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 
 namespace ompl_dqn::plugin {
 
 namespace ob = ompl::base;
-
-namespace {
-
-// Length in cells of a path of 8-connected moves.
-double cellPathLength(const std::vector<maps::Cell>& path) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    length += (path[i].x != path[i - 1].x && path[i].y != path[i - 1].y) ? maps::kSqrt2 : 1.0;
-  return length;
-}
-
-}  // namespace
 
 RolloutPlanner::RolloutPlanner(const ob::SpaceInformationPtr& si, const std::string& name)
     : ob::Planner(si, name) {
@@ -190,7 +179,7 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   for (int attempt = 0; attempt < 32; ++attempt) {
     last_ = learning::rollout(grid, sc, gc, scored, options, [&] { return ptc(); });
     if (!last_.reached) break;
-    rolloutLength_ = cellPathLength(last_.path) * grid.resolution();
+    rolloutLength_ = learning::pathLength(last_.path) * grid.resolution();
     if (shortenBand_ > 0) {
       maps::SearchResult shorter = search_.astarWithin(grid, last_.path, shortenBand_, [&] { return ptc(); });
       if (shorter.solved()) last_.path = std::move(shorter.path);
