@@ -145,11 +145,12 @@ void rolloutSteps(benchmark::State& state, const Policy& policy,
   RolloutOptions options = plannerSafeguards();
   options.tieFrame = policy.tieFrame();
   const ActionScorer scorer = policy.scorer();
+  RolloutWorkspace workspace;  // as the planner keeps it from solve to solve
   std::size_t i = 0;
   double steps = 0.0;
   for (auto _ : state) {
     const maps::RandomWorld& w = worlds[i++ % worlds.size()];
-    const RolloutResult r = rollout(w.grid, w.start, w.goal, scorer, options);
+    const RolloutResult r = rollout(w.grid, w.start, w.goal, scorer, options, {}, workspace);
     steps += r.steps;
     benchmark::DoNotOptimize(r.path.data());
   }
@@ -165,8 +166,8 @@ void plannerRollout(benchmark::State& state) {
 }
 
 // The same rollout on side x side worlds at 15 % obstacles, corner to corner (4 solvable worlds): the time
-// per step must not grow with the map (no per-step allocation, no O(map) work per step; the rollout's visit
-// counts, O(map), are set up once per rollout and counted in).
+// per step must not grow with the map (no per-step allocation, no O(map) work per step or per rollout: the
+// visit counts are the workspace's, reset cell by cell).
 void plannerRolloutLarge(benchmark::State& state) {
   const int side = static_cast<int>(state.range(0));
   maps::RandomWorldOptions o;

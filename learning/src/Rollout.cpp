@@ -12,6 +12,8 @@ namespace ompl_dqn::learning {
 
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 double euclid(maps::Cell a, maps::Cell b) { return std::hypot(double(a.x - b.x), double(a.y - b.y)); }
 
 std::int64_t squaredDistance(maps::Cell a, maps::Cell b) {
@@ -68,9 +70,13 @@ maps::Cell moved(maps::Cell c, int a) { return {c.x + maps::kMoveDx[a], c.y + ma
 // Weighted A* from the start, f = g + w h (octile h), equal f broken by the policy: the rank of the move
 // that reached the node in its parent's scores (0: the scorer's first choice), then the earlier push.
 // Closed cells are not reopened; with the consistent octile h the path is at most w times optimal.
+// \p noVisits: all zero. \p g, \p parent, \p closed: the grid's size, +infinity, -1 and 0; the cells whose g
+// the search sets are appended to \p touched, for the caller to reset.
 bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
                     const ActionScorer& score, const RolloutOptions& options,
-                    const std::function<bool()>& stop, RolloutResult& r) {
+                    const std::function<bool()>& stop, const std::vector<std::uint16_t>& noVisits,
+                    std::vector<double>& g, std::vector<std::int64_t>& parent,
+                    std::vector<std::uint8_t>& closed, std::vector<std::size_t>& touched, RolloutResult& r) {
   struct Entry {
     double f;
     int rank;
@@ -82,16 +88,12 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
     if (a.rank != b.rank) return a.rank > b.rank;
     return a.order > b.order;
   };
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const double w = options.fallbackWeight;
-  const std::vector<std::uint16_t> noVisits(grid.size(), 0);
-  std::vector<double> g(grid.size(), kInf);
-  std::vector<std::int64_t> parent(grid.size(), -1);
-  std::vector<std::uint8_t> closed(grid.size(), 0);
   std::vector<Entry> open;
   std::uint64_t pushes = 0;
   const std::size_t s = grid.index(start.x, start.y), t = grid.index(goal.x, goal.y);
   g[s] = 0.0;
+  touched.push_back(s);
   open.push_back({w * maps::octileDistance(start, goal), 0, pushes++, s});
   float scores[kActions];
   while (!open.empty()) {
@@ -116,6 +118,7 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
       const std::size_t ni = grid.index(n.x, n.y);
       const double ng = g[e.index] + ((a & 1) ? maps::kSqrt2 : 1.0);
       if (closed[ni] || ng >= g[ni]) continue;
+      if (g[ni] == kInf) touched.push_back(ni);
       g[ni] = ng;
       parent[ni] = static_cast<std::int64_t>(e.index);
       open.push_back({ng + w * maps::octileDistance(n, goal), k, pushes++, ni});
@@ -137,9 +140,28 @@ void greedyDistanceScores(const maps::OccupancyGrid&, maps::Cell agent, maps::Ce
   for (int a = 0; a < kActions; ++a) scores[a] = static_cast<float>(-euclid(moved(agent, a), goal));
 }
 
+void RolloutWorkspace::reserve(std::size_t cells, bool fallback) {
+  if (visits_.size() < cells) visits_.resize(cells, 0);
+  if (fallback) reserveSearch(cells);
+}
+
+void RolloutWorkspace::reserveSearch(std::size_t cells) {
+  if (g_.size() >= cells) return;
+  g_.resize(cells, kInf);
+  parent_.resize(cells, -1);
+  closed_.resize(cells, 0);
+}
+
 RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
                       const ActionScorer& score, const RolloutOptions& options,
                       const std::function<bool()>& stop) {
+  RolloutWorkspace workspace;
+  return rollout(grid, start, goal, score, options, stop, workspace);
+}
+
+RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
+                      const ActionScorer& score, const RolloutOptions& options,
+                      const std::function<bool()>& stop, RolloutWorkspace& workspace) {
   RolloutResult r;
   r.path.push_back(start);
   r.closest = start;
@@ -148,8 +170,28 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
     return r;
   }
   const int maxSteps = options.maxSteps > 0 ? options.maxSteps : 4 * (grid.width() + grid.height());
-  std::vector<std::uint16_t> visits(grid.size(), 0);
+  // The scorers read visits.size() as the grid's: a workspace sized for a larger grid lends a vector of
+  // this grid's size (the cells beyond it are 0, so shrinking and growing again keeps the invariant).
+  std::vector<std::uint16_t>& visits = workspace.visits_;
+  visits.resize(grid.size(), 0);
+  // Whatever ends the rollout (a return, the stop, a scorer that throws), the cells it visited go back to 0
+  // and the fallback's cells to their unset state, so that the workspace is ready for the next rollout.
+  struct Reset {
+    RolloutWorkspace& w;
+    ~Reset() {
+      for (const std::size_t i : w.visited_) w.visits_[i] = 0;
+      w.visited_.clear();
+      for (const std::size_t i : w.touched_) {
+        w.g_[i] = kInf;
+        w.parent_[i] = -1;
+        w.closed_[i] = 0;
+      }
+      w.touched_.clear();
+    }
+  } reset{workspace};
+  std::vector<std::size_t>& visited = workspace.visited_;
   visits[grid.index(start.x, start.y)] = 1;
+  visited.push_back(grid.index(start.x, start.y));
   maps::Cell agent = start;
   float scores[kActions];
   const double budget = options.fallback && options.detourLimit > 0.0
@@ -191,8 +233,10 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
     }
     agent = moved(agent, chosen);
     length += (chosen & 1) ? maps::kSqrt2 : 1.0;
-    std::uint16_t& v = visits[grid.index(agent.x, agent.y)];
+    const std::size_t i = grid.index(agent.x, agent.y);
+    std::uint16_t& v = visits[i];
     if (v > 0) ++r.revisits;
+    if (v == 0) visited.push_back(i);
     if (v < 65535) ++v;
     r.path.push_back(agent);
     if (squaredDistance(agent, goal) < squaredDistance(r.closest, goal)) r.closest = agent;
@@ -208,7 +252,11 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
   if (options.fallback && !r.stopped) {
     r.fallbackUsed = true;
     std::vector<maps::Cell> greedyPath = r.path;
-    if (fallbackSearch(grid, start, goal, score, options, stop, r)) {
+    for (const std::size_t i : visited) visits[i] = 0;  // the fallback sees no visits
+    visited.clear();
+    workspace.reserveSearch(grid.size());
+    if (fallbackSearch(grid, start, goal, score, options, stop, visits, workspace.g_, workspace.parent_,
+                       workspace.closed_, workspace.touched_, r)) {
       r.reached = true;
       r.closest = goal;
     } else {

@@ -79,10 +79,12 @@ void RolloutPlanner::setup() {
   const auto* space = dynamic_cast<const ob::RealVectorStateSpace*>(si_->getStateSpace().get());
   if (space == nullptr || space->getDimension() != 2)
     throw ompl::Exception(getName(), "needs a 2D RealVectorStateSpace");
-  // The shortening's buffers are sized here, outside the time limit (a grid from a foreign checker grows
-  // them in its first solve).
-  if (shortenBand_ > 0)
-    if (const GridStateValidityChecker* c = gridChecker(*si_)) search_.reserve(c->grid());
+  // The rollout's, the fallback's and the shortening's buffers are sized here, outside the time limit (a
+  // grid from a foreign checker grows them in its first solve).
+  if (const GridStateValidityChecker* c = gridChecker(*si_)) {
+    workspace_.reserve(c->grid().size(), options_.fallback);
+    if (shortenBand_ > 0) search_.reserve(c->grid());
+  }
 }
 
 void RolloutPlanner::clear() {
@@ -177,7 +179,7 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   options.tieFrame = tieFrame();
   // With a foreign checker a move between valid cell centres can still be invalid: block its cell and retry.
   for (int attempt = 0; attempt < 32; ++attempt) {
-    last_ = learning::rollout(grid, sc, gc, scored, options, [&] { return ptc(); });
+    last_ = learning::rollout(grid, sc, gc, scored, options, [&] { return ptc(); }, workspace_);
     if (!last_.reached) break;
     rolloutLength_ = learning::pathLength(last_.path) * grid.resolution();
     if (shortenBand_ > 0) {

@@ -1,13 +1,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "../HandGrid.h"
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/Rollout.h"
+#include "ompl_dqn/learning/WindowSearch.h"
 #include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
@@ -310,4 +313,58 @@ TEST(Rollout, StopsWhenAsked) {
   EXPECT_TRUE(r.stopped);
   EXPECT_FALSE(r.reached);
   EXPECT_EQ(r.steps, 0);
+}
+
+TEST(Rollout, AWorkspaceKeptFromRolloutToRolloutGivesWhatFreshBuffersGive) {
+  // One workspace through rollouts on grids of three sizes (growing and shrinking), with the fallback, with a
+  // rollout stopped halfway and one whose scorer throws between them: every result equals the rollout's with
+  // buffers of its own. The scorer charges visited cells (GridWindow's penalty form), so a visit count left
+  // over from an earlier rollout, or a fallback cell left set, would change the moves or the search.
+  maps::Rng rng(21);
+  RolloutWorkspace workspace;
+  RolloutOptions o;
+  o.fallback = true;
+  WindowSearchScorer window(4, 0.5);
+  const ActionScorer score = [&](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell b,
+                                 const std::vector<std::uint16_t>& visits, float s[kActions]) {
+    ASSERT_EQ(visits.size(), g.size());
+    window(g, a, b, visits, s);
+  };
+  int fallbacks = 0, compared = 0;
+  for (int i = 0; i < 60; ++i) {
+    maps::RandomWorldOptions wo;
+    wo.width = wo.height = std::array<int, 3>{32, 48, 20}[i % 3];
+    wo.obstacles = wo.width * wo.height * 3 / 10;
+    const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
+    const auto [a, b] = freePair(w.grid, rng);
+    if (i % 10 == 4) {  // stopped after 5 scores, its visits and its fallback's cells left behind
+      int calls = 0;
+      const RolloutResult s = rollout(w.grid, a, b, score, o, [&] { return ++calls > 5; }, workspace);
+      EXPECT_TRUE(s.stopped || s.reached);
+      continue;
+    }
+    if (i % 10 == 7) {  // a scorer that throws after 5 moves
+      int calls = 0;
+      const ActionScorer throwing = [&](const maps::OccupancyGrid& g, maps::Cell p, maps::Cell q,
+                                        const std::vector<std::uint16_t>& v, float s[kActions]) {
+        if (++calls > 5) throw std::runtime_error("scorer");
+        score(g, p, q, v, s);
+      };
+      EXPECT_THROW(rollout(w.grid, a, b, throwing, o, {}, workspace), std::runtime_error);
+      continue;
+    }
+    const RolloutResult fresh = rollout(w.grid, a, b, score, o);
+    const RolloutResult kept = rollout(w.grid, a, b, score, o, {}, workspace);
+    ++compared;
+    fallbacks += fresh.fallbackUsed;
+    EXPECT_EQ(kept.path, fresh.path) << "rollout " << i;
+    EXPECT_EQ(kept.reached, fresh.reached) << "rollout " << i;
+    EXPECT_EQ(kept.steps, fresh.steps) << "rollout " << i;
+    EXPECT_EQ(kept.revisits, fresh.revisits) << "rollout " << i;
+    EXPECT_EQ(kept.fallbackUsed, fresh.fallbackUsed) << "rollout " << i;
+    EXPECT_EQ(kept.expansions, fresh.expansions) << "rollout " << i;
+    EXPECT_EQ(kept.closest, fresh.closest) << "rollout " << i;
+  }
+  EXPECT_EQ(compared, 48);
+  EXPECT_GT(fallbacks, 5);  // the fallback's buffers were reused too
 }

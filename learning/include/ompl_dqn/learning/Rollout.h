@@ -2,6 +2,8 @@
 /// \file Rollout.h
 /// \brief A policy rolled out cell by cell on a grid, with the safeguards of DQNPlanner and GridGreedy.
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -58,8 +60,35 @@ struct RolloutResult {
   maps::Cell closest;         ///< The visited cell nearest the goal (Euclidean).
 };
 
+/// \brief The buffers of a rollout, the size of the grid, kept from one rollout to the next so that a rollout
+/// costs what its path and its fallback's expansions cost, not what the map's size does: the visit counts
+/// (all zero between rollouts: a rollout resets the cells it visited) and the fallback search's per-cell
+/// state (reset through the list of the cells it touched).
+class RolloutWorkspace {
+ public:
+  /// \brief Sizes the buffers for grids of \p cells cells, the fallback's too when \p fallback (a rollout on
+  /// a larger grid grows them, the fallback's when it runs).
+  void reserve(std::size_t cells, bool fallback);
+
+ private:
+  void reserveSearch(std::size_t cells);
+  friend RolloutResult rollout(const maps::OccupancyGrid&, maps::Cell, maps::Cell, const ActionScorer&,
+                               const RolloutOptions&, const std::function<bool()>&, RolloutWorkspace&);
+  std::vector<std::uint16_t> visits_;  // all zero outside a rollout
+  std::vector<std::size_t> visited_;   // the cells whose visits_ the rollout set
+  std::vector<double> g_;              // the fallback's path costs, +infinity outside its search
+  std::vector<std::int64_t> parent_;   // and parents
+  std::vector<std::uint8_t> closed_;   // and closed flags, 0 outside its search
+  std::vector<std::size_t> touched_;   // the cells whose g_ the search set
+};
+
 /// \brief Rolls \p score out from \p start towards \p goal on \p grid (start and goal must be free).
-/// \p stop is polled every step and every fallback expansion.
+/// \p stop is polled every step and every fallback expansion. The buffers are \p workspace's.
+RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
+                      const ActionScorer& score, const RolloutOptions& options,
+                      const std::function<bool()>& stop, RolloutWorkspace& workspace);
+
+/// \brief The same with buffers of its own (allocated for this rollout: O(map) work).
 RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
                       const ActionScorer& score, const RolloutOptions& options,
                       const std::function<bool()>& stop = {});
