@@ -50,6 +50,7 @@ double percentile(std::vector<double> v, double q) {
 // The octants' success rates as "lo-hi %": reached[o] of total[o] queries.
 std::string octantSpread(const double reached[8], const double total[8]) {
   double lo = 1.0, hi = 0.0;
+  if (std::all_of(total, total + 8, [](double t) { return t <= 0.0; })) return "–";  // --symmetries 0
   for (int o = 0; o < 8; ++o)
     if (total[o] > 0) {
       const double r = reached[o] / total[o];
@@ -75,12 +76,32 @@ void countInOctants(int dx, int dy, bool reached, double reachedIn[8], double to
     }
 }
 
+// The paired difference of two policies' successes on the same queries, in points, with its 95 % interval
+// (normal approximation of the mean of the per-query differences, each -1, 0 or 1), as "+1.2 [-0.3, +2.7]".
+std::string pairedDifference(const std::vector<char>& a, const std::vector<char>& b) {
+  const double n = static_cast<double>(a.size());
+  double sum = 0.0, squares = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double d = static_cast<double>(a[i]) - static_cast<double>(b[i]);
+    sum += d;
+    squares += d * d;
+  }
+  const double mean = sum / n;
+  const double variance = n > 1 ? (squares - n * mean * mean) / (n - 1) : 0.0;
+  const double half = 1.96 * std::sqrt(std::max(0.0, variance) / n);
+  char text[64];
+  std::snprintf(text, sizeof text, "%+.1f [%+.1f, %+.1f]", 100.0 * mean, 100.0 * (mean - half),
+                100.0 * (mean + half));
+  return text;
+}
+
 // One row per policy on a query set: success with safeguards, its spread over the 8 octants of the goal's
 // direction (the drawn queries, then the same queries under all 8 symmetries of the grid, so that every
 // octant holds every query, turned into it), and the complete mode's median and 95th-percentile length /
-// optimal.
+// optimal. The first \p controls policies are the controls; each other policy's row also holds its paired
+// difference to the control that succeeds most often on the set, query by query.
 void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& worlds,
-               const std::vector<TestedPolicy>& policies) {
+               const std::vector<TestedPolicy>& policies, std::size_t controls) {
   // The first --symmetries worlds, world k under symmetry s at 8 k + s.
   const std::size_t turnedWorlds = std::min(worlds.size(), static_cast<std::size_t>(symmetryQueries));
   std::vector<maps::RandomWorld> turned;
@@ -92,38 +113,59 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
       turned.push_back({transformGrid(w.grid, s), transformCell(s, w.start, width, height),
                         transformCell(s, w.goal, width, height)});
     }
-  for (const TestedPolicy& p : policies) {
+  std::vector<char> bestControl;  // per query: whether the most successful control reached the goal
+  int bestControlSuccesses = -1;
+  std::string bestControlName;
+  for (std::size_t k = 0; k < policies.size(); ++k) {
+    const TestedPolicy& p = policies[k];
     double reached[8] = {0}, total[8] = {0}, turnedReached[8] = {0}, turnedTotal[8] = {0};
     int successes = 0;
     const auto run = [&](const maps::RandomWorld& w) {
       return rollout(w.grid, w.start, w.goal, p.score, p.with(plannerSafeguards())).reached;
     };
+    std::vector<char> success;
+    success.reserve(worlds.size());
     for (const maps::RandomWorld& w : worlds) {
       const bool ok = run(w);
       countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, ok, reached, total);
       successes += ok;
+      success.push_back(ok);
+    }
+    std::string versus = "–";
+    if (k < controls && successes > bestControlSuccesses) {
+      bestControlSuccesses = successes;
+      bestControl = success;
+      bestControlName = p.name;
+    } else if (k >= controls && !bestControl.empty()) {
+      versus = pairedDifference(success, bestControl) + " vs " + bestControlName;
     }
     for (const maps::RandomWorld& w : turned)
       countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, run(w), turnedReached, turnedTotal);
     RolloutOptions fb = p.with(plannerSafeguards());
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
-    std::printf("| %s | %s | %.1f %% | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
-                100.0 * successes / static_cast<double>(worlds.size()), octantSpread(reached, total).c_str(),
-                octantSpread(turnedReached, turnedTotal).c_str(), 100.0 * complete.successRate(),
-                complete.medianLengthRatio(), percentile(complete.lengthRatios, 0.95));
+    std::printf("| %s | %s | %.1f %% | %s | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(),
+                p.name.c_str(), 100.0 * successes / static_cast<double>(worlds.size()), versus.c_str(),
+                octantSpread(reached, total).c_str(), octantSpread(turnedReached, turnedTotal).c_str(),
+                100.0 * complete.successRate(), complete.medianLengthRatio(),
+                percentile(complete.lengthRatios, 0.95));
     std::fflush(stdout);
   }
 }
 
 const char* kQueryHeader =
-    "| set | policy | with safeguards | octant min-max | 8 symmetries: octant min-max | complete mode | "
-    "median length / optimal | 95th percentile |\n|---|---|---|---|---|---|---|---|\n";
+    "| set | policy | with safeguards | minus the best control, points [95 % interval] | octant min-max | "
+    "8 symmetries: octant min-max | complete mode | median length / optimal | 95th percentile "
+    "|\n|---|---|---|---|---|---|---|---|---|\n";
 
 // What the columns of kQueryHeader hold.
 void printQueryLegend() {
   std::printf(
-      "Octant min-max: the drawn queries grouped by the octant of the goal's direction. 8 symmetries: the "
+      "Minus the best control: the policy's success with safeguards minus that of the control (GridGreedy, "
+      "GridWindow or its penalty form) that succeeds most often on the set, query by query, with the 95 %% "
+      "interval of that paired difference (normal approximation); above every control where the interval "
+      "lies above 0. Octant min-max: the drawn queries grouped by the octant of the goal's direction. 8 "
+      "symmetries: the "
       "first %d queries of the set under each of the grid's 8 rotations and reflections, so that every "
       "octant "
       "holds every one of them once (a query on an octant's border counts half in each of its two "
@@ -204,6 +246,7 @@ int main(int argc, char** argv) {
   encoders.reserve(loaded.size());
   agents.reserve(loaded.size());
   std::vector<TestedPolicy> policies = controlPolicies();
+  const std::size_t controls = policies.size();
   for (std::size_t k = 0; k < loaded.size(); ++k) {
     encoders.emplace_back(loaded[k].encoder);
     agents.emplace_back(loaded[k].network, AgentConfig{});
@@ -237,7 +280,7 @@ int main(int argc, char** argv) {
   for (int side : sides)
     for (maps::MapFamily family : maps::allMapFamilies()) {
       const std::vector<maps::RandomWorld> worlds = familyTestQueries(family, side, count, testSeed);
-      queryRows(maps::mapFamilyName(family) + " " + std::to_string(side), worlds, policies);
+      queryRows(maps::mapFamilyName(family) + " " + std::to_string(side), worlds, policies, controls);
     }
 
   const std::string geb = maps::findGeb079();
@@ -264,6 +307,6 @@ int main(int argc, char** argv) {
       "%llu)\n\n",
       kGeb079Zmin, kGeb079Zmax, static_cast<unsigned long long>(testSeed));
   std::printf("%s", kQueryHeader);
-  queryRows("geb079", pairs, policies);
+  queryRows("geb079", pairs, policies, controls);
   return 0;
 }
