@@ -26,7 +26,7 @@ class CheckedParam : public ompl::base::SpecificParam<T> {
       return true;
     } catch (const ompl::Exception& e) {
       OMPL_ERROR("parameter '%s' refuses '%s': %s", this->name_.c_str(), value.c_str(), e.what());
-    } catch (const std::invalid_argument&) {
+    } catch (const std::exception&) {  // the conversion: std::invalid_argument, or OMPL's std::runtime_error
       OMPL_ERROR("parameter '%s': '%s' is not a value of its type", this->name_.c_str(), value.c_str());
     }
     return false;

@@ -200,6 +200,10 @@ TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
   EXPECT_FALSE(planner->params().setParam("max_steps", "many"));
   EXPECT_FALSE(planner->params().setParam("model", dir.file("missing.model")));
   EXPECT_FALSE(planner->params().setParam("cell_size", "-1"));
+  // Not a number: OMPL's conversion of a real throws std::runtime_error, which is refused the same way.
+  EXPECT_FALSE(planner->params().setParam("fallback_weight", "heavy"));
+  EXPECT_FALSE(planner->params().setParam("cell_size", "wide"));
+  EXPECT_EQ(planner->getFallbackWeight(), 1.5);
   EXPECT_THROW(planner->setFallback("bogus"), ompl::Exception);
   ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(ss->getSolutionPath().check());
