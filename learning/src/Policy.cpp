@@ -23,6 +23,8 @@ struct Policy::Impl {
   ObservationEncoder encoder;
   Precision precision;
   QuantizedNetwork quantized;  // empty unless precision is Int8
+  Mlp::DenseLayer trainedLast;  // the network's last layer as loaded, before a correction scale
+  double correctionScale{1.0};
   // Scratch of one evaluation: the observation, each layer's output and the Q-values (sized once).
   mutable std::vector<float> observation;
   mutable std::vector<Matrix> layerOutputs;
@@ -36,6 +38,7 @@ struct Policy::Impl {
       throw std::invalid_argument("the network has " + std::to_string(network.outputSize()) +
                                   " outputs, not one per move (" + std::to_string(kActions) + ")");
     observation.resize(static_cast<std::size_t>(encoder.size()));
+    trainedLast = network.layers().back();
     setPrecision(p);
   }
 
@@ -68,6 +71,21 @@ Policy::~Policy() = default;
 Precision Policy::precision() const { return impl_->precision; }
 
 void Policy::setPrecision(Precision precision) { impl_->setPrecision(precision); }
+
+void Policy::setCorrectionScale(double scale) {
+  if (!(scale >= 0.0 && scale <= 4.0))
+    throw std::invalid_argument("correction scale must be in [0, 4], got " + std::to_string(scale));
+  if (scale != 1.0 && !impl_->encoder.config().windowPrior)
+    throw std::invalid_argument("the model has no window prior: its correction scale must stay 1");
+  const auto s = static_cast<float>(scale);
+  Mlp::DenseLayer& last = impl_->network.layers().back();
+  last.w = impl_->trainedLast.w * s;
+  last.b = impl_->trainedLast.b * s;
+  impl_->correctionScale = scale;
+  impl_->setPrecision(impl_->precision);  // the int8 weights from the scaled layer
+}
+
+double Policy::correctionScale() const { return impl_->correctionScale; }
 
 const EncoderConfig& Policy::encoderConfig() const { return impl_->encoder.config(); }
 

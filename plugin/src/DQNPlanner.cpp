@@ -11,6 +11,23 @@ DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::str
   declareCheckedParam<std::string>(params_, "model", this, &DQNPlanner::setModel, &DQNPlanner::getModel);
   declareCheckedParam<std::string>(params_, "precision", this, &DQNPlanner::setPrecision,
                                    &DQNPlanner::getPrecision, "float32,int8");
+  declareCheckedParam<double>(params_, "correction_scale", this, &DQNPlanner::setCorrectionScale,
+                              &DQNPlanner::getCorrectionScale, "0.:0.05:4.");
+}
+
+void DQNPlanner::setCorrectionScale(double scale) {
+  if (!(scale >= 0.0 && scale <= 4.0))
+    throw ompl::Exception(getName(), "correction_scale must be in [0, 4], got " + std::to_string(scale));
+  if (policy_) applyCorrectionScale(*policy_, scale);
+  correctionScale_ = scale;
+}
+
+void DQNPlanner::applyCorrectionScale(learning::Policy& policy, double scale) const {
+  try {
+    policy.setCorrectionScale(scale);
+  } catch (const std::invalid_argument& e) {
+    throw ompl::Exception(getName(), std::string("correction_scale: ") + e.what());
+  }
 }
 
 void DQNPlanner::setPrecision(const std::string& precision) {
@@ -24,11 +41,14 @@ void DQNPlanner::setPrecision(const std::string& precision) {
 
 void DQNPlanner::setModel(const std::string& file) {
   if (file == modelFile_ && policy_) return;  // loaded once
+  std::unique_ptr<learning::Policy> loaded;
   try {
-    policy_ = std::make_unique<learning::Policy>(learning::Policy::load(file, precision_));
+    loaded = std::make_unique<learning::Policy>(learning::Policy::load(file, precision_));
   } catch (const std::exception& e) {
     throw ompl::Exception(getName(), std::string("cannot load the model: ") + e.what());
   }
+  applyCorrectionScale(*loaded, correctionScale_);  // the scale set stays (refused: the old model stays)
+  policy_ = std::move(loaded);
   modelFile_ = file;
 }
 

@@ -103,6 +103,24 @@ TEST(QuantizedNetwork, ThePortableAndTheAvx2KernelsAgreeBitForBit) {
   }
 }
 
+namespace {
+// The observations \p policy encodes when rolled out (fp32, the planner's safeguards) on \p worlds, one
+// after the other, ObservationEncoder::size() floats each.
+std::vector<float> recordedObservations(const Policy& policy, const std::vector<maps::RandomWorld>& worlds) {
+  std::vector<float> observations, obs(static_cast<std::size_t>(policy.encoder().size()));
+  const ActionScorer recorder = [&](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
+                                    const std::vector<std::uint16_t>& v, float s[kActions]) {
+    policy.encoder().encode(g, a, t, v, obs.data());
+    observations.insert(observations.end(), obs.begin(), obs.end());
+    policy.scores(g, a, t, v, s);
+  };
+  RolloutOptions options = plannerSafeguards();
+  options.tieFrame = policy.tieFrame();
+  for (const maps::RandomWorld& w : worlds) rollout(w.grid, w.start, w.goal, recorder, options);
+  return observations;
+}
+}  // namespace
+
 TEST(Policy, PrecisionIsSelectableAndNamed) {
   EXPECT_EQ(parsePrecision("int8"), Precision::Int8);
   EXPECT_EQ(parsePrecision("float32"), Precision::Float32);
@@ -129,16 +147,7 @@ TEST(Policy, Int8ChoosesTheFp32ActionOnRecordedObservationsOfTheShippedModel) {
     worlds.insert(worlds.end(), family.begin(), family.end());
   }
   const int n = fp32.encoder().size();
-  std::vector<float> observations, obs(static_cast<std::size_t>(n));
-  const ActionScorer recorder = [&](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell t,
-                                    const std::vector<std::uint16_t>& v, float s[kActions]) {
-    fp32.encoder().encode(g, a, t, v, obs.data());
-    observations.insert(observations.end(), obs.begin(), obs.end());
-    fp32.scores(g, a, t, v, s);
-  };
-  RolloutOptions options = plannerSafeguards();
-  options.tieFrame = fp32.tieFrame();
-  for (const maps::RandomWorld& w : worlds) rollout(w.grid, w.start, w.goal, recorder, options);
+  const std::vector<float> observations = recordedObservations(fp32, worlds);
   const std::size_t count = observations.size() / static_cast<std::size_t>(n);
   ASSERT_GT(count, 2000u);
   std::size_t same = 0;
@@ -170,4 +179,56 @@ TEST(Policy, Int8ChoosesTheFp32ActionOnRecordedObservationsOfTheShippedModel) {
     return evaluatePolicy(protocol, p.scorer(), o).successes;
   };
   EXPECT_LE(std::abs(successes(fp32) - successes(int8)), 1);
+}
+
+// The correction scale on the shipped model (which has the window prior): at recorded observations of its
+// rollouts, scale 0 gives Q-values equal to the prior's inputs exactly (the last layer is all zero), scale
+// 0.5 half the correction (within float rounding), and setting 1 again the model's own Q-values bit for bit;
+// the int8 pass is rebuilt from the scaled layer. Scales outside [0, 4] are refused, and a model without the
+// prior takes only 1.
+TEST(Policy, TheCorrectionScaleScalesWhatTheNetworkAddsToItsWindowPrior) {
+  Policy p = Policy::load(OMPL_DQN_SHIPPED_MODEL);
+  const Policy trained = p;
+  const int n = p.encoder().size(), prior = p.encoderConfig().priorOffset();
+  ASSERT_GE(prior, 0);
+  const std::vector<float> observations = recordedObservations(trained, protocolMaps(75, 20, 7));
+  const std::size_t count = observations.size() / static_cast<std::size_t>(n);
+  ASSERT_GT(count, 200u);
+  EXPECT_EQ(p.correctionScale(), 1.0);
+  Policy half = p, none = p, none8 = p;
+  half.setCorrectionScale(0.5);
+  none.setCorrectionScale(0.0);
+  none8.setPrecision(Precision::Int8);
+  none8.setCorrectionScale(0.0);
+  p.setCorrectionScale(0.5);
+  p.setCorrectionScale(1.0);
+  std::size_t corrected = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const float* x = observations.data() + k * n;
+    float q1[kActions], qh[kActions], q0[kActions], q08[kActions], qBack[kActions];
+    trained.qValues(x, q1);
+    half.qValues(x, qh);
+    none.qValues(x, q0);
+    none8.qValues(x, q08);
+    p.qValues(x, qBack);
+    for (int a = 0; a < kActions; ++a) {
+      ASSERT_EQ(q0[a], x[prior + a]) << "observation " << k;
+      ASSERT_NEAR(q08[a], x[prior + a], 1e-6) << "observation " << k;
+      ASSERT_NEAR(qh[a] - x[prior + a], 0.5f * (q1[a] - x[prior + a]), 1e-4) << "observation " << k;
+      ASSERT_EQ(qBack[a], q1[a]) << "observation " << k;
+      corrected += std::abs(q1[a] - x[prior + a]) > 0.1f;
+    }
+  }
+  EXPECT_GT(corrected, count);  // the network does correct its prior
+  EXPECT_THROW(p.setCorrectionScale(4.5), std::invalid_argument);
+  EXPECT_THROW(p.setCorrectionScale(-0.1), std::invalid_argument);
+  EXPECT_THROW(p.setCorrectionScale(std::nan("")), std::invalid_argument);
+  EXPECT_EQ(p.correctionScale(), 1.0);
+
+  EncoderConfig plain;  // no window prior
+  std::mt19937_64 rng(1);
+  Mlp net({ObservationEncoder(plain).size(), 8, kActions}, rng);
+  Policy noPrior(net, plain);
+  EXPECT_THROW(noPrior.setCorrectionScale(0.5), std::invalid_argument);
+  noPrior.setCorrectionScale(1.0);
 }

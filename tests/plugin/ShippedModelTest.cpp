@@ -87,3 +87,23 @@ TEST(ShippedModel, ThePrecisionParameterSwitchesTheForwardPassAndRefusesOtherNam
     EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
   }
 }
+
+TEST(ShippedModel, TheCorrectionScaleParameterTakesZeroToFourAndPlans) {
+  // 1 by default; 0 (the window prior alone) and 0.5 through OMPL's parameters, each planning the solvable
+  // worlds with the fallback; out of range or not a number: setParam returns false and the value stays.
+  maps::Rng rng(9);
+  for (const char* scale : {"0", "0.5"}) {
+    for (int i = 0; i < 5; ++i) {
+      maps::RandomWorldOptions o = maps::complexWorld();
+      o.solvableOnly = true;
+      const auto [ss, planner] = shippedPlanner(maps::generateRandomWorld(o, rng));
+      EXPECT_EQ(planner->getCorrectionScale(), 1.0);
+      EXPECT_TRUE(planner->params().setParam("correction_scale", scale));
+      EXPECT_FALSE(planner->params().setParam("correction_scale", "4.5"));
+      EXPECT_FALSE(planner->params().setParam("correction_scale", "much"));
+      EXPECT_EQ(planner->getCorrectionScale(), std::stod(scale));
+      ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << scale << " world " << i;
+      EXPECT_TRUE(ss->getSolutionPath().check());
+    }
+  }
+}

@@ -52,6 +52,13 @@ class Policy {
   Precision precision() const;
   /// \brief Switches the forward pass to \p precision (the fp32 weights are kept: switching back is exact).
   void setPrecision(Precision precision);
+  /// \brief Scales the learned correction of a model with the window prior (EncoderConfig::windowPrior): the
+  /// Q-values become the prior plus \p scale times what the network adds to it (its last layer scaled; 1:
+  /// the model as trained, 0: the window prior alone, GridWindow with its visited-cell penalty). Throws
+  /// std::invalid_argument for a scale outside [0, 4], or other than 1 on a model without the prior.
+  void setCorrectionScale(double scale);
+  /// \brief The scale of the learned correction (1 unless set).
+  double correctionScale() const;
   /// \brief How observations are made.
   const EncoderConfig& encoderConfig() const;
   /// \brief The encoder.

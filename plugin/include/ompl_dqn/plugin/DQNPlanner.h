@@ -28,6 +28,13 @@ class DQNPlanner : public RolloutPlanner {
   void setPrecision(const std::string& precision);
   /// \brief "int8" or "float32".
   std::string getPrecision() const { return learning::precisionName(precision_); }
+  /// \brief Scales the model's learned correction of its window prior (learning::Policy::setCorrectionScale:
+  /// 1, the default, is the model as trained; 0 is the window prior alone); throws ompl::Exception outside
+  /// [0, 4], or when the loaded model has no window prior and the scale is not 1. Kept when the model
+  /// changes (a model without the window prior is then refused unless the scale is 1).
+  void setCorrectionScale(double scale);
+  /// \brief The scale of the learned correction.
+  double getCorrectionScale() const { return correctionScale_; }
   /// \brief As RolloutPlanner::setup(), and throws ompl::Exception when no model is loaded.
   void setup() override;
 
@@ -37,8 +44,12 @@ class DQNPlanner : public RolloutPlanner {
   learning::FrameFn tieFrame() const override;
 
  private:
+  // \p scale to \p policy; throws ompl::Exception for a model without the window prior and a scale other than 1.
+  void applyCorrectionScale(learning::Policy& policy, double scale) const;
+
   std::string modelFile_;
   learning::Precision precision_{learning::Precision::Float32};
+  double correctionScale_{1.0};
   std::unique_ptr<learning::Policy> policy_;
 };
 
