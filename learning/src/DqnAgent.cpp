@@ -22,6 +22,7 @@ void AgentConfig::validate() const {
   if (!(margin > 0.0 && margin <= 1e3)) throw std::invalid_argument("margin must be in (0, 1000]");
   if (!(labelVisitPenalty >= 0.0 && labelVisitPenalty <= 8.0))
     throw std::invalid_argument("label visit penalty must be in [0, 8]");
+  if (labelHorizon < 0 || labelHorizon > 32) throw std::invalid_argument("label horizon must be in [0, 32]");
   if (!(regretWeight >= 0.0 && regretWeight <= 1e3))
     throw std::invalid_argument("regret weight must be in [0, 1000]");
 }

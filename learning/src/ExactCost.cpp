@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/maps/GridSearch.h"
@@ -33,19 +34,63 @@ std::uint8_t optimalMoves(const maps::OccupancyGrid& grid, const std::vector<dou
   return set;
 }
 
+void OptimalMoveLabels::setHorizon(int horizon) {
+  if (horizon < 0 || horizon > 32) throw std::invalid_argument("label horizon must be in [0, 32]");
+  if (horizon == horizon_) return;
+  horizon_ = horizon;
+  window_.reset();
+}
+
 void OptimalMoveLabels::reset(const maps::OccupancyGrid& grid, maps::Cell goal) {
   grid_ = &grid;
-  search_.costToGo(grid, goal, costToGo_);
+  goal_ = goal;
+  if (horizon_ == 0) search_.costToGo(grid, goal, costToGo_);
+  noVisits_.resize(grid.size(), 0);  // all zero: only ever resized
+}
+
+void OptimalMoveLabels::costs(maps::Cell cell, const std::vector<std::uint16_t>& visits, double penalty,
+                              double moveCost[kActions], double& best) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (horizon_ == 0) {
+    moveCosts(*grid_, costToGo_, cell, moveCost);
+    best = grid_->isFree(cell) ? costToGo_[grid_->index(cell.x, cell.y)] : 0.0;
+    return;
+  }
+  std::fill(moveCost, moveCost + kActions, kInf);
+  best = 0.0;
+  if (!grid_->isFree(cell) || cell == goal_) return;  // labelled all 0, as without a horizon
+  best = kInf;
+  if (!window_ || windowPenalty_ != penalty) {
+    window_ = std::make_unique<WindowSearchScorer>(horizon_, penalty);
+    windowPenalty_ = penalty;
+  }
+  float scores[kActions];
+  (*window_)(*grid_, cell, goal_, visits, scores);
+  for (int a = 0; a < kActions; ++a) {
+    moveCost[a] = std::isfinite(scores[a]) ? -static_cast<double>(scores[a]) : kInf;
+    best = std::min(best, moveCost[a]);
+  }
 }
 
 MoveLabel OptimalMoveLabels::at(maps::Cell cell, int frame) const {
+  return label(cell, frame, noVisits_, 0.0);
+}
+
+MoveLabel OptimalMoveLabels::label(maps::Cell cell, int frame, const std::vector<std::uint16_t>& visits,
+                                   double penalty) const {
   MoveLabel label;
-  label.optimal = applySymmetryToActions(frame, optimalMoves(*grid_, costToGo_, cell));
-  double costs[kActions];
-  moveCosts(*grid_, costToGo_, cell, costs);
-  const double best = grid_->isFree(cell) ? costToGo_[grid_->index(cell.x, cell.y)] : 0.0;
+  double moveCost[kActions], best = 0.0;
+  costs(cell, visits, penalty, moveCost, best);
+  // The window search's scores are floats: ties within their rounding (costs differ by at least about
+  // 1e-3 cells below a few hundred cells, sums of steps of 1 and sqrt 2 being what they are).
+  const double tolerance = horizon_ > 0 ? 1e-4 : 1e-9;
+  std::uint8_t optimal = 0;
+  if (std::isfinite(best) && best > 0.0)
+    for (int a = 0; a < kActions; ++a)
+      if (moveCost[a] <= best + tolerance) optimal = static_cast<std::uint8_t>(optimal | (1u << a));
+  label.optimal = applySymmetryToActions(frame, optimal);
   for (int a = 0; a < kActions; ++a) {
-    const double regret = std::isfinite(best) ? costs[worldAction(frame, a)] - best : kRegretCap;
+    const double regret = std::isfinite(best) ? moveCost[worldAction(frame, a)] - best : kRegretCap;
     label.regret[a] = static_cast<float>(best == 0.0 ? 0.0 : std::clamp(regret, 0.0, kRegretCap));
   }
   return label;
@@ -53,6 +98,7 @@ MoveLabel OptimalMoveLabels::at(maps::Cell cell, int frame) const {
 
 MoveLabel OptimalMoveLabels::at(maps::Cell cell, int frame, const std::vector<std::uint16_t>& visits,
                                 double penalty) const {
+  if (horizon_ > 0) return label(cell, frame, visits, penalty);  // charged inside the window's search
   MoveLabel label = at(cell, frame);
   if (penalty == 0.0 || label.optimal == 0) return label;
   double raised[kActions], best = kRegretCap;

@@ -147,7 +147,10 @@ EpisodeLog Trainer::runEpisode(const EpisodeSetting& setting) {
   GridMdp mdp(grid, setting.start, setting.goal, c.mdp);
   NStepReturns nstep(c.nStep, c.agent.gamma);
   OptimalMoveLabels* labels = c.agent.marginWeight > 0.0 || c.agent.regretWeight > 0.0 ? &s.labels : nullptr;
-  if (labels) labels->reset(grid, setting.goal);
+  if (labels) {
+    labels->setHorizon(c.agent.labelHorizon);
+    labels->reset(grid, setting.goal);
+  }
   std::vector<float> obs(static_cast<std::size_t>(s.encoder.size())), next(obs.size());
   std::vector<int> actions;  // world actions, for hindsight
   UpdateTally tally;

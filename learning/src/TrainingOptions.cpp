@@ -401,6 +401,9 @@ std::vector<TrainingOption> makeTable() {
                    "cells the exact-cost labels add per visit of a move's target cell, as the window prior's "
                    "search does (0: labels ignore the visited cells)"));
   t.back().paper = "0";
+  t.push_back(integer("label-horizon", "label_horizon", FIELD(agent.labelHorizon), 0, 32, kLearner,
+                      "cells around the labelled cell that the exact-cost labels see, free space assumed "
+                      "beyond (the window control's search at that radius; 0: the whole map)"));
   t.push_back(real("epsilon-start", "epsilon_start", FIELD(epsilon.start), 0, 1, false, false, kLearner,
                    "initial exploration"));
   t.push_back(real("epsilon-end", "epsilon_end", FIELD(epsilon.end), 0, 1, false, false, kLearner,

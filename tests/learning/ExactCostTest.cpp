@@ -156,3 +156,79 @@ TEST(ExactCost, LabelsEqualDijkstrasOptimalLengthsOnRandomWorlds) {
       }
   }
 }
+
+namespace {
+// 21 x 11, a wall at x = 12 from y = 0 to 9: the way from the west half to the east half passes (12, 10).
+maps::OccupancyGrid wallBeyondTheWindow() {
+  maps::OccupancyGrid g(21, 11);
+  for (int y = 0; y <= 9; ++y) g.set(12, y, maps::CellState::Occupied);
+  return g;
+}
+}  // namespace
+
+TEST(ExactCost, ALabelHorizonAssumesFreeSpaceBeyondIt) {
+  // From (2, 5) to the goal (18, 5) the whole map's labels go round the wall's top: E and NE both start an
+  // optimal path to (11, 10) (then straight through (12, 10), no corner cut, and diagonally down). Seen 4
+  // cells around (2, 5) the wall is out of sight: E heads straight for the goal, 1 + 3 in the window + 12
+  // beyond = 16, and NE costs sqrt 2 + (14 + sqrt 2), a regret of 2 sqrt 2 - 2, as SE's.
+  const maps::OccupancyGrid g = wallBeyondTheWindow();
+  OptimalMoveLabels whole, near;
+  whole.reset(g, {18, 5});
+  near.setHorizon(4);
+  near.reset(g, {18, 5});
+  const MoveLabel w = whole.at({2, 5}, 0), n = near.at({2, 5}, 0);
+  EXPECT_EQ(w.optimal, (1u << 1) | (1u << 2));
+  EXPECT_EQ(n.optimal, 1u << 2);
+  EXPECT_NEAR(n.regret[2], 0.0, 1e-5);
+  EXPECT_NEAR(n.regret[1], 2 * kS2 - 2, 1e-5);
+  EXPECT_NEAR(n.regret[3], 2 * kS2 - 2, 1e-5);
+  EXPECT_NEAR(n.regret[0], kS2, 1e-5);  // N: 1 + (15 + sqrt 2)
+  // At (11, 5) the wall fills the window's height (y 1 to 9): free space is assumed beyond both its ends,
+  // (11, 9) and (11, 1) tie at 4 + (3 + 4 sqrt 2), so N and S are optimal; the whole map knows the way is
+  // north.
+  EXPECT_EQ(whole.at({11, 5}, 0).optimal, 1u << 0);
+  EXPECT_EQ(near.at({11, 5}, 0).optimal, (1u << 0) | (1u << 4));
+  EXPECT_THROW(near.setHorizon(33), std::invalid_argument);
+  EXPECT_THROW(near.setHorizon(-1), std::invalid_argument);
+}
+
+TEST(ExactCost, WithAHorizonTheVisitPenaltyIsChargedAlongTheWindowsPaths) {
+  // Open 30 x 9, goal (20, 4), from (4, 4). Unvisited, E alone is optimal. With (6, 4), two cells ahead,
+  // visited 4 times at 0.5 a visit, the window's paths step round it: E then NE over (6, 5), or NE or SE
+  // first, each 14 + 2 sqrt 2 to the goal, so NE, E and SE tie. The whole map's labels charge only the move's
+  // own target cell, (5, 4) unvisited: E stays alone.
+  const maps::OccupancyGrid g(30, 9);
+  std::vector<std::uint16_t> visits(g.size(), 0);
+  visits[g.index(6, 4)] = 4;
+  OptimalMoveLabels whole, near;
+  near.setHorizon(4);
+  whole.reset(g, {20, 4});
+  near.reset(g, {20, 4});
+  EXPECT_EQ(near.at({4, 4}, 0).optimal, 1u << 2);
+  const MoveLabel charged = near.at({4, 4}, 0, visits, 0.5);
+  EXPECT_EQ(charged.optimal, (1u << 1) | (1u << 2) | (1u << 3));
+  EXPECT_NEAR(charged.regret[0], (16 + kS2) - (14 + 2 * kS2), 1e-5);  // N: 1 + octile((4, 5), goal)
+  EXPECT_EQ(whole.at({4, 4}, 0, visits, 0.5).optimal, 1u << 2);
+}
+
+TEST(ExactCost, AHorizonThatCoversTheMapGivesTheWholeMapsLabels) {
+  // Radius 20 from any cell of a 20 x 20 world sees all of it: the window's search is the whole map's
+  // Dijkstra (its scores are floats: regrets within 1e-4).
+  maps::Rng rng(31);
+  int labelled = 0;
+  for (int k = 0; k < 20; ++k) {
+    const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), rng);
+    OptimalMoveLabels whole, near;
+    near.setHorizon(20);
+    whole.reset(w.grid, w.goal);
+    near.reset(w.grid, w.goal);
+    for (int y = 0; y < w.grid.height(); ++y)
+      for (int x = 0; x < w.grid.width(); ++x) {
+        const MoveLabel a = whole.at({x, y}, 0), b = near.at({x, y}, 0);
+        ASSERT_EQ(a.optimal, b.optimal) << "world " << k << " cell " << x << "," << y;
+        for (int m = 0; m < kActions; ++m) ASSERT_NEAR(a.regret[m], b.regret[m], 1e-4);
+        labelled += a.optimal != 0;
+      }
+  }
+  EXPECT_GT(labelled, 20 * 200);
+}

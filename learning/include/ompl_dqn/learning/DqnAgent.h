@@ -48,6 +48,9 @@ struct AgentConfig {
   /// \brief The exact-cost labels' visited-cell penalty (cells per visit of a move's target cell, as the
   /// window prior's search charges; 0: the labels ignore the visited cells).
   double labelVisitPenalty{0.0};
+  /// \brief How far the exact-cost labels see the map, cells (Chebyshev) around the labelled cell, with free
+  /// space assumed beyond (OptimalMoveLabels::reset); 0: the whole map.
+  int labelHorizon{0};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
 };
