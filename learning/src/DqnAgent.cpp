@@ -22,6 +22,8 @@ void AgentConfig::validate() const {
   if (!(margin > 0.0 && margin <= 1e3)) throw std::invalid_argument("margin must be in (0, 1000]");
   if (!(labelVisitPenalty >= 0.0 && labelVisitPenalty <= 8.0))
     throw std::invalid_argument("label visit penalty must be in [0, 8]");
+  if (!(correctionShrinkage >= 0.0 && correctionShrinkage <= 1e3))
+    throw std::invalid_argument("correction shrinkage must be in [0, 1000]");
   if (labelHorizon < 0 || labelHorizon > 32) throw std::invalid_argument("label horizon must be in [0, 32]");
   if (!(regretWeight >= 0.0 && regretWeight <= 1e3))
     throw std::invalid_argument("regret weight must be in [0, 1000]");
@@ -110,6 +112,9 @@ UpdateStats DqnAgent::update(const TransitionStore& store, const std::vector<std
   if (config_.regretWeight > 0.0)
     stats.regretLoss =
         regretLoss<float>(q, regret_, optimal_, static_cast<float>(config_.regretWeight), gradQ_);
+  if (config_.correctionShrinkage > 0.0 && online_.inputSkip() >= 0)
+    stats.shrinkage = correctionShrinkage<float>(q, s_, online_.inputSkip(),
+                                                 static_cast<float>(config_.correctionShrinkage), gradQ_);
   online_.backward(gradQ_, grads_);
   stats.gradientNorm = clipGradientNorm(grads_, config_.gradientClip);
   if (std::isfinite(stats.loss) && std::isfinite(stats.gradientNorm)) adam_.step(online_, grads_);

@@ -401,6 +401,10 @@ std::vector<TrainingOption> makeTable() {
                    "cells the exact-cost labels add per visit of a move's target cell, as the window prior's "
                    "search does (0: labels ignore the visited cells)"));
   t.back().paper = "0";
+  t.push_back(real("correction-shrinkage", "correction_shrinkage", FIELD(agent.correctionShrinkage), 0, 1000,
+                   false, false, kLearner,
+                   "weight of a loss that pulls the network's correction of the window prior towards no "
+                   "preference between moves (0: off)"));
   t.push_back(integer("label-horizon", "label_horizon", FIELD(agent.labelHorizon), 0, 32, kLearner,
                       "cells around the labelled cell that the exact-cost labels see, free space assumed "
                       "beyond (the window control's search at that radius; 0: the whole map)"));

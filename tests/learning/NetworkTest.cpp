@@ -453,6 +453,24 @@ TEST(RegretLoss, HandComputedValuesAndGradients) {
       q2, [&](const MatD& x, MatD& gx) { return regretLoss<double>(x, rho2, sets, 1.0, gx); });
 }
 
+TEST(CorrectionShrinkage, HandComputedValuesAndGradients) {
+  // One column of 8 scores over a prior held by inputs 2..9 of 10: q = prior + c with c = (4, 0, ..., 0), mean
+  // 0.5, centred (3.5, -0.5 x 7): J = (12.25 + 7 x 0.25) / 8 / 2 = 0.875; the gradient, weight 2, is 2 x the
+  // centred correction / 8. A constant added to every score changes nothing.
+  MatD x = MatD::Random(10, 1), q(8, 1);
+  for (int a = 0; a < 8; ++a) q(a, 0) = x(2 + a, 0) + (a == 0 ? 4.0 : 0.0);
+  MatD g = MatD::Zero(8, 1);
+  EXPECT_DOUBLE_EQ(correctionShrinkage<double>(q, x, 2, 2.0, g), 0.875);
+  EXPECT_NEAR(g(0, 0), 2.0 * 3.5 / 8, 1e-12);
+  for (int a = 1; a < 8; ++a) EXPECT_NEAR(g(a, 0), 2.0 * -0.5 / 8, 1e-12);
+  MatD shifted = q.array() + 3.0, g2 = MatD::Zero(8, 1);
+  EXPECT_NEAR(correctionShrinkage<double>(shifted, x, 2, 2.0, g2), 0.875, 1e-12);
+  // Central differences on random scores, three columns.
+  const MatD x3 = MatD::Random(12, 3), q3 = MatD::Random(8, 3);
+  expectCentralDifferences(
+      q3, [&](const MatD& v, MatD& gv) { return correctionShrinkage<double>(v, x3, 4, 1.0, gv); });
+}
+
 TEST(DqnAgent, TheRegretLossMakesScoreGapsTheRegrets) {
   // One labelled transition, repeated, only the regret loss acting: the scores' gaps to the optimal move
   // become the regrets, and the optimal move becomes the greedy one.

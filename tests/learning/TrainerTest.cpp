@@ -237,7 +237,7 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("visit_cap"), "1");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 60u);
+  EXPECT_EQ(d.size(), 61u);
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {

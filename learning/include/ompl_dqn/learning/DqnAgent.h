@@ -48,6 +48,9 @@ struct AgentConfig {
   /// \brief The exact-cost labels' visited-cell penalty (cells per visit of a move's target cell, as the
   /// window prior's search charges; 0: the labels ignore the visited cells).
   double labelVisitPenalty{0.0};
+  /// \brief Weight of the correction shrinkage (correctionShrinkage(): the learned correction of the window
+  /// prior pulled towards no preference between moves; 0: off; needs the window prior).
+  double correctionShrinkage{0.0};
   /// \brief How far the exact-cost labels see the map, cells (Chebyshev) around the labelled cell, with free
   /// space assumed beyond (OptimalMoveLabels::reset); 0: the whole map.
   int labelHorizon{0};
@@ -179,11 +182,33 @@ S regretLoss(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q,
   return loss / S(n);
 }
 
+/// \brief The correction shrinkage, averaged over the batch, and its gradient with respect to q added into
+/// \p gradQ (times \p weight), for a network that adds its inputs \p x.middleRows(offset, 8) (the window
+/// prior) to its outputs: with c = q - prior, the correction, J_C = 1/8 sum_a (c(a, j) - mean_b c(b, j))^2 / 2.
+/// Only the correction's differences between moves count (what the argmax reads), so the TD loss's level is
+/// free; where the labels of one view disagree from map to map its expected pull is small, and the shrinkage
+/// leaves the prior's choice there.
+template <typename S>
+S correctionShrinkage(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q,
+                      const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& x, Eigen::Index offset, S weight,
+                      Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& gradQ) {
+  const Eigen::Index n = q.cols(), k = q.rows();
+  S loss = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Matrix<S, Eigen::Dynamic, 1> c = q.col(j) - x.col(j).segment(offset, k);
+    const Eigen::Matrix<S, Eigen::Dynamic, 1> centred = c.array() - c.mean();
+    loss += S(0.5) * centred.squaredNorm() / S(k);
+    gradQ.col(j) += weight * centred / S(k * n);
+  }
+  return loss / S(n);
+}
+
 /// \brief What one update did.
 struct UpdateStats {
   double loss{0.0};          ///< Mean TD loss of the batch.
   double marginLoss{0.0};    ///< Mean large-margin loss J_E of the batch (0 without marginWeight).
   double regretLoss{0.0};    ///< Mean regret loss J_R of the batch (0 without regretWeight).
+  double shrinkage{0.0};     ///< Mean correction shrinkage J_C of the batch (0 without its weight).
   double gradientNorm{0.0};  ///< Before clipping.
   std::size_t batch{0};      ///< Samples in the batch.
 };
