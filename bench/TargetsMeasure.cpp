@@ -144,8 +144,8 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
     RolloutOptions fb = p.with(plannerSafeguards());
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
-    std::printf("| %s | %s | %.1f %% | %s | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(),
-                p.name.c_str(), 100.0 * successes / static_cast<double>(worlds.size()), versus.c_str(),
+    std::printf("| %s | %s | %.1f %% | %s | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
+                100.0 * successes / static_cast<double>(worlds.size()), versus.c_str(),
                 octantSpread(reached, total).c_str(), octantSpread(turnedReached, turnedTotal).c_str(),
                 100.0 * complete.successRate(), complete.medianLengthRatio(),
                 percentile(complete.lengthRatios, 0.95));

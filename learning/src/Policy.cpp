@@ -22,7 +22,7 @@ struct Policy::Impl {
   Mlp network;
   ObservationEncoder encoder;
   Precision precision;
-  QuantizedNetwork quantized;  // empty unless precision is Int8
+  QuantizedNetwork quantized;   // empty unless precision is Int8
   Mlp::DenseLayer trainedLast;  // the network's last layer as loaded, before a correction scale
   double correctionScale{1.0};
   // Scratch of one evaluation: the observation, each layer's output and the Q-values (sized once).

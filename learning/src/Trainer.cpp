@@ -130,13 +130,13 @@ void Trainer::writeModel(bool interrupted) {
   const TrainerConfig& c = s.config;
   const RunProgress& p = s.progress;
   const Mlp& final = c.evalEvery > 0 && p.bestEvaluation >= 0.0 ? p.best
-                     : c.weightAverage > 0.0                   ? p.averaged
-                                                               : s.agent.online();
+                     : c.weightAverage > 0.0                    ? p.averaged
+                                                                : s.agent.online();
   Model m = makeModel(DqnAgent(final, c.agent), c, p.log);
   for (const auto& [source, how] : s.source.projections()) m.metadata["projection: " + source] = how;
   if (interrupted)
-    m.metadata["interrupted"] = "at episode " + std::to_string(p.episode) + " of " + std::to_string(c.episodes) +
-                                "; train --resume continues";
+    m.metadata["interrupted"] = "at episode " + std::to_string(p.episode) + " of " +
+                                std::to_string(c.episodes) + "; train --resume continues";
   saveModel(m, c.output);
 }
 

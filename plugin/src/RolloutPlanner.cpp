@@ -179,7 +179,8 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   options.tieFrame = tieFrame();
   // With a foreign checker a move between valid cell centres can still be invalid: block its cell and retry.
   for (int attempt = 0; attempt < 32; ++attempt) {
-    last_ = learning::rollout(grid, sc, gc, scored, options, [&] { return ptc(); }, workspace_);
+    last_ = learning::rollout(
+        grid, sc, gc, scored, options, [&] { return ptc(); }, workspace_);
     if (!last_.reached) break;
     rolloutLength_ = learning::pathLength(last_.path) * grid.resolution();
     if (shortenBand_ > 0) {

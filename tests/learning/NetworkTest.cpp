@@ -454,9 +454,9 @@ TEST(RegretLoss, HandComputedValuesAndGradients) {
 }
 
 TEST(CorrectionShrinkage, HandComputedValuesAndGradients) {
-  // One column of 8 scores over a prior held by inputs 2..9 of 10: q = prior + c with c = (4, 0, ..., 0), mean
-  // 0.5, centred (3.5, -0.5 x 7): J = (12.25 + 7 x 0.25) / 8 / 2 = 0.875; the gradient, weight 2, is 2 x the
-  // centred correction / 8. A constant added to every score changes nothing.
+  // One column of 8 scores over a prior held by inputs 2..9 of 10: q = prior + c with c = (4, 0, ..., 0),
+  // mean 0.5, centred (3.5, -0.5 x 7): J = (12.25 + 7 x 0.25) / 8 / 2 = 0.875; the gradient, weight 2, is 2 x
+  // the centred correction / 8. A constant added to every score changes nothing.
   MatD x = MatD::Random(10, 1), q(8, 1);
   for (int a = 0; a < 8; ++a) q(a, 0) = x(2 + a, 0) + (a == 0 ? 4.0 : 0.0);
   MatD g = MatD::Zero(8, 1);

@@ -339,7 +339,8 @@ TEST(Rollout, AWorkspaceKeptFromRolloutToRolloutGivesWhatFreshBuffersGive) {
     const auto [a, b] = freePair(w.grid, rng);
     if (i % 10 == 4) {  // stopped after 5 scores, its visits and its fallback's cells left behind
       int calls = 0;
-      const RolloutResult s = rollout(w.grid, a, b, score, o, [&] { return ++calls > 5; }, workspace);
+      const RolloutResult s = rollout(
+          w.grid, a, b, score, o, [&] { return ++calls > 5; }, workspace);
       EXPECT_TRUE(s.stopped || s.reached);
       continue;
     }

@@ -184,14 +184,14 @@ S regretLoss(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q,
 
 /// \brief The correction shrinkage, averaged over the batch, and its gradient with respect to q added into
 /// \p gradQ (times \p weight), for a network that adds its inputs \p x.middleRows(offset, 8) (the window
-/// prior) to its outputs: with c = q - prior, the correction, J_C = 1/8 sum_a (c(a, j) - mean_b c(b, j))^2 / 2.
+/// prior) to its outputs: with c = q - prior, the correction, J_C = sum_a (c(a, j) - mean_b c(b, j))^2 / 16.
 /// Only the correction's differences between moves count (what the argmax reads), so the TD loss's level is
-/// free; where the labels of one view disagree from map to map its expected pull is small, and the shrinkage
-/// leaves the prior's choice there.
+/// free; where the labels of one view disagree from map to map their expected pull is small, and the
+/// shrinkage leaves the prior's choice there.
 template <typename S>
 S correctionShrinkage(const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& q,
-                      const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& x, Eigen::Index offset, S weight,
-                      Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& gradQ) {
+                      const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& x, Eigen::Index offset,
+                      S weight, Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>& gradQ) {
   const Eigen::Index n = q.cols(), k = q.rows();
   S loss = 0;
   for (Eigen::Index j = 0; j < n; ++j) {

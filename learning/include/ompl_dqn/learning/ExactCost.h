@@ -68,7 +68,7 @@ class OptimalMoveLabels {
   std::vector<double> costToGo_;
   mutable std::unique_ptr<WindowSearchScorer> window_;  // with a horizon, of its radius and windowPenalty_
   mutable double windowPenalty_{0.0};
-  std::vector<std::uint16_t> noVisits_;                 // the window's visit counts: none
+  std::vector<std::uint16_t> noVisits_;  // the window's visit counts: none
 };
 
 }  // namespace ompl_dqn::learning

@@ -44,7 +44,8 @@ class DQNPlanner : public RolloutPlanner {
   learning::FrameFn tieFrame() const override;
 
  private:
-  // \p scale to \p policy; throws ompl::Exception for a model without the window prior and a scale other than 1.
+  // \p scale to \p policy; throws ompl::Exception for a model without the window prior and a scale other
+  // than 1.
   void applyCorrectionScale(learning::Policy& policy, double scale) const;
 
   std::string modelFile_;

@@ -104,7 +104,7 @@ class RolloutPlanner : public ompl::base::Planner {
   int shortenBand_{0};
   double rolloutLength_{0.0};  // metres, the rollout's path before shortening (0 without a path to the goal)
   maps::GridSearch search_;    // the shortening's buffers, reused from solve to solve
-  learning::RolloutWorkspace workspace_;  // the rollout's and its fallback's, the same
+  learning::RolloutWorkspace workspace_;       // the rollout's and its fallback's, the same
   std::shared_ptr<maps::OccupancyGrid> lazy_;  // cells asked of a foreign validity checker (Unknown: not yet)
   std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
   learning::RolloutResult last_;
