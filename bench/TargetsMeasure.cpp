@@ -79,6 +79,7 @@ void countInOctants(int dx, int dy, bool reached, double reachedIn[8], double to
 // The paired difference of two policies' successes on the same queries, in points, with its 95 % interval
 // (normal approximation of the mean of the per-query differences, each -1, 0 or 1), as "+1.2 [-0.3, +2.7]".
 std::string pairedDifference(const std::vector<char>& a, const std::vector<char>& b) {
+  if (a.empty()) return "–";
   const double n = static_cast<double>(a.size());
   double sum = 0.0, squares = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) {

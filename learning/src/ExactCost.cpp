@@ -36,12 +36,14 @@ std::uint8_t optimalMoves(const maps::OccupancyGrid& grid, const std::vector<dou
 
 void OptimalMoveLabels::setHorizon(int horizon) {
   if (horizon < 0 || horizon > 32) throw std::invalid_argument("label horizon must be in [0, 32]");
-  if (horizon == horizon_) return;
-  horizon_ = horizon;
-  window_.reset();
+  nextHorizon_ = horizon;
 }
 
 void OptimalMoveLabels::reset(const maps::OccupancyGrid& grid, maps::Cell goal) {
+  if (nextHorizon_ != horizon_) {
+    horizon_ = nextHorizon_;
+    window_.reset();
+  }
   grid_ = &grid;
   goal_ = goal;
   if (horizon_ == 0) search_.costToGo(grid, goal, costToGo_);
@@ -60,7 +62,8 @@ void OptimalMoveLabels::costs(maps::Cell cell, const std::vector<std::uint16_t>&
   best = 0.0;
   if (!grid_->isFree(cell) || cell == goal_) return;  // labelled all 0, as without a horizon
   best = kInf;
-  if (!window_ || windowPenalty_ != penalty) {
+  // Without visits the penalty charges nothing: any window will do.
+  if (!window_ || (windowPenalty_ != penalty && &visits != &noVisits_)) {
     window_ = std::make_unique<WindowSearchScorer>(horizon_, penalty);
     windowPenalty_ = penalty;
   }
@@ -83,7 +86,7 @@ MoveLabel OptimalMoveLabels::label(maps::Cell cell, int frame, const std::vector
   costs(cell, visits, penalty, moveCost, best);
   // The window search's scores are floats: ties within their rounding (costs differ by at least about
   // 1e-3 cells below a few hundred cells, sums of steps of 1 and sqrt 2 being what they are).
-  const double tolerance = horizon_ > 0 ? 1e-4 : 1e-9;
+  const double tolerance = horizon_ > 0 ? 1e-4 + 1e-6 * best : 1e-9;  // float rounding grows with the cost
   std::uint8_t optimal = 0;
   if (std::isfinite(best) && best > 0.0)
     for (int a = 0; a < kActions; ++a)

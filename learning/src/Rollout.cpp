@@ -92,8 +92,8 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
   std::vector<Entry> open;
   std::uint64_t pushes = 0;
   const std::size_t s = grid.index(start.x, start.y), t = grid.index(goal.x, goal.y);
+  touched.push_back(s);  // first: a throwing push leaves nothing set that the reset would miss
   g[s] = 0.0;
-  touched.push_back(s);
   open.push_back({w * maps::octileDistance(start, goal), 0, pushes++, s});
   float scores[kActions];
   while (!open.empty()) {
@@ -146,10 +146,9 @@ void RolloutWorkspace::reserve(std::size_t cells, bool fallback) {
 }
 
 void RolloutWorkspace::reserveSearch(std::size_t cells) {
-  if (g_.size() >= cells) return;
-  g_.resize(cells, kInf);
-  parent_.resize(cells, -1);
-  closed_.resize(cells, 0);
+  if (g_.size() < cells) g_.resize(cells, kInf);
+  if (parent_.size() < cells) parent_.resize(cells, -1);
+  if (closed_.size() < cells) closed_.resize(cells, 0);
 }
 
 RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
@@ -190,8 +189,8 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
     }
   } reset{workspace};
   std::vector<std::size_t>& visited = workspace.visited_;
-  visits[grid.index(start.x, start.y)] = 1;
   visited.push_back(grid.index(start.x, start.y));
+  visits[grid.index(start.x, start.y)] = 1;
   maps::Cell agent = start;
   float scores[kActions];
   const double budget = options.fallback && options.detourLimit > 0.0

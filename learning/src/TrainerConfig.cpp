@@ -69,6 +69,8 @@ void TrainerConfig::validate() const {
     throw std::invalid_argument("learning rate end fraction must be in (0, 1]");
   encoder.validate();
   agent.validate();
+  if (agent.correctionShrinkage > 0.0 && !encoder.windowPrior)
+    throw std::invalid_argument("correction shrinkage needs the window prior (--window-prior on)");
   epsilon.validate();
   mdp.validate();
   if (mdp.gamma != agent.gamma)

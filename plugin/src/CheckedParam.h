@@ -21,13 +21,18 @@ class CheckedParam : public ompl::base::SpecificParam<T> {
   using ompl::base::SpecificParam<T>::SpecificParam;
 
   bool setValue(const std::string& value) override {
+    T converted;
     try {
-      this->setter_(this->lexical_cast(value));
+      converted = this->lexical_cast(value);
+    } catch (const std::exception&) {  // std::invalid_argument, or OMPL's std::runtime_error for a real
+      OMPL_ERROR("parameter '%s': '%s' is not a value of its type", this->name_.c_str(), value.c_str());
+      return false;
+    }
+    try {
+      this->setter_(converted);
       return true;
     } catch (const ompl::Exception& e) {
       OMPL_ERROR("parameter '%s' refuses '%s': %s", this->name_.c_str(), value.c_str(), e.what());
-    } catch (const std::exception&) {  // the conversion: std::invalid_argument, or OMPL's std::runtime_error
-      OMPL_ERROR("parameter '%s': '%s' is not a value of its type", this->name_.c_str(), value.c_str());
     }
     return false;
   }

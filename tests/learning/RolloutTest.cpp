@@ -327,31 +327,41 @@ TEST(Rollout, AWorkspaceKeptFromRolloutToRolloutGivesWhatFreshBuffersGive) {
   WindowSearchScorer window(4, 0.5);
   const ActionScorer score = [&](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell b,
                                  const std::vector<std::uint16_t>& visits, float s[kActions]) {
-    ASSERT_EQ(visits.size(), g.size());
+    EXPECT_EQ(visits.size(), g.size());
     window(g, a, b, visits, s);
   };
-  int fallbacks = 0, compared = 0;
+  int fallbacks = 0, compared = 0, thrown = 0;
   for (int i = 0; i < 60; ++i) {
     maps::RandomWorldOptions wo;
     wo.width = wo.height = std::array<int, 3>{32, 48, 20}[i % 3];
     wo.obstacles = wo.width * wo.height * 3 / 10;
     const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
     const auto [a, b] = freePair(w.grid, rng);
-    if (i % 10 == 4) {  // stopped after 5 scores, its visits and its fallback's cells left behind
-      int calls = 0;
+    // Two steps, then the fallback: stopped, or its scorer throwing, 3 expansions into the search, so that
+    // the rollout's visits and the fallback's cells are left behind for the reset.
+    RolloutOptions short2 = o;
+    short2.maxSteps = 2;
+    if (i % 10 == 4) {
+      int polls = 0;
       const RolloutResult s = rollout(
-          w.grid, a, b, score, o, [&] { return ++calls > 5; }, workspace);
-      EXPECT_TRUE(s.stopped || s.reached);
+          w.grid, a, b, score, short2, [&] { return ++polls > 5; }, workspace);
+      if (!s.reached) {
+        EXPECT_TRUE(s.stopped && s.fallbackUsed && s.expansions == 3) << "rollout " << i;
+      }
       continue;
     }
-    if (i % 10 == 7) {  // a scorer that throws after 5 moves
+    if (i % 10 == 7) {
       int calls = 0;
       const ActionScorer throwing = [&](const maps::OccupancyGrid& g, maps::Cell p, maps::Cell q,
                                         const std::vector<std::uint16_t>& v, float s[kActions]) {
         if (++calls > 5) throw std::runtime_error("scorer");
         score(g, p, q, v, s);
       };
-      EXPECT_THROW(rollout(w.grid, a, b, throwing, o, {}, workspace), std::runtime_error);
+      try {
+        rollout(w.grid, a, b, throwing, short2, {}, workspace);
+      } catch (const std::runtime_error&) {
+        ++thrown;
+      }
       continue;
     }
     const RolloutResult fresh = rollout(w.grid, a, b, score, o);
@@ -368,4 +378,5 @@ TEST(Rollout, AWorkspaceKeptFromRolloutToRolloutGivesWhatFreshBuffersGive) {
   }
   EXPECT_EQ(compared, 48);
   EXPECT_GT(fallbacks, 5);  // the fallback's buffers were reused too
+  EXPECT_GE(thrown, 4);     // of 6: those whose goal lies more than 2 moves and 3 expansions away
 }

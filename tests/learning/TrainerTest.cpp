@@ -180,6 +180,13 @@ TEST(TrainerConfig, EveryBadValueIsNamed) {
   rejects([](TrainerConfig& c) { c.minPairDistance = 1e9; }, "--min-pair-distance");
   rejects([](TrainerConfig& c) { c.bufferCapacity = 100000000; }, "--buffer");
   rejects([](TrainerConfig& c) { c.maps.width = 100000; }, "--size");
+  rejects(
+      [](TrainerConfig& c) {
+        c.agent.correctionShrinkage = 1.0;
+        c.encoder.windowPrior = false;
+      },
+      "correction shrinkage needs the window prior");
+  rejects([](TrainerConfig& c) { c.agent.labelHorizon = 40; }, "--label-horizon");
 }
 
 TEST(TrainerConfig, GammaHasOneSourceMismatchIsRefused) {

@@ -209,4 +209,12 @@ TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
   EXPECT_TRUE(ss->getSolutionPath().check());
   ss->clear();  // keeps the model
   EXPECT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  // The paper's model has no window prior: its correction scale stays 1. A scale set first refuses the
+  // model, and the planner keeps none.
+  EXPECT_FALSE(planner->params().setParam("correction_scale", "0.5"));
+  EXPECT_EQ(planner->getCorrectionScale(), 1.0);
+  auto scaled = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
+  scaled->setCorrectionScale(0.5);
+  EXPECT_THROW(scaled->setModel(dir.file("tiny.model")), ompl::Exception);
+  EXPECT_EQ(scaled->getModel(), "");
 }

@@ -1,8 +1,10 @@
 // The shipped default model (models/default.model, scripts/make_default_model.sh): it loads, its recorded
 // training options agree with what the loaded encoder and network are, and DQNPlanner plans with it.
 #include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
 
 #include <string>
+#include <vector>
 
 #include "ompl_dqn/learning/ModelFile.h"
 #include "ompl_dqn/learning/ObservationEncoder.h"
@@ -86,6 +88,34 @@ TEST(ShippedModel, ThePrecisionParameterSwitchesTheForwardPassAndRefusesOtherNam
     ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "world " << i;
     EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
   }
+}
+
+TEST(ShippedModel, TheCorrectionScaleChangesTheRolloutsAndIsKeptAcrossModels) {
+  // Without the fallback, scale 0 (the window prior alone) and 1 (the model) take other paths on some of 20
+  // complex worlds; a scale set before the model applies to it, and to the next model loaded.
+  maps::Rng rng(10);
+  int differ = 0;
+  for (int i = 0; i < 20; ++i) {
+    maps::RandomWorldOptions o = maps::complexWorld();
+    o.solvableOnly = true;
+    const maps::RandomWorld w = maps::generateRandomWorld(o, rng);
+    std::vector<std::size_t> steps;
+    for (const double scale : {1.0, 0.0}) {
+      auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
+      auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
+      planner->setCorrectionScale(scale);
+      planner->setModel(kShipped);
+      planner->setModel(kShipped);  // loaded once: kept, with its scale
+      ss->setPlanner(planner);
+      ss->solve(1.0);
+      ompl::base::PlannerData data(ss->getSpaceInformation());
+      planner->getPlannerData(data);
+      steps.push_back(std::stoul(data.properties.at("steps INTEGER")) * 1000 +
+                      std::stoul(data.properties.at("revisits INTEGER")));
+    }
+    differ += steps[0] != steps[1];
+  }
+  EXPECT_GT(differ, 0);
 }
 
 TEST(ShippedModel, TheCorrectionScaleParameterTakesZeroToFourAndPlans) {

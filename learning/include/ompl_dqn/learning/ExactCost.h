@@ -63,7 +63,7 @@ class OptimalMoveLabels {
 
   const maps::OccupancyGrid* grid_{nullptr};
   maps::Cell goal_;
-  int horizon_{0};
+  int horizon_{0}, nextHorizon_{0};  // nextHorizon_: setHorizon's, from the next reset on
   maps::GridSearch search_;
   std::vector<double> costToGo_;
   mutable std::unique_ptr<WindowSearchScorer> window_;  // with a horizon, of its radius and windowPenalty_
