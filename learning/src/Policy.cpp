@@ -73,7 +73,7 @@ Precision Policy::precision() const { return impl_->precision; }
 void Policy::setPrecision(Precision precision) { impl_->setPrecision(precision); }
 
 void Policy::setCorrectionScale(double scale) {
-  if (!(scale >= 0.0 && scale <= 4.0))
+  if (!(scale >= 0.0 && scale <= kMaxCorrectionScale))
     throw std::invalid_argument("correction scale must be in [0, 4], got " + std::to_string(scale));
   if (scale != 1.0 && !impl_->encoder.config().windowPrior)
     throw std::invalid_argument("the model has no window prior: its correction scale must stay 1");

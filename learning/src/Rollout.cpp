@@ -151,6 +151,20 @@ void RolloutWorkspace::reserveSearch(std::size_t cells) {
   if (closed_.size() < cells) closed_.resize(cells, 0);
 }
 
+void RolloutWorkspace::clearVisits() {
+  for (const std::size_t i : visited_) visits_[i] = 0;
+  visited_.clear();
+}
+
+void RolloutWorkspace::clearSearch() {
+  for (const std::size_t i : touched_) {
+    g_[i] = kInf;
+    parent_[i] = -1;
+    closed_[i] = 0;
+  }
+  touched_.clear();
+}
+
 RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
                       const ActionScorer& score, const RolloutOptions& options,
                       const std::function<bool()>& stop) {
@@ -178,14 +192,8 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
   struct Reset {
     RolloutWorkspace& w;
     ~Reset() {
-      for (const std::size_t i : w.visited_) w.visits_[i] = 0;
-      w.visited_.clear();
-      for (const std::size_t i : w.touched_) {
-        w.g_[i] = kInf;
-        w.parent_[i] = -1;
-        w.closed_[i] = 0;
-      }
-      w.touched_.clear();
+      w.clearVisits();
+      w.clearSearch();
     }
   } reset{workspace};
   std::vector<std::size_t>& visited = workspace.visited_;
@@ -251,8 +259,7 @@ RolloutResult rollout(const maps::OccupancyGrid& grid, maps::Cell start, maps::C
   if (options.fallback && !r.stopped) {
     r.fallbackUsed = true;
     std::vector<maps::Cell> greedyPath = r.path;
-    for (const std::size_t i : visited) visits[i] = 0;  // the fallback sees no visits
-    visited.clear();
+    workspace.clearVisits();  // the fallback sees no visits
     workspace.reserveSearch(grid.size());
     if (fallbackSearch(grid, start, goal, score, options, stop, visits, workspace.g_, workspace.parent_,
                        workspace.closed_, workspace.touched_, r)) {

@@ -16,7 +16,7 @@ DQNPlanner::DQNPlanner(const ompl::base::SpaceInformationPtr& si, const std::str
 }
 
 void DQNPlanner::setCorrectionScale(double scale) {
-  if (!(scale >= 0.0 && scale <= 4.0))
+  if (!(scale >= 0.0 && scale <= learning::kMaxCorrectionScale))
     throw ompl::Exception(getName(), "correction_scale must be in [0, 4], got " + std::to_string(scale));
   if (policy_) applyCorrectionScale(*policy_, scale);
   correctionScale_ = scale;

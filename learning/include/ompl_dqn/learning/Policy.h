@@ -31,6 +31,9 @@ const char* precisionName(Precision precision);
 /// \brief The Precision named \p name ("float32", "int8"); throws std::invalid_argument otherwise.
 Precision parsePrecision(const std::string& name);
 
+/// \brief The largest scale of a model's learned correction (Policy::setCorrectionScale).
+inline constexpr double kMaxCorrectionScale = 4.0;
+
 /// \brief A Q-network with its observation encoder, read-only. Holds its own scratch buffers: one Policy per
 /// thread (copies are cheap, about the size of the weights).
 class Policy {

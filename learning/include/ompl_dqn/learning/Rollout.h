@@ -72,6 +72,8 @@ class RolloutWorkspace {
 
  private:
   void reserveSearch(std::size_t cells);
+  void clearVisits();  // the visited cells' counts back to 0
+  void clearSearch();  // the fallback's touched cells back to unset
   friend RolloutResult rollout(const maps::OccupancyGrid&, maps::Cell, maps::Cell, const ActionScorer&,
                                const RolloutOptions&, const std::function<bool()>&, RolloutWorkspace&);
   std::vector<std::uint16_t> visits_;  // all zero outside a rollout
