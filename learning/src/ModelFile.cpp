@@ -35,6 +35,7 @@ void saveModel(const Model& model, const std::string& file) {
   w.pod(static_cast<std::uint8_t>(model.encoder.canonicalFrame));
   w.pod(static_cast<std::uint8_t>(model.encoder.windowPrior));
   w.pod(static_cast<std::int32_t>(model.encoder.visitCap));
+  w.pod(static_cast<std::uint8_t>(model.encoder.coarseVisited));
   w.pod(model.network.dueling() ? kDuelingHead : kPlainHead);
   w.network(model.network);
   w.pod(static_cast<std::uint32_t>(model.metadata.size()));
@@ -71,6 +72,7 @@ Model loadModel(const std::string& file) {
   if (version >= 3) m.encoder.canonicalFrame = r.pod<std::uint8_t>("encoder") != 0;
   if (version >= 4) m.encoder.windowPrior = r.pod<std::uint8_t>("encoder") != 0;
   if (version >= 6) m.encoder.visitCap = r.pod<std::int32_t>("encoder");
+  if (version >= 7) m.encoder.coarseVisited = r.pod<std::uint8_t>("encoder") != 0;
   try {
     m.encoder.validate();
   } catch (const std::invalid_argument& e) {

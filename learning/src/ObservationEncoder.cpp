@@ -19,6 +19,8 @@ void EncoderConfig::validate() const {
   if (!(distanceScale > 0.0)) throw std::invalid_argument("distance scale must be positive");
   if (coarseRadius < 0 || coarseRadius > 16) throw std::invalid_argument("coarse radius must be in [0, 16]");
   if (coarseBlock < 1 || coarseBlock > 64) throw std::invalid_argument("coarse block must be in [1, 64]");
+  if (coarseVisited && coarseRadius == 0)
+    throw std::invalid_argument("the coarse visited channel needs the coarse view (coarse radius > 0)");
   if (canonicalFrame && coarseRadius > 0 && coarseBlock % 2 == 0)
     throw std::invalid_argument(
         "the canonical frame needs an odd coarse block (even blocks are not centred)");
@@ -27,7 +29,8 @@ void EncoderConfig::validate() const {
 int EncoderConfig::size() const {
   const int side = 2 * radius + 1;
   const int coarse = 2 * coarseRadius + 1;
-  return side * side * (visitedChannel ? 2 : 1) + (coarseRadius > 0 ? coarse * coarse : 0) + 3 +
+  return side * side * (visitedChannel ? 2 : 1) +
+         (coarseRadius > 0 ? coarse * coarse * (coarseVisited ? 2 : 1) : 0) + 3 +
          (windowPrior ? kActions : 0);
 }
 
@@ -58,6 +61,18 @@ float coarseBlocked(const maps::OccupancyGrid& grid, maps::Cell agent, Offset o,
   for (int y = y0; y < y0 + b; ++y)
     for (int x = x0; x < x0 + b; ++x) blocked += !grid.isFree(x, y);
   return static_cast<float>(blocked) / static_cast<float>(b * b);
+}
+
+// The mean visited-channel value of the coarse block at block offset o (out of bounds: not visited).
+float coarseVisitedValue(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>& visits,
+                         maps::Cell agent, Offset o, int b, int cap) {
+  float sum = 0.0f;
+  const int x0 = std::max(agent.x + o.x * b - b / 2, 0), y0 = std::max(agent.y + o.y * b - b / 2, 0);
+  const int x1 = std::min(agent.x + o.x * b - b / 2 + b, grid.width());
+  const int y1 = std::min(agent.y + o.y * b - b / 2 + b, grid.height());
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) sum += visitValue(visits[grid.index(x, y)], cap);
+  return sum / static_cast<float>(b * b);
 }
 
 int compare(float a, float b) { return a < b ? -1 : (a > b ? 1 : 0); }
@@ -107,6 +122,13 @@ int ObservationEncoder::compareViews(const maps::OccupancyGrid& grid, maps::Cell
       if (const int c = compare(coarseBlocked(grid, agent, invertSymmetry(s, bx, by), config_.coarseBlock),
                                 coarseBlocked(grid, agent, invertSymmetry(t, bx, by), config_.coarseBlock)))
         return c;
+  for (int by = -k; by <= k && config_.coarseVisited; ++by)
+    for (int bx = -k; bx <= k; ++bx)
+      if (const int c = compare(coarseVisitedValue(grid, visits, agent, invertSymmetry(s, bx, by),
+                                                   config_.coarseBlock, config_.visitCap),
+                                coarseVisitedValue(grid, visits, agent, invertSymmetry(t, bx, by),
+                                                   config_.coarseBlock, config_.visitCap)))
+        return c;
   return 0;
 }
 
@@ -139,7 +161,8 @@ int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent
       std::ptrdiff_t i = static_cast<std::ptrdiff_t>(grid.index(x0, y0));
       for (int k = k0; k < k0 + side; ++k, i += stride) {
         occ[k] = cells[i] == maps::CellState::Free ? 0.0f : 1.0f;
-        if (config_.visitedChannel) vis[k] = visitValue(visits[static_cast<std::size_t>(i)], config_.visitCap);
+        if (config_.visitedChannel)
+          vis[k] = visitValue(visits[static_cast<std::size_t>(i)], config_.visitCap);
       }
       continue;
     }
@@ -154,6 +177,10 @@ int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent
   for (int by = -k; by <= k && k > 0; ++by)
     for (int bx = -k; bx <= k; ++bx)
       *tail++ = coarseBlocked(grid, agent, invertSymmetry(s, bx, by), config_.coarseBlock);
+  for (int by = -k; by <= k && config_.coarseVisited; ++by)
+    for (int bx = -k; bx <= k; ++bx)
+      *tail++ = coarseVisitedValue(grid, visits, agent, invertSymmetry(s, bx, by), config_.coarseBlock,
+                                   config_.visitCap);
   const Offset g = applySymmetry(s, goal.x - agent.x, goal.y - agent.y);
   const double gx = g.x, gy = g.y, d = std::hypot(gx, gy);
   tail[0] = d > 0 ? static_cast<float>(gx / d) : 0.0f;

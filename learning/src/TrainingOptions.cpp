@@ -330,6 +330,9 @@ std::vector<TrainingOption> makeTable() {
                       "coarse view: (2K+1)^2 blocks around the agent (0: off)"));
   t.push_back(integer("coarse-block", "coarse_block", FIELD(encoder.coarseBlock), 1, 64, kEnvironment,
                       "cells a side of a coarse block"));
+  t.push_back(flag("coarse-visited", "coarse_visited", FIELD(encoder.coarseVisited), kEnvironment,
+                   "with the coarse view: a second coarse channel, the fraction of each block's cells "
+                   "already visited (the rollout's memory beyond the window)"));
   t.push_back(flag("canonical-frame", "canonical_frame", FIELD(encoder.canonicalFrame), kEnvironment,
                    "encode every state rotated/reflected so that the goal lies in one octant (one policy, "
                    "exactly equivariant under the grid's 8 symmetries)"));

@@ -28,10 +28,15 @@ maps::OccupancyGrid transformed(int s, const maps::OccupancyGrid& g) { return tr
 // Paths of the safeguarded rollout of a fixed-seed untrained network on 8 transforms of one query; true when
 // each is the transformed path of the identity's, cell for cell.
 bool equivariant(const maps::RandomWorld& w, maps::Cell start, maps::Cell goal, bool canonical,
-                 int* pathLength = nullptr, bool windowPrior = false) {
+                 int* pathLength = nullptr, bool windowPrior = false, bool coarseVisited = false) {
   EncoderConfig config;
   config.canonicalFrame = canonical;
   config.windowPrior = windowPrior;
+  if (coarseVisited) {  // both coarse channels, 3 x 3 blocks of 3 cells
+    config.coarseRadius = 1;
+    config.coarseBlock = 3;
+    config.coarseVisited = true;
+  }
   const ObservationEncoder encoder(config);
   std::mt19937_64 rng(7);
   Mlp net({encoder.size(), 32, 32, kActions}, rng);
@@ -150,6 +155,8 @@ TEST(CanonicalFrame, SafeguardedNetworkRolloutIsEquivariantUnderAllEightSymmetri
       int length = 0;
       EXPECT_TRUE(equivariant(w, start, goal, true, &length)) << "world " << k;
       EXPECT_TRUE(equivariant(w, start, goal, true, nullptr, true)) << "world " << k << ", window prior";
+      EXPECT_TRUE(equivariant(w, start, goal, true, nullptr, true, true))
+          << "world " << k << ", coarse views";
       steps += length;
       notEquivariantWithout += !equivariant(w, start, goal, false);
       ++queries;
@@ -168,13 +175,13 @@ TEST(CanonicalFrame, RecordedInTheModelFileAndVersionTwoFilesLoadWithoutIt) {
   m.network = Mlp({m.encoder.size(), 8, kActions}, rng);
   saveModel(m, dir.file("v3.model"));
   EXPECT_TRUE(loadModel(dir.file("v3.model")).encoder.canonicalFrame);
-  // The same model as a version 2 file: no canonical-frame, window-prior, visit-cap and network-head bytes
-  // after the encoder's 21.
+  // The same model as a version 2 file: no canonical-frame, window-prior, visit-cap, coarse-visited and
+  // network-head bytes after the encoder's 21.
   m.encoder.canonicalFrame = false;
   saveModel(m, dir.file("v3off.model"));
   std::ifstream in(dir.file("v3off.model"), std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  bytes.erase(20 + 21, 7);
+  bytes.erase(20 + 21, 8);
   const std::uint32_t version = 2;
   const std::uint64_t length = bytes.size();
   std::memcpy(&bytes[8], &version, 4);
@@ -201,6 +208,10 @@ TEST(CanonicalFrame, AnEvenCoarseBlockIsRefused) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c.coarseBlock = 5;
   EXPECT_NO_THROW(c.validate());
+  c.coarseVisited = true;  // the coarse visited channel needs the coarse view
+  EXPECT_NO_THROW(c.validate());
+  c.coarseRadius = 0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
 }
 
 #include "ompl_dqn/learning/ExactCost.h"

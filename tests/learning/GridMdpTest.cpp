@@ -219,3 +219,37 @@ TEST(ObservationEncoder, CoarseViewHoldsBlockedFractions) {
   EXPECT_FLOAT_EQ(coarse[0], 1.0f);  // south-west block x -3..-1, y -3..-1: all outside
   EXPECT_FLOAT_EQ(coarse[4], 0.0f);
 }
+
+TEST(ObservationEncoder, CoarseVisitedChannelHoldsVisitedFractionsAfterTheBlockedOnes) {
+  maps::OccupancyGrid g(9, 9);
+  g.set(7, 4, maps::CellState::Occupied);
+  learning::EncoderConfig ec;
+  ec.radius = 1;
+  ec.visitedChannel = false;
+  ec.coarseRadius = 1;
+  ec.coarseBlock = 3;
+  ec.coarseVisited = true;
+  ec.visitCap = 2;
+  const learning::ObservationEncoder enc(ec);
+  ASSERT_EQ(enc.size(), 9 + 9 + 9 + 3);
+  std::vector<std::uint16_t> visits(g.size(), 0);
+  visits[g.index(6, 3)] = 1;  // east block (x 6..8, y 3..5): 1/2 + 1 (saturated) + 1/2, over 9 cells
+  visits[g.index(8, 5)] = 5;
+  visits[g.index(6, 5)] = 1;
+  visits[g.index(4, 4)] = 2;  // the agent's block: 1 over 9
+  visits[g.index(0, 8)] = 2;  // north-west block (x 0..2, y 6..8): 1 over 9
+  std::vector<float> o(enc.size());
+  enc.encode(g, {4, 4}, {0, 0}, visits, o.data());
+  const float* blocked = o.data() + 9;
+  const float* visited = blocked + 9;  // block (bx, by) at index (by + 1) * 3 + (bx + 1)
+  EXPECT_FLOAT_EQ(blocked[5], 1.0f / 9.0f);
+  EXPECT_FLOAT_EQ(visited[5], 2.0f / 9.0f);
+  EXPECT_FLOAT_EQ(visited[4], 1.0f / 9.0f);
+  EXPECT_FLOAT_EQ(visited[6], 1.0f / 9.0f);
+  for (int b : {0, 1, 2, 3, 7, 8}) EXPECT_FLOAT_EQ(visited[b], 0.0f) << b;
+  // Out of the map is not visited; a block half outside counts its cells inside over b * b.
+  enc.encode(g, {1, 7}, {0, 0}, visits, o.data());
+  EXPECT_FLOAT_EQ(visited[4], 1.0f / 9.0f);  // x 0..2, y 6..8
+  EXPECT_FLOAT_EQ(visited[7], 0.0f);         // y 9..11: outside
+  EXPECT_FLOAT_EQ(blocked[7], 1.0f);
+}

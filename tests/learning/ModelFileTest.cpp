@@ -140,8 +140,9 @@ Model duelingSample() {
   return m;
 }
 
-constexpr std::size_t kVisitCap = 20 + 23;  // after the header and the version 5 encoder fields
-constexpr std::size_t kHeadByte = kVisitCap + 4;  // after the encoder
+constexpr std::size_t kVisitCap = 20 + 23;             // after the header and the version 5 encoder fields
+constexpr std::size_t kCoarseVisited = kVisitCap + 4;  // version 7 on
+constexpr std::size_t kHeadByte = kCoarseVisited + 1;  // after the encoder
 
 }  // namespace
 
@@ -188,7 +189,7 @@ TEST(ModelFile, AVersion4FileLoadsWithThePlainHead) {
   saveModel(m, dir.file("m.model"));
   std::string good = bytesOf(dir.file("m.model"));
   std::string payload = good.substr(20, good.size() - 24);
-  payload.erase(kVisitCap - 20, 5);  // version 4 had no visit cap and no head byte
+  payload.erase(kVisitCap - 20, 6);  // version 4 had no visit cap, coarse visited and head bytes
   good[8] = 4;
   const Model back = loadModel(dir.write("v4.model", framed(good, payload)));
   EXPECT_FALSE(back.network.dueling());
@@ -206,11 +207,43 @@ TEST(ModelFile, AVersion5FileLoadsWithTheBinaryVisitedChannel) {
   std::memcpy(&cap, good.data() + kVisitCap, 4);
   EXPECT_EQ(cap, 3);
   std::string payload = good.substr(20, good.size() - 24);
-  payload.erase(kVisitCap - 20, 4);  // version 5 had no visit cap
+  payload.erase(kVisitCap - 20, 5);  // version 5 had no visit cap and no coarse visited byte
   good[8] = 5;
   const Model back = loadModel(dir.write("v5.model", framed(good, payload)));
   EXPECT_EQ(back.encoder.visitCap, 1);
   EXPECT_EQ(back.network.sizes(), m.network.sizes());
+}
+
+TEST(ModelFile, AVersion6FileLoadsWithoutTheCoarseVisitedChannel) {
+  TempDir dir;
+  std::mt19937_64 rng(5);
+  Model m;
+  m.encoder.radius = 2;
+  m.encoder.coarseRadius = 1;
+  m.encoder.coarseVisited = true;
+  m.network = Mlp({m.encoder.size(), 8, kActions}, rng);
+  saveModel(m, dir.file("cv.model"));
+  const Model back = loadModel(dir.file("cv.model"));
+  EXPECT_TRUE(back.encoder.coarseVisited);
+  EXPECT_EQ(back.encoder, m.encoder);
+  EXPECT_EQ(bytesOf(dir.file("cv.model"))[kCoarseVisited], 1);
+  // The same network as a version 6 file reads without the second coarse channel: its input no longer
+  // matches the encoder's, which the loader names.
+  std::string good = bytesOf(dir.file("cv.model"));
+  std::string payload = good.substr(20, good.size() - 24);
+  payload.erase(kCoarseVisited - 20, 1);
+  good[8] = 6;
+  expectRejected(dir.write("v6.model", framed(good, payload)), "does not match the encoder's");
+  // A version 6 file of a model without it loads as before.
+  const Model plain = sample();
+  saveModel(plain, dir.file("p.model"));
+  good = bytesOf(dir.file("p.model"));
+  payload = good.substr(20, good.size() - 24);
+  payload.erase(kCoarseVisited - 20, 1);
+  good[8] = 6;
+  const Model old = loadModel(dir.write("v6p.model", framed(good, payload)));
+  EXPECT_FALSE(old.encoder.coarseVisited);
+  EXPECT_EQ(old.encoder, plain.encoder);
 }
 
 TEST(ModelFile, AVisitCapOutsideItsRangeIsRefused) {

@@ -43,13 +43,21 @@ TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
   EXPECT_EQ(recorded(m, "window_radius"), std::to_string(e.radius));
   EXPECT_EQ(recorded(m, "visited_channel"), e.visitedChannel ? "1" : "0");
   EXPECT_EQ(recorded(m, "visit_cap"), std::to_string(e.visitCap));
-  EXPECT_EQ(recorded(m, "format"), "ompl_dqn model v" + std::to_string(learning::kModelVersion));
+  // The format it was written in is one this build reads.
+  const std::string format = recorded(m, "format");
+  ASSERT_EQ(format.rfind("ompl_dqn model v", 0), 0u) << format;
+  const int version = std::stoi(format.substr(16));
+  EXPECT_GE(version, static_cast<int>(learning::kOldestModelVersion));
+  EXPECT_LE(version, static_cast<int>(learning::kModelVersion));
   EXPECT_EQ(recorded(m, "coarse_radius"), std::to_string(e.coarseRadius));
   EXPECT_EQ(recorded(m, "coarse_block"), std::to_string(e.coarseBlock));
   EXPECT_DOUBLE_EQ(std::stod(recorded(m, "distance_scale")), e.distanceScale);
   // Older trainers did not record the canonical frame as an option; where it is recorded it must agree.
   if (m.metadata.count("canonical_frame")) {
     EXPECT_EQ(recorded(m, "canonical_frame"), e.canonicalFrame ? "1" : "0");
+  }
+  if (m.metadata.count("coarse_visited")) {
+    EXPECT_EQ(recorded(m, "coarse_visited"), e.coarseVisited ? "1" : "0");
   }
   // The network: the encoder's inputs, the recorded hidden layers, the 8 moves.
   const std::vector<int> sizes = m.network.sizes();

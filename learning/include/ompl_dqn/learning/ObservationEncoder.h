@@ -35,10 +35,14 @@ struct EncoderConfig {
   int coarseRadius{0};
   /// \brief Cells a side of one coarse block.
   int coarseBlock{5};
+  /// \brief With the coarse view: a second coarse channel, each block's mean visited-channel value (with
+  /// visitCap 1, the fraction of its cells the rollout has entered), so that the policy sees where it has
+  /// already been beyond its window, as the window search and the window's visited channel cannot.
+  bool coarseVisited{false};
   /// \brief Encode in the canonical frame: the window, the visited channel, the coarse view and the goal
   /// vector are rotated/reflected so that the goal lies in the octant dx >= dy >= 0 (GridSymmetry.h); the
   /// network's outputs are then the canonical frame's actions, mapped back with scoresToWorld(). On an octant
-  /// border, where two symmetries qualify, the one whose view (occupancy, then visited, then coarse, in
+  /// border, where two symmetries qualify, the one whose view (occupancy, then visited, then coarse views, in
   /// encoding order) is lexicographically smaller is taken, so that the policy is exactly equivariant
   /// (ObservationEncoder::frame). Needs an odd coarseBlock when the coarse view is on.
   bool canonicalFrame{false};
@@ -51,8 +55,8 @@ struct EncoderConfig {
   bool windowPrior{false};
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
-  /// \brief Length of the observation vector: windows, the coarse view, goal dx/d, dy/d and
-  /// min(d / distanceScale, 1), then the window prior's 8 values.
+  /// \brief Length of the observation vector: windows, the coarse view (blocked, then visited), goal dx/d,
+  /// dy/d and min(d / distanceScale, 1), then the window prior's 8 values.
   int size() const;
   /// \brief Index of the window prior's first value in the observation (-1 without it).
   int priorOffset() const { return windowPrior ? size() - kActions : -1; }
@@ -60,8 +64,8 @@ struct EncoderConfig {
   friend bool operator==(const EncoderConfig& a, const EncoderConfig& b) {
     return a.radius == b.radius && a.visitedChannel == b.visitedChannel && a.visitCap == b.visitCap &&
            a.distanceScale == b.distanceScale && a.coarseRadius == b.coarseRadius &&
-           a.coarseBlock == b.coarseBlock && a.canonicalFrame == b.canonicalFrame &&
-           a.windowPrior == b.windowPrior;
+           a.coarseBlock == b.coarseBlock && a.coarseVisited == b.coarseVisited &&
+           a.canonicalFrame == b.canonicalFrame && a.windowPrior == b.windowPrior;
   }
 };
 
