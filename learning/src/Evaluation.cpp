@@ -5,6 +5,7 @@
 
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/Policy.h"
+#include "ompl_dqn/learning/Rollout.h"
 #include "ompl_dqn/maps/MapFamilies.h"
 
 namespace ompl_dqn::learning {
@@ -79,12 +80,22 @@ Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encod
 
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
                           const std::vector<ValidationQuery>& queries,
-                          const std::vector<std::string>& families, const MdpConfig& mdp) {
+                          const std::vector<std::string>& families, const MdpConfig& mdp, bool safeguards) {
   Evaluation e;
   std::vector<double> reached(families.size(), 0.0), asked(families.size(), 0.0);
   const Policy policy(agent.online(), encoder.config());
+  RolloutOptions options;  // the planner's safeguards
+  options.tieFrame = policy.tieFrame();
+  const ActionScorer scorer = policy.scorer();
+  RolloutWorkspace workspace;
   for (const ValidationQuery& q : queries) {
-    const StepResult r = greedyRollout(policy, *q.grid, q.start, q.goal, mdp);
+    StepResult r;
+    if (safeguards) {
+      r.reachedGoal = rollout(*q.grid, q.start, q.goal, scorer, options, {}, workspace).reached;
+      r.truncated = !r.reachedGoal;
+    } else {
+      r = greedyRollout(policy, *q.grid, q.start, q.goal, mdp);
+    }
     tally(e, r);
     const auto f = std::find(families.begin(), families.end(), q.family) - families.begin();
     if (static_cast<std::size_t>(f) == families.size()) continue;

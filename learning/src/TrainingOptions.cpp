@@ -501,6 +501,9 @@ std::vector<TrainingOption> makeTable() {
       "eval-maps", "eval_maps", FIELD(evalMaps), 0, 10000, kRun,
       "evaluation queries: unseen solvable paper maps, or with --map-set general queries drawn from the "
       "training mixture"));
+  t.push_back(flag("eval-safeguards", "eval_safeguards", FIELD(evalSafeguards), kRun,
+                   "--map-set general: evaluate (and keep the best network) with the planner's safeguards, "
+                   "as the targets measure (off: plain greedy)"));
   t.push_back(
       integer("eval-seed", "eval_seed", FIELD(evalSeed), 0, kU64, kRun, "seed of the evaluation maps"));
   t.push_back(integer("eval-obstacles", "eval_obstacles", FIELD(evalObstacles), 0, 398, kRun,

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -12,6 +13,8 @@
 #include "ompl_dqn/learning/Evaluation.h"
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/MapMixture.h"
+#include "ompl_dqn/learning/Policy.h"
+#include "ompl_dqn/learning/Rollout.h"
 #include "ompl_dqn/learning/Trainer.h"
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/GridSearch.h"
@@ -292,4 +295,49 @@ TEST(MapMixture, AShortGeneralRunBeatsTheUntrainedNetworkOnUnseenQueries) {
   std::cout << "plain greedy success on 200 unseen mixture queries: untrained " << before << ", trained "
             << after << "\n";
   EXPECT_GE(after - before, 0.25);
+}
+
+TEST(MapMixture, TheSafeguardedEvaluationIsThePlannersRolloutOnEveryQuery) {
+  // --eval-safeguards: each validation query is rolled out as DQNPlanner rolls it out (Rollout.h with its
+  // default safeguards and the policy's tie frame), per family too; no rollout collides, every miss is a
+  // truncation. An untrained network without the window prior collides at once plain greedy, and the
+  // masking lets it reach some goals: the flag changes what is measured.
+  TempDir dir;
+  TrainerConfig c = general(dir, "unused.model");
+  c.encoder.windowPrior = false;
+  const MapMixture mixture(c.maps);
+  const std::vector<ValidationQuery> queries = validationQueries(mixture, 80, 31);
+  const std::vector<std::string> families = mixture.families();
+  const ObservationEncoder enc(c.encoder);
+  std::mt19937_64 rng(5);
+  const DqnAgent agent(enc.size(), c.agent, rng, enc.config().priorOffset());
+  const Evaluation safe = evaluateGreedy(agent, enc, queries, families, c.mdp, true);
+  const Evaluation plain = evaluateGreedy(agent, enc, queries, families, c.mdp, false);
+  const Policy policy(agent.online(), enc.config());
+  RolloutOptions options;
+  options.tieFrame = policy.tieFrame();
+  std::vector<double> reached(families.size(), 0.0), asked(families.size(), 0.0);
+  double total = 0.0;
+  for (const ValidationQuery& q : queries) {
+    const bool r = rollout(*q.grid, q.start, q.goal, policy.scorer(), options).reached;
+    const auto f =
+        static_cast<std::size_t>(std::find(families.begin(), families.end(), q.family) - families.begin());
+    ASSERT_LT(f, families.size()) << q.family;
+    asked[f] += 1.0;
+    reached[f] += r;
+    total += r;
+  }
+  EXPECT_DOUBLE_EQ(safe.success, total / static_cast<double>(queries.size()));
+  ASSERT_EQ(safe.familySuccess.size(), families.size());
+  for (std::size_t f = 0; f < families.size(); ++f) {
+    if (asked[f] == 0.0) {
+      EXPECT_TRUE(std::isnan(safe.familySuccess[f])) << families[f];
+    } else {
+      EXPECT_DOUBLE_EQ(safe.familySuccess[f], reached[f] / asked[f]) << families[f];
+    }
+  }
+  EXPECT_EQ(safe.collision, 0.0);
+  EXPECT_DOUBLE_EQ(safe.truncated, 1.0 - safe.success);
+  EXPECT_GT(safe.success, plain.success + 0.1);
+  EXPECT_GT(plain.collision, 0.5);
 }

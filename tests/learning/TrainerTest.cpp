@@ -244,7 +244,7 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("visit_cap"), "1");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 62u);
+  EXPECT_EQ(d.size(), 63u);
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {

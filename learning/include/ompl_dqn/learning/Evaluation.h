@@ -57,9 +57,13 @@ int greedyWorldAction(const DqnAgent& agent, const ObservationEncoder& encoder,
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
                           const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp);
 
-/// \brief Greedy rollouts (no safeguards) of \p agent on \p queries; familySuccess follows \p families.
+/// \brief Greedy rollouts of \p agent on \p queries; familySuccess follows \p families. Without
+/// \p safeguards the plain greedy policy in the MDP (its step limit; a collision ends it); with them the
+/// rollout DQNPlanner takes (Rollout.h: invalid moves masked, revisits avoided, the step limit
+/// 4 (width + height), no fallback), where no rollout collides and truncated counts every miss.
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
                           const std::vector<ValidationQuery>& queries,
-                          const std::vector<std::string>& families, const MdpConfig& mdp);
+                          const std::vector<std::string>& families, const MdpConfig& mdp,
+                          bool safeguards = false);
 
 }  // namespace ompl_dqn::learning
