@@ -31,10 +31,12 @@ int inspectCommand(const std::vector<std::string>& args) {
   const learning::EncoderConfig& e = m.encoder;
   std::cout << maps::escapeExcerpt(file, 4096) << "\n  observation: window radius " << e.radius
             << ", visited channel "
-            << (e.visitedChannel ? (e.visitCap > 1 ? "on (saturates at " + std::to_string(e.visitCap) + " visits)" : std::string("on"))
-                                 : std::string("off"))
-            << ", coarse radius "
-            << e.coarseRadius << " (block " << e.coarseBlock << "), canonical frame "
+            << (e.visitedChannel
+                    ? (e.visitCap > 1 ? "on (saturates at " + std::to_string(e.visitCap) + " visits)"
+                                      : std::string("on"))
+                    : std::string("off"))
+            << ", coarse radius " << e.coarseRadius << " (block " << e.coarseBlock
+            << (e.coarseVisited ? ", with its visited channel" : "") << "), canonical frame "
             << (e.canonicalFrame ? "on" : "off") << ", window prior " << (e.windowPrior ? "on" : "off")
             << ", distance scale " << e.distanceScale << ": " << learning::ObservationEncoder(e).size()
             << " inputs\n  network:";
@@ -45,7 +47,8 @@ int inspectCommand(const std::vector<std::string>& args) {
             << std::dec << "\n";
   // Metadata is text from the file: printed escaped (no terminal escape sequences, NULs or line breaks).
   for (const auto& [k, v] : m.metadata)
-    std::cout << "  " << maps::escapeExcerpt(k, 80) << ": " << maps::escapeExcerpt(shortestNumberText(v), 2000) << "\n";
+    std::cout << "  " << maps::escapeExcerpt(k, 80) << ": "
+              << maps::escapeExcerpt(shortestNumberText(v), 2000) << "\n";
   return 0;
 }
 
