@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "ompl_dqn/learning/Experiment.h"
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/Policy.h"
 #include "ompl_dqn/learning/Rollout.h"
@@ -53,6 +54,29 @@ StepResult greedyRollout(const Policy& policy, const maps::OccupancyGrid& grid, 
   return r;
 }
 
+// The greedy policy's outcome on one query: plain greedy in the MDP, or with \p safeguards the rollout
+// DQNPlanner takes (no collision; a miss is a truncation).
+struct GreedyJudge {
+  GreedyJudge(const Policy& p, const MdpConfig& m, bool s) : policy(p), mdp(m), safeguards(s) {
+    options = plannerSafeguards();
+    options.tieFrame = policy.tieFrame();
+    scorer = policy.scorer();
+  }
+  StepResult operator()(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal) {
+    if (!safeguards) return greedyRollout(policy, grid, start, goal, mdp);
+    StepResult r;
+    r.reachedGoal = rollout(grid, start, goal, scorer, options, {}, workspace).reached;
+    r.truncated = !r.reachedGoal;
+    return r;
+  }
+  const Policy& policy;
+  const MdpConfig& mdp;
+  bool safeguards;
+  RolloutOptions options;
+  ActionScorer scorer;
+  RolloutWorkspace workspace;
+};
+
 void tally(Evaluation& e, const StepResult& r) {
   e.success += r.reachedGoal;
   e.collision += r.collided;
@@ -69,11 +93,13 @@ void normalise(Evaluation& e, std::size_t n) {
 }  // namespace
 
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
-                          const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp) {
+                          const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp,
+                          bool safeguards) {
   Evaluation e;
   if (worlds.empty()) return e;
   const Policy policy(agent.online(), encoder.config());
-  for (const maps::RandomWorld& w : worlds) tally(e, greedyRollout(policy, w.grid, w.start, w.goal, mdp));
+  GreedyJudge judge(policy, mdp, safeguards);
+  for (const maps::RandomWorld& w : worlds) tally(e, judge(w.grid, w.start, w.goal));
   normalise(e, worlds.size());
   return e;
 }
@@ -84,18 +110,9 @@ Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encod
   Evaluation e;
   std::vector<double> reached(families.size(), 0.0), asked(families.size(), 0.0);
   const Policy policy(agent.online(), encoder.config());
-  RolloutOptions options;  // the planner's safeguards
-  options.tieFrame = policy.tieFrame();
-  const ActionScorer scorer = policy.scorer();
-  RolloutWorkspace workspace;
+  GreedyJudge judge(policy, mdp, safeguards);
   for (const ValidationQuery& q : queries) {
-    StepResult r;
-    if (safeguards) {
-      r.reachedGoal = rollout(*q.grid, q.start, q.goal, scorer, options, {}, workspace).reached;
-      r.truncated = !r.reachedGoal;
-    } else {
-      r = greedyRollout(policy, *q.grid, q.start, q.goal, mdp);
-    }
+    const StepResult r = judge(*q.grid, q.start, q.goal);
     tally(e, r);
     const auto f = std::find(families.begin(), families.end(), q.family) - families.begin();
     if (static_cast<std::size_t>(f) == families.size()) continue;

@@ -20,7 +20,7 @@ void EncoderConfig::validate() const {
   if (coarseRadius < 0 || coarseRadius > 16) throw std::invalid_argument("coarse radius must be in [0, 16]");
   if (coarseBlock < 1 || coarseBlock > 64) throw std::invalid_argument("coarse block must be in [1, 64]");
   if (coarseVisited && coarseRadius == 0)
-    throw std::invalid_argument("the coarse visited channel needs the coarse view (coarse radius > 0)");
+    throw std::invalid_argument("--coarse-visited needs the coarse view (--coarse-radius > 0)");
   if (canonicalFrame && coarseRadius > 0 && coarseBlock % 2 == 0)
     throw std::invalid_argument(
         "the canonical frame needs an odd coarse block (even blocks are not centred)");
@@ -63,16 +63,18 @@ float coarseBlocked(const maps::OccupancyGrid& grid, maps::Cell agent, Offset o,
   return static_cast<float>(blocked) / static_cast<float>(b * b);
 }
 
-// The mean visited-channel value of the coarse block at block offset o (out of bounds: not visited).
+// The mean visited-channel value of the coarse block at block offset o (out of bounds: not visited). The
+// capped counts are summed as integers, so that the value does not depend on the order the cells are read
+// in (the canonical frame's tie-break compares these values across symmetries).
 float coarseVisitedValue(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>& visits,
                          maps::Cell agent, Offset o, int b, int cap) {
-  float sum = 0.0f;
+  int sum = 0;  // at most 64^2 cells of at most kMaxVisitCap
   const int x0 = std::max(agent.x + o.x * b - b / 2, 0), y0 = std::max(agent.y + o.y * b - b / 2, 0);
   const int x1 = std::min(agent.x + o.x * b - b / 2 + b, grid.width());
   const int y1 = std::min(agent.y + o.y * b - b / 2 + b, grid.height());
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) sum += visitValue(visits[grid.index(x, y)], cap);
-  return sum / static_cast<float>(b * b);
+    for (int x = x0; x < x1; ++x) sum += std::min<int>(visits[grid.index(x, y)], cap);
+  return static_cast<float>(sum) / static_cast<float>(cap * b * b);
 }
 
 int compare(float a, float b) { return a < b ? -1 : (a > b ? 1 : 0); }

@@ -208,9 +208,10 @@ void Trainer::evaluate(EpisodeLog& row) {
   RunProgress& p = s.progress;
   const DqnAgent averagedAgent(c.weightAverage > 0.0 ? p.averaged : s.agent.online(), c.agent);
   const DqnAgent& judged = c.weightAverage > 0.0 ? averagedAgent : s.agent;
-  const Evaluation e = c.maps.general() ? evaluateGreedy(judged, s.encoder, s.validation, s.families.families,
-                                                         c.mdp, c.evalSafeguards)
-                                        : evaluateGreedy(judged, s.encoder, s.evalWorlds, c.mdp);
+  const Evaluation e =
+      c.maps.general()
+          ? evaluateGreedy(judged, s.encoder, s.validation, s.families.families, c.mdp, c.evalSafeguards)
+          : evaluateGreedy(judged, s.encoder, s.evalWorlds, c.mdp, c.evalSafeguards);
   if (!e.familySuccess.empty()) s.families.byEpisode[p.episode] = e.familySuccess;
   row.evalSuccess = e.success;
   row.evalCollision = e.collision;

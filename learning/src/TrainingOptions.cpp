@@ -331,8 +331,9 @@ std::vector<TrainingOption> makeTable() {
   t.push_back(integer("coarse-block", "coarse_block", FIELD(encoder.coarseBlock), 1, 64, kEnvironment,
                       "cells a side of a coarse block"));
   t.push_back(flag("coarse-visited", "coarse_visited", FIELD(encoder.coarseVisited), kEnvironment,
-                   "with the coarse view: a second coarse channel, the fraction of each block's cells "
-                   "already visited (the rollout's memory beyond the window)"));
+                   "with the coarse view: a second coarse channel, each block's mean visited-channel value "
+                   "(with --visit-cap 1 the fraction of its cells already visited: the rollout's memory "
+                   "beyond the window)"));
   t.push_back(flag("canonical-frame", "canonical_frame", FIELD(encoder.canonicalFrame), kEnvironment,
                    "encode every state rotated/reflected so that the goal lies in one octant (one policy, "
                    "exactly equivariant under the grid's 8 symmetries)"));
@@ -502,8 +503,9 @@ std::vector<TrainingOption> makeTable() {
       "evaluation queries: unseen solvable paper maps, or with --map-set general queries drawn from the "
       "training mixture"));
   t.push_back(flag("eval-safeguards", "eval_safeguards", FIELD(evalSafeguards), kRun,
-                   "--map-set general: evaluate (and keep the best network) with the planner's safeguards, "
-                   "as the targets measure (off: plain greedy)"));
+                   "evaluate (and keep the best network) with the planner's safeguards, as the general "
+                   "planner's targets measure (off: plain greedy, as the paper does)"));
+  t.back().paper = "off";
   t.push_back(
       integer("eval-seed", "eval_seed", FIELD(evalSeed), 0, kU64, kRun, "seed of the evaluation maps"));
   t.push_back(integer("eval-obstacles", "eval_obstacles", FIELD(evalObstacles), 0, 398, kRun,
@@ -544,6 +546,7 @@ TrainerConfig TrainerConfig::paperWorlds() {
   c.fixedCorners = true;
   c.encoder = EncoderConfig{};
   c.agent = AgentConfig{};
+  c.evalSafeguards = false;  // the paper's plain greedy success picks the kept network
   return c;
 }
 

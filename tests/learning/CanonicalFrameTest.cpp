@@ -32,10 +32,12 @@ bool equivariant(const maps::RandomWorld& w, maps::Cell start, maps::Cell goal, 
   EncoderConfig config;
   config.canonicalFrame = canonical;
   config.windowPrior = windowPrior;
-  if (coarseVisited) {  // both coarse channels, 3 x 3 blocks of 3 cells
-    config.coarseRadius = 1;
+  if (coarseVisited) {  // both coarse channels reaching past a 5 x 5 window (5 x 5 blocks of 3 cells)
+    config.radius = 2;
+    config.coarseRadius = 2;
     config.coarseBlock = 3;
     config.coarseVisited = true;
+    config.visitCap = 3;  // counts whose float sums would depend on their order
   }
   const ObservationEncoder encoder(config);
   std::mt19937_64 rng(7);

@@ -247,9 +247,10 @@ TEST(ObservationEncoder, CoarseVisitedChannelHoldsVisitedFractionsAfterTheBlocke
   EXPECT_FLOAT_EQ(visited[4], 1.0f / 9.0f);
   EXPECT_FLOAT_EQ(visited[6], 1.0f / 9.0f);
   for (int b : {0, 1, 2, 3, 7, 8}) EXPECT_FLOAT_EQ(visited[b], 0.0f) << b;
-  // Out of the map is not visited; a block half outside counts its cells inside over b * b.
-  enc.encode(g, {1, 7}, {0, 0}, visits, o.data());
-  EXPECT_FLOAT_EQ(visited[4], 1.0f / 9.0f);  // x 0..2, y 6..8
-  EXPECT_FLOAT_EQ(visited[7], 0.0f);         // y 9..11: outside
+  // Out of the map is not visited; a block partly outside counts its cells inside over b * b.
+  enc.encode(g, {0, 8}, {4, 4}, visits, o.data());
+  EXPECT_FLOAT_EQ(visited[4], 1.0f / 9.0f);  // x -1..1, y 7..9: (0, 8) inside
+  EXPECT_FLOAT_EQ(blocked[4], 5.0f / 9.0f);  // its 5 cells outside
+  EXPECT_FLOAT_EQ(visited[7], 0.0f);         // y 10..12: outside
   EXPECT_FLOAT_EQ(blocked[7], 1.0f);
 }

@@ -341,3 +341,35 @@ TEST(MapMixture, TheSafeguardedEvaluationIsThePlannersRolloutOnEveryQuery) {
   EXPECT_GT(safe.success, plain.success + 0.1);
   EXPECT_GT(plain.collision, 0.5);
 }
+
+TEST(MapMixture, TheTrainerEvaluatesWithTheSafeguardsWhenAsked) {
+  // A short general run evaluated every 20 episodes on 30 validation queries, without the window prior (so
+  // that plain greedy collides): with --eval-safeguards no evaluation collides, and the last one (at the last
+  // episode) is evaluateGreedy with the safeguards of the final network on the run's validation queries.
+  for (const bool safeguards : {true, false}) {
+    TempDir dir;
+    TrainerConfig c = general(dir, "s.model");
+    c.encoder.windowPrior = false;
+    c.evalEvery = 20;
+    c.evalMaps = 30;
+    c.evalSafeguards = safeguards;
+    Trainer t(c);
+    t.run();
+    double collided = 0.0, last = -1.0;
+    for (const EpisodeLog& row : t.log())
+      if (row.episode % c.evalEvery == 0) {
+        collided += row.evalCollision;
+        last = row.evalSuccess;
+      }
+    const MapMixture mixture(c.maps);
+    const ObservationEncoder enc(c.encoder);
+    const Evaluation e = evaluateGreedy(t.agent(), enc, validationQueries(mixture, c.evalMaps, c.evalSeed),
+                                        mixture.families(), c.mdp, safeguards);
+    EXPECT_DOUBLE_EQ(last, e.success) << safeguards;
+    if (safeguards) {
+      EXPECT_EQ(collided, 0.0);
+    } else {
+      EXPECT_GT(collided, 0.0);
+    }
+  }
+}

@@ -14,6 +14,11 @@ using namespace ompl_dqn::learning;
 
 namespace {
 
+// Offsets in a model file: the header is 20 bytes, then the encoder's fields.
+constexpr std::size_t kVisitCap = 20 + 23;             // after the header and the version 5 encoder fields
+constexpr std::size_t kCoarseVisited = kVisitCap + 4;  // version 7 on
+constexpr std::size_t kHeadByte = kCoarseVisited + 1;  // after the encoder
+
 Model sample() {
   std::mt19937_64 rng(3);
   Model m;
@@ -116,12 +121,17 @@ TEST(ModelFile, AHugeLayerClaimIsRefusedBeforeItIsAllocated) {
   TempDir dir;
   saveModel(sample(), dir.file("m.model"));
   const std::string good = bytesOf(dir.file("m.model"));
-  // Encoder (27 bytes), the network head (1 byte), then the layer count and the first layer's rows and
-  // columns.
+  // The encoder, the network head (1 byte), then the layer count and the first layer's rows and columns.
   std::string payload = good.substr(20, good.size() - 24);
+  const std::size_t rows = kHeadByte - 20 + 1 + 4;
+  std::uint32_t count = 0, r = 0;
+  std::memcpy(&count, &payload[rows - 4], 4);
+  std::memcpy(&r, &payload[rows], 4);
+  ASSERT_EQ(count, sample().network.layers().size());  // the offsets are right
+  ASSERT_EQ(r, sample().network.layers()[0].w.rows());
   const std::uint32_t side = 65536;
-  std::memcpy(&payload[32], &side, 4);
-  std::memcpy(&payload[36], &side, 4);
+  std::memcpy(&payload[rows], &side, 4);
+  std::memcpy(&payload[rows + 4], &side, 4);
   expectRejected(dir.write("huge.model", framed(good, payload)), "truncated while reading weights");
 }
 
@@ -139,10 +149,6 @@ Model duelingSample() {
   m.metadata["dueling"] = "1";
   return m;
 }
-
-constexpr std::size_t kVisitCap = 20 + 23;             // after the header and the version 5 encoder fields
-constexpr std::size_t kCoarseVisited = kVisitCap + 4;  // version 7 on
-constexpr std::size_t kHeadByte = kCoarseVisited + 1;  // after the encoder
 
 }  // namespace
 

@@ -218,6 +218,8 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_EQ(p.agent.marginWeight, 0.0);
   EXPECT_EQ(p.agent.regretWeight, 0.0);
   EXPECT_EQ(p.agent.labelVisitPenalty, 0.0);
+  EXPECT_FALSE(p.evalSafeguards);
+  EXPECT_FALSE(TrainerConfig::paperWorlds().evalSafeguards);
   EXPECT_FALSE(p.encoder.canonicalFrame);
   EXPECT_FALSE(p.encoder.windowPrior);
   EXPECT_EQ(p.encoder.visitCap, 1);
@@ -226,7 +228,7 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_EQ(p.maps.mapSet, "paper");
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 20);
+  EXPECT_EQ(paperOptions, 21);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {

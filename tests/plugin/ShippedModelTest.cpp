@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 
+#include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,12 @@ TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
   const int version = std::stoi(format.substr(16));
   EXPECT_GE(version, static_cast<int>(learning::kOldestModelVersion));
   EXPECT_LE(version, static_cast<int>(learning::kModelVersion));
+  std::ifstream file(kShipped, std::ios::binary);
+  char header[12] = {};
+  ASSERT_TRUE(file.read(header, sizeof header));
+  std::uint32_t written = 0;  // the header's version, after the 8-byte magic
+  std::memcpy(&written, header + 8, 4);
+  EXPECT_EQ(static_cast<int>(written), version);
   EXPECT_EQ(recorded(m, "coarse_radius"), std::to_string(e.coarseRadius));
   EXPECT_EQ(recorded(m, "coarse_block"), std::to_string(e.coarseBlock));
   EXPECT_DOUBLE_EQ(std::stod(recorded(m, "distance_scale")), e.distanceScale);

@@ -53,14 +53,15 @@ int greedyWorldAction(const DqnAgent& agent, const ObservationEncoder& encoder,
                       const maps::OccupancyGrid& grid, maps::Cell agentCell, maps::Cell goal,
                       const std::vector<std::uint16_t>& visits, float* observation);
 
-/// \brief Greedy rollouts (no safeguards) of \p agent on the paper's protocol over \p worlds.
+/// \brief Greedy rollouts of \p agent on the paper's protocol over \p worlds. Without \p safeguards the
+/// plain greedy policy in the MDP (its step limit; a collision ends it); with them the rollout DQNPlanner
+/// takes (plannerSafeguards(): invalid moves masked, revisits avoided, the step limit 4 (width + height), no
+/// fallback), where no rollout collides and truncated counts every miss.
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
-                          const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp);
+                          const std::vector<maps::RandomWorld>& worlds, const MdpConfig& mdp,
+                          bool safeguards = false);
 
-/// \brief Greedy rollouts of \p agent on \p queries; familySuccess follows \p families. Without
-/// \p safeguards the plain greedy policy in the MDP (its step limit; a collision ends it); with them the
-/// rollout DQNPlanner takes (Rollout.h: invalid moves masked, revisits avoided, the step limit
-/// 4 (width + height), no fallback), where no rollout collides and truncated counts every miss.
+/// \brief The same on \p queries; familySuccess follows \p families.
 Evaluation evaluateGreedy(const DqnAgent& agent, const ObservationEncoder& encoder,
                           const std::vector<ValidationQuery>& queries,
                           const std::vector<std::string>& families, const MdpConfig& mdp,

@@ -110,8 +110,9 @@ struct TrainerConfig {
   TrainingMaps maps;   ///< Training set.
   int evalEvery{100};  ///< Episodes between greedy evaluations (0: never).
   int evalMaps{100};   ///< Unseen solvable paper maps of the evaluation (half complex, half simple).
-  /// \brief --map-set general: the evaluations roll the policy out with the planner's safeguards, the
-  /// success T2 and T3 measure, so that the kept network is the one best at it (false: plain greedy).
+  /// \brief The evaluations roll the policy out with the planner's safeguards, the success that the general
+  /// planner's targets measure, so that the kept network is the one best at it (false: plain greedy, as the
+  /// paper evaluates).
   bool evalSafeguards{false};
   std::uint64_t evalSeed{1000003};  ///< Seed of the evaluation maps (never used for training maps).
   int evalObstacles{0};      ///< Obstacles of the evaluation maps (0: alternately complex 75 and simple 40).
