@@ -403,7 +403,7 @@ std::vector<TrainingOption> makeTable() {
   t.push_back(real("label-visit-penalty", "label_visit_penalty", FIELD(agent.labelVisitPenalty), 0, 8, false,
                    false, kLearner,
                    "cells the exact-cost labels add per visit of a move's target cell, as the window prior's "
-                   "search does (0: labels ignore the visited cells)"));
+                   "search does with 0.5 (0: labels ignore the visited cells)"));
   t.back().paper = "0";
   t.push_back(real("correction-shrinkage", "correction_shrinkage", FIELD(agent.correctionShrinkage), 0, 1000,
                    false, false, kLearner,

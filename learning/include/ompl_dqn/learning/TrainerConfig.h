@@ -30,8 +30,11 @@ struct TrainingMaps {
   /// \brief "paper": the random worlds above; "general": the mixture of MapMixture.h (generated families,
   /// geb079's crops and the user's files), pairs over free space.
   std::string mapSet{"general"};
-  int maxSide{64};      ///< general: sides of generated maps are drawn in [16, maxSide].
-  int familyPool{300};  ///< general: generated maps (families and geb079 crops) written as .bt.
+  int maxSide{64};  ///< general: sides of generated maps are drawn in [16, maxSide].
+  /// \brief general: generated maps (families and geb079 crops) written as .bt. 1000 rather than 300 was
+  /// chosen on evaluation maps (ompl_dqn_targets --seed 77, 400 maps a set, three training seeds): mazes
+  /// 64 x 64 rose from 18.4 to 20.4 %, the other families level.
+  int familyPool{1000};
   std::vector<std::string> userFiles;  ///< general: the user's maps (any format maps::loadMap reads).
   double userShare{0.0};               ///< general: fraction of episodes on the user's maps (when given).
   /// \brief True for the general map set.
@@ -53,15 +56,21 @@ inline EncoderConfig generalEncoder() {
   return e;
 }
 
+/// \brief The cells the general planner's exact-cost labels charge a move per visit of its target cell:
+/// three times the window prior's 0.5. Chosen on evaluation maps (ompl_dqn_targets --seed 77, 400 maps a
+/// set, mean of three training seeds): against 0.5 it raised mazes from 46.3 / 15.5 to 52.3 / 18.4 %
+/// (32 / 64) and corridors from 97.3 / 94.7 to 98.9 / 98.3 %, with no family lower.
+inline constexpr double kLabelVisitPenalty = 1.5;
+
 /// \brief The general planner's learner: DQN with the regret loss towards the grid's exact move costs
-/// (weight 10), whose labels charge visited cells as the window prior does (0.5 a visit). Both chosen on
-/// evaluation maps (ompl_dqn_targets --seed 77): the regret loss beat the large-margin loss at weight 10 on
-/// every map set; the visit penalty raised validation from 0.75 to 0.87 and beat the labels without it on 9
-/// of 13 sets. results/general/TARGETS.md lists each ablated.
+/// (weight 10), whose labels charge visited cells (kLabelVisitPenalty a visit). Both chosen on evaluation
+/// maps (ompl_dqn_targets --seed 77): the regret loss beat the large-margin loss at weight 10 on every map
+/// set; labels that charge the visits raised validation from 0.75 to 0.87 and beat the labels without them
+/// on 9 of 13 sets. results/general/TARGETS.md lists each ablated.
 inline AgentConfig generalAgent() {
   AgentConfig a;
   a.regretWeight = 10.0;
-  a.labelVisitPenalty = kPriorVisitedPenalty;
+  a.labelVisitPenalty = kLabelVisitPenalty;
   return a;
 }
 
@@ -107,9 +116,16 @@ struct TrainerConfig {
   /// \brief Reward and step limit. Its gamma (the progress term's discount) must equal agent.gamma, the
   /// one discount of the run: validate() refuses a mismatch, setGamma() sets both.
   MdpConfig mdp;
-  TrainingMaps maps;   ///< Training set.
-  int evalEvery{100};  ///< Episodes between greedy evaluations (0: never).
-  int evalMaps{100};   ///< Unseen solvable paper maps of the evaluation (half complex, half simple).
+  TrainingMaps maps;  ///< Training set.
+  /// \brief Episodes between greedy evaluations (0: never). With evalMaps, how well the kept network is
+  /// chosen: the best of many evaluations on few queries is mostly the luckiest. 400 queries every 300
+  /// episodes (20 evaluations in 6000 episodes) rather than 100 every 100 was chosen on evaluation maps
+  /// (ompl_dqn_targets --seed 77, 400 maps a set, three training seeds): rooms 87.3 -> 89.3 / 67.8 -> 70.4 %
+  /// (32 / 64), offices 84.7 -> 85.9 / 63.5 -> 64.6, mazes 51.7 -> 53.5 / 20.4 -> 18.7.
+  int evalEvery{300};
+  /// \brief Evaluation queries: unseen solvable paper maps (half complex, half simple), or with the general
+  /// map set queries drawn from the training mixture.
+  int evalMaps{400};
   /// \brief The evaluations roll the policy out with the planner's safeguards, the success that the general
   /// planner's targets measure, so that the kept network is the one best at it (false: plain greedy, as the
   /// paper evaluates).
