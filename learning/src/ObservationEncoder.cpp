@@ -26,11 +26,16 @@ void EncoderConfig::validate() const {
         "the canonical frame needs an odd coarse block (even blocks are not centred)");
 }
 
+namespace {
+// The coarse view's channels: the blocked fraction, then with coarseVisited the mean visited-channel value.
+int coarseChannels(const EncoderConfig& c) { return c.coarseRadius == 0 ? 0 : (c.coarseVisited ? 2 : 1); }
+
+}  // namespace
+
 int EncoderConfig::size() const {
   const int side = 2 * radius + 1;
   const int coarse = 2 * coarseRadius + 1;
-  return side * side * (visitedChannel ? 2 : 1) +
-         (coarseRadius > 0 ? coarse * coarse * (coarseVisited ? 2 : 1) : 0) + 3 +
+  return side * side * (visitedChannel ? 2 : 1) + coarse * coarse * coarseChannels(*this) + 3 +
          (windowPrior ? kActions : 0);
 }
 
@@ -54,27 +59,18 @@ float visited(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>&
   return grid.inBounds(x, y) ? visitValue(visits[grid.index(x, y)], cap) : 0.0f;
 }
 
-// The fraction of blocked cells of the coarse block at block offset o from the agent's block.
-float coarseBlocked(const maps::OccupancyGrid& grid, maps::Cell agent, Offset o, int b) {
-  int blocked = 0;
-  const int x0 = agent.x + o.x * b - b / 2, y0 = agent.y + o.y * b - b / 2;
-  for (int y = y0; y < y0 + b; ++y)
-    for (int x = x0; x < x0 + b; ++x) blocked += !grid.isFree(x, y);
-  return static_cast<float>(blocked) / static_cast<float>(b * b);
-}
-
-// The mean visited-channel value of the coarse block at block offset o (out of bounds: not visited). The
-// capped counts are summed as integers, so that the value does not depend on the order the cells are read
-// in (the canonical frame's tie-break compares these values across symmetries).
-float coarseVisitedValue(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>& visits,
-                         maps::Cell agent, Offset o, int b, int cap) {
+// Coarse channel \p channel of the block at block offset o from the agent's block (out of bounds: blocked,
+// not visited). The cells' values are summed as integers, so that a block's value does not depend on the
+// order its cells are read in (the canonical frame's tie-break compares values across symmetries).
+float coarseValue(const maps::OccupancyGrid& grid, const std::vector<std::uint16_t>& visits, maps::Cell agent,
+                  Offset o, const EncoderConfig& c, int channel) {
+  const int b = c.coarseBlock, x0 = agent.x + o.x * b - b / 2, y0 = agent.y + o.y * b - b / 2;
   int sum = 0;  // at most 64^2 cells of at most kMaxVisitCap
-  const int x0 = std::max(agent.x + o.x * b - b / 2, 0), y0 = std::max(agent.y + o.y * b - b / 2, 0);
-  const int x1 = std::min(agent.x + o.x * b - b / 2 + b, grid.width());
-  const int y1 = std::min(agent.y + o.y * b - b / 2 + b, grid.height());
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) sum += std::min<int>(visits[grid.index(x, y)], cap);
-  return static_cast<float>(sum) / static_cast<float>(cap * b * b);
+  for (int y = y0; y < y0 + b; ++y)
+    for (int x = x0; x < x0 + b; ++x)
+      sum += channel == 0 ? !grid.isFree(x, y)
+                          : (grid.inBounds(x, y) ? std::min<int>(visits[grid.index(x, y)], c.visitCap) : 0);
+  return static_cast<float>(sum) / static_cast<float>((channel == 0 ? 1 : c.visitCap) * b * b);
 }
 
 int compare(float a, float b) { return a < b ? -1 : (a > b ? 1 : 0); }
@@ -119,18 +115,12 @@ int ObservationEncoder::compareViews(const maps::OccupancyGrid& grid, maps::Cell
           return c;
       }
   const int k = config_.coarseRadius;
-  for (int by = -k; by <= k && k > 0; ++by)
-    for (int bx = -k; bx <= k; ++bx)
-      if (const int c = compare(coarseBlocked(grid, agent, invertSymmetry(s, bx, by), config_.coarseBlock),
-                                coarseBlocked(grid, agent, invertSymmetry(t, bx, by), config_.coarseBlock)))
-        return c;
-  for (int by = -k; by <= k && config_.coarseVisited; ++by)
-    for (int bx = -k; bx <= k; ++bx)
-      if (const int c = compare(coarseVisitedValue(grid, visits, agent, invertSymmetry(s, bx, by),
-                                                   config_.coarseBlock, config_.visitCap),
-                                coarseVisitedValue(grid, visits, agent, invertSymmetry(t, bx, by),
-                                                   config_.coarseBlock, config_.visitCap)))
-        return c;
+  for (int ch = 0; ch < coarseChannels(config_); ++ch)
+    for (int by = -k; by <= k; ++by)
+      for (int bx = -k; bx <= k; ++bx)
+        if (const int c = compare(coarseValue(grid, visits, agent, invertSymmetry(s, bx, by), config_, ch),
+                                  coarseValue(grid, visits, agent, invertSymmetry(t, bx, by), config_, ch)))
+          return c;
   return 0;
 }
 
@@ -176,13 +166,10 @@ int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent
   }
   float* tail = out + side * side * (config_.visitedChannel ? 2 : 1);
   const int k = config_.coarseRadius;
-  for (int by = -k; by <= k && k > 0; ++by)
-    for (int bx = -k; bx <= k; ++bx)
-      *tail++ = coarseBlocked(grid, agent, invertSymmetry(s, bx, by), config_.coarseBlock);
-  for (int by = -k; by <= k && config_.coarseVisited; ++by)
-    for (int bx = -k; bx <= k; ++bx)
-      *tail++ = coarseVisitedValue(grid, visits, agent, invertSymmetry(s, bx, by), config_.coarseBlock,
-                                   config_.visitCap);
+  for (int ch = 0; ch < coarseChannels(config_); ++ch)
+    for (int by = -k; by <= k; ++by)
+      for (int bx = -k; bx <= k; ++bx)
+        *tail++ = coarseValue(grid, visits, agent, invertSymmetry(s, bx, by), config_, ch);
   const Offset g = applySymmetry(s, goal.x - agent.x, goal.y - agent.y);
   const double gx = g.x, gy = g.y, d = std::hypot(gx, gy);
   tail[0] = d > 0 ? static_cast<float>(gx / d) : 0.0f;
