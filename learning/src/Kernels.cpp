@@ -5,6 +5,7 @@
 // built-in table computes what they computed.
 #include "Kernels.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -32,6 +33,58 @@ void gemm(bool transA, bool transB, long m, long n, long k, const float* a, long
     C.noalias() = A.transpose() * B.transpose();
 }
 
+// gemvSparse's sums of rows [i, i + kCount packets P) over the columns nz[0, n) (x's non-zero entries in one
+// chunk), each from 0 in column order with Eigen's multiply-add of P (fused where the table is compiled with
+// FMA), then added to y: Eigen's matrix-vector product's operations on each row, with the accumulators in
+// registers.
+template <typename P, int kCount>
+void addPackets(long i, const long* nz, int n, const float* a, long lda, const float* x, float* y) {
+  namespace ei = Eigen::internal;
+  constexpr long kLanes = sizeof(P) / sizeof(float);
+  P acc[kCount];
+  for (P& c : acc) c = ei::pset1<P>(0.0f);
+  for (int t = 0; t < n; ++t) {
+    const P xj = ei::pset1<P>(x[nz[t]]);
+    const float* col = a + nz[t] * lda + i;
+    for (int c = 0; c < kCount; ++c) acc[c] = ei::pmadd(ei::ploadu<P>(col + c * kLanes), xj, acc[c]);
+  }
+  for (int c = 0; c < kCount; ++c)
+    ei::pstoreu(y + i + c * kLanes, ei::padd(ei::ploadu<P>(y + i + c * kLanes), acc[c]));
+}
+
+// Eigen 3.4's column-major matrix-vector product (GeneralMatrixVector.h) sums chunks of columns (all of them
+// below 128, else 16, or 4 for a column stride of 32000 bytes or more), each chunk from 0 in column order,
+// and adds each chunk's sums to y in turn; every row but the last (rows mod 4) in packets (a fused
+// multiply-add with FMA), those in scalars. The same sums here, less the columns where x is 0: a skipped term
+// is an exact zero (fma(a, 0, c) = c, the weights are finite).
+void gemvSparse(long m, long k, const float* a, long lda, const float* x, float* y) {
+  using Wide = Eigen::internal::packet_traits<float>::type;          // the table's widest packet
+  using Narrow = Eigen::internal::find_best_packet<float, 4>::type;  // 4 lanes (SSE), or float
+  constexpr long kWide = sizeof(Wide) / sizeof(float), kNarrow = sizeof(Narrow) / sizeof(float);
+  const long chunk = k < 128 ? k : (lda * static_cast<long>(sizeof(float)) < 32000 ? 16 : 4);
+  const long packed = m - m % 4;  // rows done in packets
+  for (long i = 0; i < m; ++i) y[i] = 0.0f;
+  long nz[128];
+  for (long j0 = 0; j0 < k; j0 += chunk) {
+    const long j1 = std::min(j0 + chunk, k);
+    int n = 0;
+    for (long j = j0; j < j1; ++j) {
+      nz[n] = j;
+      n += x[j] != 0.0f;
+    }
+    if (n == 0) continue;
+    long i = 0;
+    for (; i + 4 * kWide <= packed; i += 4 * kWide) addPackets<Wide, 4>(i, nz, n, a, lda, x, y);
+    for (; i + kWide <= packed; i += kWide) addPackets<Wide, 1>(i, nz, n, a, lda, x, y);
+    for (; i + kNarrow <= packed; i += kNarrow) addPackets<Narrow, 1>(i, nz, n, a, lda, x, y);
+    for (; i < m; ++i) {  // Eigen's scalar rows: a product, then a sum
+      float c = 0.0f;
+      for (int t = 0; t < n; ++t) c += a[nz[t] * lda + i] * x[nz[t]];
+      y[i] += c;
+    }
+  }
+}
+
 void reluGrad(long n, const float* activation, const float* grad, float* out) {
   Array(out, n) = (ConstArray(activation, n) > 0.0f).select(ConstArray(grad, n), 0.0f);
 }
@@ -49,7 +102,7 @@ void adam(long n, float* p, float* m, float* v, const float* g, float b1, float 
   }
 }
 
-constexpr Table kTable{gemm, reluGrad, adam, OMPL_DQN_KERNELS_NAME};
+constexpr Table kTable{gemm, gemvSparse, reluGrad, adam, OMPL_DQN_KERNELS_NAME};
 
 }  // namespace
 

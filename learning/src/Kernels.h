@@ -21,6 +21,11 @@ struct Table {
   /// transpose; lda and ldb are the stored matrices' column strides.
   void (*gemm)(bool transA, bool transB, long m, long n, long k, const float* a, long lda, const float* b,
                long ldb, float* c);
+  /// y (m floats) = A x, A m x k, column stride lda: the product of one observation, gemm's with n = 1 bit
+  /// for bit (its columns summed as Eigen's matrix-vector product sums them), but with the columns of x's
+  /// zero entries left out (a zero adds nothing to a sum): the window's free cells, the unvisited ones and
+  /// the hidden units the ReLU cut.
+  void (*gemvSparse)(long m, long k, const float* a, long lda, const float* x, float* y);
   /// out[i] = activation[i] > 0 ? grad[i] : 0 for i < n (the ReLU's transpose).
   void (*reluGrad)(long n, const float* activation, const float* grad, float* out);
   /// One Adam step on n parameters: m = b1 m + (1 - b1) g, v = b2 v + (1 - b2) g^2, p -= lr m / (sqrt(v) +

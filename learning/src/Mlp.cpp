@@ -27,8 +27,11 @@ void multiply(const Eigen::Ref<const MatrixOf<S>>& a, bool transA, const Eigen::
   const Eigen::Index n = transB ? b.rows() : b.cols();
   c.resize(m, n);
   if constexpr (std::is_same_v<S, float>) {
-    kernels::active().gemm(transA, transB, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(),
-                           c.data());
+    if (n == 1 && !transA && !transB)  // one observation: its zero inputs skipped, the same sums
+      kernels::active().gemvSparse(m, k, a.data(), a.outerStride(), b.data(), c.data());
+    else
+      kernels::active().gemm(transA, transB, m, n, k, a.data(), a.outerStride(), b.data(), b.outerStride(),
+                             c.data());
   } else if (!transA && !transB) {
     c.noalias() = a * b;
   } else if (!transA) {

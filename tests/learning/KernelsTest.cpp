@@ -79,6 +79,33 @@ TEST(Kernels, ProductsInEveryTranspositionEqualADoubleLoop) {
     }
 }
 
+// The planner's product of one observation leaves out x's zero entries (the window's free cells, the
+// hidden units the ReLU cut) and must still give the bits of gemm with one column, on every table: the
+// network's shapes (173 and 128 columns: chunks of 16; 8 rows), fewer than 128 columns (one chunk), a
+// column stride past the rows, x half zeros, all zeros, none.
+TEST(Kernels, TheSparseProductOfOneColumnIsGemmsBitForBit) {
+  std::mt19937_64 rng(15);
+  for (const auto& [m, k, lda] : std::vector<std::array<long, 3>>{
+           {128, 173, 128}, {128, 128, 128}, {8, 128, 8}, {9, 130, 12}, {37, 29, 40}, {3, 200, 3}}) {
+    const std::vector<float> a = randomValues(static_cast<std::size_t>(lda * k), rng);
+    for (int zeros = 0; zeros < 3; ++zeros) {
+      std::vector<float> x = randomValues(static_cast<std::size_t>(k), rng);
+      for (long j = 0; j < k; ++j)
+        if (zeros == 2 || (zeros == 1 && (ompl_dqn::maps::uniform01(rng) < 0.5 || (j >= 16 && j < 32))))
+          x[j] = 0.0f;
+      for (const kernels::Table* table : kTables) {
+        std::vector<float> dense(static_cast<std::size_t>(m), 99.0f),
+            sparse(static_cast<std::size_t>(m), 99.0f);
+        table->gemm(false, false, m, 1, k, a.data(), lda, x.data(), k, dense.data());
+        table->gemvSparse(m, k, a.data(), lda, x.data(), sparse.data());
+        for (long i = 0; i < m; ++i)
+          ASSERT_EQ(sparse[i], dense[i])
+              << table->name << " " << m << "x" << k << " zeros " << zeros << " row " << i;
+      }
+    }
+  }
+}
+
 TEST(Kernels, ReluGradientPassesExactlyWhereTheActivationIsPositive) {
   std::mt19937_64 rng(12);
   const long n = 203;
