@@ -198,18 +198,36 @@ void encode(benchmark::State& state) {
   }
 }
 
-// One GridWindow step's scores (Dijkstra inside the 9 x 9 window) at an interior cell of a paper world.
+// One GridWindow step's scores (Dijkstra inside the 9 x 9 window, visited penalty 0.5). Arg 0: at an interior
+// cell of a paper world (20 x 20, whose windows partly leave the map); arg 1: at every free cell of the
+// middle 50 x 50 of a 256 x 256 world with 15 % obstacles in turn (whole windows on the map, as on large
+// maps), the goal at its far corner; the time is per search.
 void windowScores(benchmark::State& state) {
   maps::Rng wr(4);
-  const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), wr);
+  maps::RandomWorldOptions large;
+  large.width = large.height = 256;
+  large.obstacles = 256 * 256 * 15 / 100;
+  large.solvableOnly = true;
+  const maps::RandomWorld w =
+      maps::generateRandomWorld(state.range(0) == 0 ? maps::complexWorld() : large, wr);
   const std::vector<std::uint16_t> visits(w.grid.size(), 0);
   WindowSearchScorer window(4, 0.5);
-  maps::Cell agent{10, 9};
-  while (!w.grid.isFree(agent)) ++agent.x;
+  std::vector<maps::Cell> agents;
+  if (state.range(0) == 0) {
+    maps::Cell agent{10, 9};
+    while (!w.grid.isFree(agent)) ++agent.x;
+    agents.push_back(agent);
+  } else {
+    for (int y = 103; y < 153; ++y)
+      for (int x = 103; x < 153; ++x)
+        if (w.grid.isFree({x, y})) agents.push_back({x, y});
+  }
   float s[kActions];
+  std::size_t next = 0;
   for (auto _ : state) {
-    window(w.grid, agent, w.goal, visits, s);
+    window(w.grid, agents[next], w.goal, visits, s);
     benchmark::DoNotOptimize(s);
+    next = next + 1 == agents.size() ? 0 : next + 1;
   }
 }
 
@@ -249,7 +267,7 @@ BENCHMARK(update)
     ->Args({1, 1})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(encode)->Arg(0)->Arg(1)->Arg(2);
-BENCHMARK(windowScores)->Name("WindowSearchScorer/radius4");
+BENCHMARK(windowScores)->Name("WindowSearchScorer/radius4")->ArgName("map256")->Arg(0)->Arg(1);
 BENCHMARK(forwardBatch)
     ->Name("Forward/batch64_165-128-128-8")
     ->ArgName("dueling")
