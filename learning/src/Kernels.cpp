@@ -5,10 +5,9 @@
 // built-in table computes what they computed.
 #include "Kernels.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Core>
 
 namespace ompl_dqn::learning::kernels {
 namespace {
@@ -54,10 +53,25 @@ void addPackets(long i, const long* nz, int n, const float* a, long lda, const f
 
 // Eigen 3.4's column-major matrix-vector product (GeneralMatrixVector.h) sums chunks of columns (all of them
 // below 128, else 16, or 4 for a column stride of 32000 bytes or more), each chunk from 0 in column order,
-// and adds each chunk's sums to y in turn; every row but the last (rows mod 4) in packets (a fused
-// multiply-add with FMA), those in scalars. The same sums here, less the columns where x is 0: a skipped term
+// and adds each chunk's sums to y in turn; on x86 every row but the last (rows mod 4) in packets (SSE's 4
+// lanes, AVX's 8 then a half of 4, AVX-512's 16 then halves of 8 and 4: a fused multiply-add with FMA), those
+// in scalars. The same sums here, less the columns where x is 0: a skipped term
 // is an exact zero (fma(a, 0, c) = c, the weights are finite).
 void gemvSparse(long m, long k, const float* a, long lda, const float* x, float* y) {
+#if !defined(__x86_64__) && !defined(__i386__)
+  // Elsewhere Eigen's packets and their halves differ (NEON's half is 2 lanes, fused): the dense product.
+  return gemm(false, false, m, 1, k, a, lda, x, k, y);
+#else
+  // Eigen's products too small for its kernels go coefficient by coefficient, and a single row is its dot
+  // product: one sum from the first term, a product then a sum each (no vector path: the row is strided).
+  if (m + k + 1 < EIGEN_GEMM_TO_COEFFBASED_THRESHOLD) return gemm(false, false, m, 1, k, a, lda, x, k, y);
+  if (m == 1) {
+    float c = 0.0f;
+    for (long j = 0; j < k; ++j)
+      if (x[j] != 0.0f) c += a[j * lda] * x[j];
+    y[0] = c;
+    return;
+  }
   using Wide = Eigen::internal::packet_traits<float>::type;          // the table's widest packet
   using Narrow = Eigen::internal::find_best_packet<float, 4>::type;  // 4 lanes (SSE), or float
   constexpr long kWide = sizeof(Wide) / sizeof(float), kNarrow = sizeof(Narrow) / sizeof(float);
@@ -83,6 +97,7 @@ void gemvSparse(long m, long k, const float* a, long lda, const float* x, float*
       y[i] += c;
     }
   }
+#endif
 }
 
 void reluGrad(long n, const float* activation, const float* grad, float* out) {
@@ -113,7 +128,8 @@ const Table& builtIn() { return kTable; }
 }  // namespace ompl_dqn::learning::kernels
 
 #ifdef OMPL_DQN_KERNELS_EXPORT
-// The table's one exported symbol: ompl_dqn_kernels_avx2 or ompl_dqn_kernels_avx512 (learning/CMakeLists.txt).
+// The table's one exported symbol: ompl_dqn_kernels_avx2 or ompl_dqn_kernels_avx512
+// (learning/CMakeLists.txt).
 extern "C" __attribute__((visibility("default"))) const ompl_dqn::learning::kernels::Table*
 OMPL_DQN_KERNELS_EXPORT() {
   return &ompl_dqn::learning::kernels::kTable;

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -80,27 +81,33 @@ TEST(Kernels, ProductsInEveryTranspositionEqualADoubleLoop) {
 }
 
 // The planner's product of one observation leaves out x's zero entries (the window's free cells, the
-// hidden units the ReLU cut) and must still give the bits of gemm with one column, on every table: the
-// network's shapes (173 and 128 columns: chunks of 16; 8 rows), fewer than 128 columns (one chunk), a
-// column stride past the rows, x half zeros, all zeros, none.
+// hidden units the ReLU cut) and must still give the bits of gemm with one column, on every table, signed
+// zeros included: the network's shapes (173 and 128 columns: chunks of 16; 8 rows), fewer than 128 columns
+// (one chunk), one row (Eigen's dot product), products small enough for Eigen's coefficient-wise path, rows
+// that end in each of AVX-512's packet halves and in scalars (m mod 4 = 1, 2, 3), a column stride past the
+// rows and one of 8100 floats (chunks of 4), x with half its entries +0 or -0, all of them, none.
 TEST(Kernels, TheSparseProductOfOneColumnIsGemmsBitForBit) {
   std::mt19937_64 rng(15);
   for (const auto& [m, k, lda] : std::vector<std::array<long, 3>>{
-           {128, 173, 128}, {128, 128, 128}, {8, 128, 8}, {9, 130, 12}, {37, 29, 40}, {3, 200, 3}}) {
+           {128, 173, 128}, {128, 128, 128}, {8, 128, 8},   {9, 130, 12},      {37, 29, 40},
+           {3, 200, 3},     {1, 173, 1},     {1, 128, 1},   {1, 256, 4},       {1, 12, 1},
+           {4, 12, 4},      {8, 4, 8},       {10, 5, 13},   {6, 10, 6},        {2, 173, 2},
+           {14, 29, 14},    {28, 173, 28},   {44, 300, 44}, {4095, 173, 4095}, {13, 300, 8100}}) {
     const std::vector<float> a = randomValues(static_cast<std::size_t>(lda * k), rng);
     for (int zeros = 0; zeros < 3; ++zeros) {
       std::vector<float> x = randomValues(static_cast<std::size_t>(k), rng);
       for (long j = 0; j < k; ++j)
         if (zeros == 2 || (zeros == 1 && (ompl_dqn::maps::uniform01(rng) < 0.5 || (j >= 16 && j < 32))))
-          x[j] = 0.0f;
+          x[j] = ompl_dqn::maps::uniform01(rng) < 0.5 ? 0.0f : -0.0f;
       for (const kernels::Table* table : kTables) {
         std::vector<float> dense(static_cast<std::size_t>(m), 99.0f),
             sparse(static_cast<std::size_t>(m), 99.0f);
         table->gemm(false, false, m, 1, k, a.data(), lda, x.data(), k, dense.data());
         table->gemvSparse(m, k, a.data(), lda, x.data(), sparse.data());
         for (long i = 0; i < m; ++i)
-          ASSERT_EQ(sparse[i], dense[i])
-              << table->name << " " << m << "x" << k << " zeros " << zeros << " row " << i;
+          ASSERT_EQ(std::memcmp(&sparse[i], &dense[i], sizeof(float)), 0)
+              << table->name << " " << m << "x" << k << " stride " << lda << " zeros " << zeros << " row "
+              << i << ": " << sparse[i] << " vs " << dense[i];
       }
     }
   }
