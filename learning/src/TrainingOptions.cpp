@@ -259,6 +259,7 @@ std::vector<TrainingOption> makeTable() {
       [](TrainerConfig& c, const std::string& v) {
         c.screening.key = v == "code" ? ScreeningKey::Code : ScreeningKey::CodeAndAction;
       }));
+  t.back().paper = "code";
   t.push_back(integer("max-per-code", "screening_max_per_key", FIELD(screening.maxPerKey), 1, 4096, kLearner,
                       "samples of one key in a batch"));
   t.push_back(real("draw-budget", "screening_draw_budget", FIELD(screening.drawBudget), 1, 1000, false, false,
@@ -546,7 +547,8 @@ TrainerConfig TrainerConfig::paperWorlds() {
   c.fixedCorners = true;
   c.encoder = EncoderConfig{};
   c.agent = AgentConfig{};
-  c.evalSafeguards = false;  // the paper's plain greedy success picks the kept network
+  c.screening = ScreeningConfig{};  // the paper's screening: the 3 x 3 code alone
+  c.evalSafeguards = false;         // the paper's plain greedy success picks the kept network
   return c;
 }
 

@@ -224,11 +224,15 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_FALSE(p.encoder.windowPrior);
   EXPECT_EQ(p.encoder.visitCap, 1);
   EXPECT_EQ(TrainerConfig{}.encoder.visitCap, 4);
+  // The general planner screens on the code and the action, the paper's DQN on the code alone.
+  EXPECT_EQ(TrainerConfig{}.screening.key, ScreeningKey::CodeAndAction);
+  EXPECT_EQ(p.screening.key, ScreeningKey::Code);
+  EXPECT_EQ(TrainerConfig::paperWorlds().screening.key, ScreeningKey::Code);
   EXPECT_EQ(p.mdp.stepCost, 0.0);
   EXPECT_EQ(p.maps.mapSet, "paper");
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 21);
+  EXPECT_EQ(paperOptions, 22);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {

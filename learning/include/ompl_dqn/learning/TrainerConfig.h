@@ -81,7 +81,10 @@ struct TrainerConfig {
   int episodes{6000};                 ///< Episodes to run.
   std::uint64_t seed{1};              ///< The one seed of the run.
   std::string replay{"screened"};     ///< "uniform" (the paper's DQN) or "screened".
-  ScreeningConfig screening;          ///< Screening rule.
+  /// \brief Screening rule. The general planner screens on the code and the action (chosen on evaluation seed 77:
+  /// the code alone drops maze and corridor samples, whose 3 x 3 codes repeat); paperWorlds() and paper() keep
+  /// the paper's code alone.
+  ScreeningConfig screening{ScreeningKey::CodeAndAction};
   std::size_t bufferCapacity{50000};  ///< Replay buffer size (the paper's N).
   std::size_t batchSize{64};          ///< Minibatch size.
   int updateEvery{1};                 ///< Environment steps between updates (k).
