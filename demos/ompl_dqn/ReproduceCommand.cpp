@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <boost/crc.hpp>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -15,8 +16,6 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
-
-#include <boost/crc.hpp>
 
 #include "Cli.h"
 #include "Figures.h"
@@ -43,8 +42,10 @@ struct Options {
   int paperEpisodes{0};  // paper setting (0: the same as episodes)
   int protocolMaps{20};
   int testMaps{1000};
-  int evalMaps{100};
-  int evalEvery{100};
+  // Model selection (0: the setting's own: kPaperWorldsEvalMaps / kPaperWorldsEvalEvery on the paper's
+  // worlds, TrainerConfig{}'s, the shipped model's, for the general setting).
+  int evalMaps{0};
+  int evalEvery{0};
   int familyMaps{300};  // general setting: test queries per generated family
   int jobs{2};
   std::vector<std::string> kinds{"complex", "simple"};
@@ -58,6 +59,11 @@ struct Options {
 };
 
 using RunSpec = learning::ExperimentRun;
+
+// The paper-world settings' model selection unless --eval-maps / --eval-every are given: 100 unseen paper
+// maps every 100 episodes.
+constexpr int kPaperWorldsEvalMaps = 100;
+constexpr int kPaperWorldsEvalEvery = 100;
 
 using RunResult = learning::RunMetrics;  // what one trained model did, as written to NAME.result
 
@@ -109,8 +115,9 @@ learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::
                               : std::min(c.maps.minObstacles, kind.obstacles);
     c.evalObstacles = kind.obstacles;
   }
-  c.evalMaps = o.evalMaps;
-  c.evalEvery = o.evalEvery;
+  if (!isGeneral(r)) c.evalMaps = kPaperWorldsEvalMaps, c.evalEvery = kPaperWorldsEvalEvery;
+  if (o.evalMaps > 0) c.evalMaps = o.evalMaps;
+  if (o.evalEvery > 0) c.evalEvery = o.evalEvery;
   c.checkpointEvery = std::max(1, c.episodes / 10);
   c.output = (runs / (r.name() + ".model")).string();
   return c;
@@ -121,7 +128,7 @@ std::string signature(const RunSpec& r, const Options& o, const fs::path& runs) 
   const learning::TrainerConfig c = configFor(r, o, runs);
   std::ostringstream s;
   s << "episodes=" << c.episodes << ";protocol=" << o.protocolMaps << ";test=" << o.testMaps
-    << ";eval=" << o.evalMaps << "/" << o.evalEvery << ";replay=" << c.replay << ";seed=" << c.seed;
+    << ";eval=" << c.evalMaps << "/" << c.evalEvery << ";replay=" << c.replay << ";seed=" << c.seed;
   if (isGeneral(r)) s << ";family=" << o.familyMaps << "@" << learning::kGeneralTestSide;
   // The whole training configuration (its CRC-32: the signature is one word), so that a run stored before a
   // default changed is trained again instead of reported under the new configuration.
@@ -353,8 +360,14 @@ int reproduceCommand(const std::vector<std::string>& args) {
       "protocol-maps", po::value<int>()->default_value(o.protocolMaps), "maps of the paper's test protocol")(
       "test-maps", po::value<int>()->default_value(o.testMaps), "unseen solvable test maps per kind")(
       "eval-maps", po::value<int>()->default_value(o.evalMaps),
-      "evaluation maps during training (model selection; never the test maps)")(
-      "eval-every", po::value<int>()->default_value(o.evalEvery), "episodes between evaluations")(
+      ("evaluation maps during training, model selection (never the test maps; 0: the setting's own, " +
+       std::to_string(kPaperWorldsEvalMaps) + " on the paper's worlds, the shipped model's " +
+       std::to_string(d.evalMaps) + " for the general setting)")
+          .c_str())("eval-every", po::value<int>()->default_value(o.evalEvery),
+                    ("episodes between evaluations (0: the setting's own, " +
+                     std::to_string(kPaperWorldsEvalEvery) + " on the paper's worlds, the shipped model's " +
+                     std::to_string(d.evalEvery) + " for the general setting)")
+                        .c_str())(
       "family-maps", po::value<int>()->default_value(o.familyMaps),
       "general setting: test maps per generated family (32 x 32, one query each)")(
       "kinds", po::value<std::string>()->default_value("complex,simple"), "map kinds")(
@@ -415,7 +428,10 @@ int reproduceCommand(const std::vector<std::string>& args) {
   if (o.protocolMaps > 100000 || o.testMaps > 100000)
     throw UsageError("--protocol-maps and --test-maps must be at most 100000");
   if (o.familyMaps < 1 || o.familyMaps > 100000) throw UsageError("--family-maps must be in [1, 100000]");
-  if (o.evalMaps < 1 || o.evalEvery < 1) throw UsageError("--eval-maps and --eval-every must be >= 1");
+  if (o.evalMaps < 0 || o.evalEvery < 0)
+    throw UsageError("--eval-maps and --eval-every must be >= 0 (0: the setting's own)");
+  if (o.evalMaps > 10000 || o.evalEvery > 100000000)
+    throw UsageError("--eval-maps must be at most 10000 and --eval-every at most 100000000");
   if (o.jobs < 1) throw UsageError("--jobs must be at least 1");
   if (o.kinds.empty()) throw UsageError("--kinds: name at least one kind");
   for (const std::string& k : o.kinds) kindOf(k);
@@ -502,12 +518,17 @@ int reproduceCommand(const std::vector<std::string>& args) {
   report.plan = plan;
   report.protocolMaps = o.protocolMaps;
   report.testMaps = o.testMaps;
-  report.evalMaps = o.evalMaps;
-  report.evalEvery = o.evalEvery;
   report.familyMaps = o.familyMaps;
   for (const std::string setting : {"paper", "curriculum", "defaults"})
     report.episodes[setting] = configFor({setting, "complex", "uniform", 1}, o, runs).episodes;
-  report.episodes["general"] = configFor({"general", learning::kMixtureKind, "uniform", 1}, o, runs).episodes;
+  const learning::TrainerConfig paperWorlds = configFor({"defaults", "complex", "uniform", 1}, o, runs);
+  const learning::TrainerConfig mixture =
+      configFor({"general", learning::kMixtureKind, "uniform", 1}, o, runs);
+  report.episodes["general"] = mixture.episodes;
+  report.evalMaps = paperWorlds.evalMaps;
+  report.evalEvery = paperWorlds.evalEvery;
+  report.generalEvalMaps = mixture.evalMaps;
+  report.generalEvalEvery = mixture.evalEvery;
   for (std::size_t i = 0; i < specs.size(); ++i)
     if (have[i]) report.runs.push_back(results[i]);
   for (const std::string& kn : o.kinds)

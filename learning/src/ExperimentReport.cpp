@@ -255,8 +255,8 @@ void writeGeneralSection(std::ostream& md, const ReportInput& in) {
      << episodesOf(in, "general") << " episodes, seeds 1.." << in.plan.seeds
      << ", both replays. It differs from the defaults setting in "
      << describeDifference(general, TrainerConfig::paperWorlds()) << ". The kept network is chosen on "
-     << in.evalMaps << " validation queries from the training mixture (seed " << general.evalSeed
-     << ", every " << in.evalEvery << " episodes), never on a test map. ";
+     << in.generalEvalMaps << " validation queries from the training mixture (seed " << general.evalSeed
+     << ", every " << in.generalEvalEvery << " episodes), never on a test map. ";
   if (in.plan.hasGeneralAblations()) {
     md << "Each arm (screened replay, " << in.plan.ablationSeeds << " seeds) changes one thing:";
     for (const AblationArm& arm : generalAblationArms()) {

@@ -32,6 +32,10 @@ awk -F'|' '/^## Setting: general/ {on = 1; next} /^## / {on = 0} on && /^\| Arm/
   END {exit bad}' "$md" || fail "a general table row is malformed"
 for f in $(grep -o 'reproduce/[a-z0-9_]*\.png' "$md" | sort -u); do [ -s "$tmp/r/$f" ] || fail "missing $f"; done
 grep -q "reproduce/figure3_general_mixture.png" "$md" || fail "no loss figure for the general setting"
+# The model selection the runs were given (not the general setting's own 400 / 300) is the one reported.
+sel=$([ "${REPRODUCE_TEST_SCALE:-}" = small ] && echo "3 validation queries .*, every 10 episodes" ||
+  echo "10 validation queries .*, every 20 episodes")
+grep -q "$sel" "$md" || fail "RESULTS.md does not report the selection given ($sel)"
 
 csv=$tmp/r/reproduce/runs.csv
 rows=$(wc -l <"$csv")
@@ -52,7 +56,8 @@ ls "$tmp/r/reproduce/runs" | grep -q '\.maps$' && fail "a finished run left its 
 grep -q " 0 to train" "$tmp/err" || { fail "the second invocation retrained"; cat "$tmp/err"; }
 
 # Bad options: one line, exit 2.
-for bad in "--settings general,bogus" "--family-maps 0" "--family-maps 100001"; do
+for bad in "--settings general,bogus" "--family-maps 0" "--family-maps 100001" "--eval-maps -1" "--eval-every -1" \
+  "--eval-maps 10001"; do
   # shellcheck disable=SC2086
   "$bin" reproduce $bad --output "$tmp/bad" >"$tmp/out" 2>"$tmp/err"
   rc=$?
