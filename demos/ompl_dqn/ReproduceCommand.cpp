@@ -38,7 +38,7 @@ using Kind = learning::MapKind;
 
 struct Options {
   int seeds{5};
-  int episodes{0};       // defaults setting (0: TrainerConfig default)
+  int episodes{0};       // every setting (0: each setting's own: TrainerConfig{}'s for general, else 6000)
   int paperEpisodes{0};  // paper setting (0: the same as episodes)
   int protocolMaps{20};
   int testMaps{1000};
@@ -353,10 +353,12 @@ int reproduceCommand(const std::vector<std::string>& args) {
       "directory of RESULTS.md; figures and tables go to OUTPUT/reproduce, the trained runs to "
       "OUTPUT/reproduce/runs")("seeds", po::value<int>()->default_value(o.seeds),
                                "training seeds per arm (1..K, the same for both replays)")(
-      "episodes", po::value<int>()->default_value(d.episodes),
-      "training episodes of every setting (the paper's: --paper-episodes)")(
-      "paper-episodes", po::value<int>()->default_value(0),
-      "training episodes of the paper setting (0: --episodes)")(
+      "episodes", po::value<int>()->default_value(o.episodes),
+      ("training episodes of every setting (the paper's: --paper-episodes; 0: each setting's own, " +
+       std::to_string(learning::kPaperWorldsEpisodes) + " on the paper's worlds, the shipped model's " +
+       std::to_string(d.episodes) + " for the general setting)")
+          .c_str())("paper-episodes", po::value<int>()->default_value(0),
+                    "training episodes of the paper setting (0: --episodes)")(
       "protocol-maps", po::value<int>()->default_value(o.protocolMaps), "maps of the paper's test protocol")(
       "test-maps", po::value<int>()->default_value(o.testMaps), "unseen solvable test maps per kind")(
       "eval-maps", po::value<int>()->default_value(o.evalMaps),
@@ -422,7 +424,7 @@ int reproduceCommand(const std::vector<std::string>& args) {
   }
   if (vm.count("shard")) o.shard = parseShard(vm["shard"].as<std::string>()), o.sharded = true;
   if (o.seeds < 1 || o.seeds > 1000) throw UsageError("--seeds must be in [1, 1000]");
-  if (o.episodes < 1) throw UsageError("--episodes must be at least 1");
+  if (o.episodes < 0) throw UsageError("--episodes must be >= 0 (0: each setting's own)");
   if (o.paperEpisodes < 0) throw UsageError("--paper-episodes must be >= 0");
   if (o.protocolMaps < 1 || o.testMaps < 1) throw UsageError("--protocol-maps and --test-maps must be >= 1");
   if (o.protocolMaps > 100000 || o.testMaps > 100000)

@@ -248,6 +248,7 @@ std::vector<TrainingOption> makeTable() {
     t.push_back(o);
   }
   t.push_back(integer("episodes", "", FIELD(episodes), 1, kEpisodes, kRun, "episodes to train"));
+  t.back().paper = std::to_string(kPaperWorldsEpisodes);
   t.push_back(integer("seed", "seed", FIELD(seed), 0, kU64, kRun, "the one seed of the run"));
   t.push_back(choice(
       "replay", "replay", kRun, "uniform (the paper's DQN) or screened replay", {"uniform", "screened"},
@@ -543,6 +544,7 @@ std::vector<std::pair<std::string, std::string>> describeConfig(const TrainerCon
 
 TrainerConfig TrainerConfig::paperWorlds() {
   TrainerConfig c;
+  c.episodes = kPaperWorldsEpisodes;
   c.maps.mapSet = "paper";
   c.fixedCorners = true;
   c.encoder = EncoderConfig{};

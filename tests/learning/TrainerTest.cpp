@@ -230,9 +230,14 @@ TEST(TrainingOptions, PaperSetsEveryPaperValueExplicitly) {
   EXPECT_EQ(TrainerConfig::paperWorlds().screening.key, ScreeningKey::Code);
   EXPECT_EQ(p.mdp.stepCost, 0.0);
   EXPECT_EQ(p.maps.mapSet, "paper");
+  // The paper comparison keeps its 6000 episodes; the general planner trains 15000 on sides up to 128.
+  EXPECT_EQ(p.episodes, kPaperWorldsEpisodes);
+  EXPECT_EQ(TrainerConfig::paperWorlds().episodes, kPaperWorldsEpisodes);
+  EXPECT_EQ(TrainerConfig{}.episodes, 15000);
+  EXPECT_EQ(TrainerConfig{}.maps.maxSide, 128);
   int paperOptions = 0;
   for (const TrainingOption& o : trainingOptions()) paperOptions += o.paper.has_value();
-  EXPECT_EQ(paperOptions, 22);
+  EXPECT_EQ(paperOptions, 23);
 }
 
 TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {

@@ -30,7 +30,10 @@ struct TrainingMaps {
   /// \brief "paper": the random worlds above; "general": the mixture of MapMixture.h (generated families,
   /// geb079's crops and the user's files), pairs over free space.
   std::string mapSet{"general"};
-  int maxSide{64};  ///< general: sides of generated maps are drawn in [16, maxSide].
+  /// \brief general: sides of generated maps are drawn in [16, maxSide]. 128 (with 15000 episodes) rather
+  /// than 64 (with 6000) was chosen on evaluation maps (ompl_dqn_targets --seed 77, 400 maps a set, three
+  /// training seeds; README, "Training").
+  int maxSide{128};
   /// \brief general: generated maps (families and geb079 crops) written as .bt. 1000 rather than 300 was
   /// chosen on evaluation maps (ompl_dqn_targets --seed 77, 400 maps a set, three training seeds): mazes
   /// 64 x 64 rose from 18.4 to 20.4 %, the other families level.
@@ -74,16 +77,22 @@ inline AgentConfig generalAgent() {
   return a;
 }
 
+/// \brief The training episodes of the paper comparison (paperWorlds(), paper() and --paper): its worlds are
+/// 20 x 20.
+inline constexpr int kPaperWorldsEpisodes = 6000;
+
 /// \brief Every option of a training run. Each component validates its own part. The defaults train the
 /// general planner (the map mixture, pairs over free space, the canonical frame, the window prior and the
 /// regret loss); paperWorlds() is the DQN of the paper comparison, paper() the paper as written.
 struct TrainerConfig {
-  int episodes{6000};                 ///< Episodes to run.
-  std::uint64_t seed{1};              ///< The one seed of the run.
-  std::string replay{"screened"};     ///< "uniform" (the paper's DQN) or "screened".
-  /// \brief Screening rule. The general planner screens on the code and the action (chosen on evaluation seed 77:
-  /// the code alone drops maze and corridor samples, whose 3 x 3 codes repeat); paperWorlds() and paper() keep
-  /// the paper's code alone.
+  /// \brief Episodes to run: the general planner's 15000 (about 11 minutes on one core); the paper-world
+  /// settings' kPaperWorldsEpisodes.
+  int episodes{15000};
+  std::uint64_t seed{1};           ///< The one seed of the run.
+  std::string replay{"screened"};  ///< "uniform" (the paper's DQN) or "screened".
+  /// \brief Screening rule. The general planner screens on the code and the action (chosen on evaluation seed
+  /// 77: the code alone drops maze and corridor samples, whose 3 x 3 codes repeat); paperWorlds() and paper()
+  /// keep the paper's code alone.
   ScreeningConfig screening{ScreeningKey::CodeAndAction};
   std::size_t bufferCapacity{50000};  ///< Replay buffer size (the paper's N).
   std::size_t batchSize{64};          ///< Minibatch size.
