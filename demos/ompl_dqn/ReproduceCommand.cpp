@@ -42,8 +42,8 @@ struct Options {
   int paperEpisodes{0};  // paper setting (0: the same as episodes)
   int protocolMaps{20};
   int testMaps{1000};
-  // Model selection (0: the setting's own: kPaperWorldsEvalMaps / kPaperWorldsEvalEvery on the paper's
-  // worlds, TrainerConfig{}'s, the shipped model's, for the general setting).
+  // Model selection (0: the setting's own: learning::kPaperWorldsEvalMaps / kPaperWorldsEvalEvery on the
+  // paper's worlds, TrainerConfig{}'s, the shipped model's, for the general setting).
   int evalMaps{0};
   int evalEvery{0};
   int familyMaps{300};  // general setting: test queries per generated family
@@ -59,11 +59,6 @@ struct Options {
 };
 
 using RunSpec = learning::ExperimentRun;
-
-// The paper-world settings' model selection unless --eval-maps / --eval-every are given: 100 unseen paper
-// maps every 100 episodes.
-constexpr int kPaperWorldsEvalMaps = 100;
-constexpr int kPaperWorldsEvalEvery = 100;
 
 using RunResult = learning::RunMetrics;  // what one trained model did, as written to NAME.result
 
@@ -115,7 +110,8 @@ learning::TrainerConfig configFor(const RunSpec& r, const Options& o, const fs::
                               : std::min(c.maps.minObstacles, kind.obstacles);
     c.evalObstacles = kind.obstacles;
   }
-  if (!isGeneral(r)) c.evalMaps = kPaperWorldsEvalMaps, c.evalEvery = kPaperWorldsEvalEvery;
+  if (!isGeneral(r))
+    c.evalMaps = learning::kPaperWorldsEvalMaps, c.evalEvery = learning::kPaperWorldsEvalEvery;
   if (o.evalMaps > 0) c.evalMaps = o.evalMaps;
   if (o.evalEvery > 0) c.evalEvery = o.evalEvery;
   c.checkpointEvery = std::max(1, c.episodes / 10);
@@ -363,15 +359,15 @@ int reproduceCommand(const std::vector<std::string>& args) {
       "test-maps", po::value<int>()->default_value(o.testMaps), "unseen solvable test maps per kind")(
       "eval-maps", po::value<int>()->default_value(o.evalMaps),
       ("evaluation maps during training, model selection (never the test maps; 0: the setting's own, " +
-       std::to_string(kPaperWorldsEvalMaps) + " on the paper's worlds, the shipped model's " +
+       std::to_string(learning::kPaperWorldsEvalMaps) + " on the paper's worlds, the shipped model's " +
        std::to_string(d.evalMaps) + " for the general setting)")
-          .c_str())("eval-every", po::value<int>()->default_value(o.evalEvery),
-                    ("episodes between evaluations (0: the setting's own, " +
-                     std::to_string(kPaperWorldsEvalEvery) + " on the paper's worlds, the shipped model's " +
-                     std::to_string(d.evalEvery) + " for the general setting)")
-                        .c_str())(
-      "family-maps", po::value<int>()->default_value(o.familyMaps),
-      "general setting: test maps per generated family (32 x 32, one query each)")(
+          .c_str())(
+      "eval-every", po::value<int>()->default_value(o.evalEvery),
+      ("episodes between evaluations (0: the setting's own, " +
+       std::to_string(learning::kPaperWorldsEvalEvery) + " on the paper's worlds, the shipped model's " +
+       std::to_string(d.evalEvery) + " for the general setting)")
+          .c_str())("family-maps", po::value<int>()->default_value(o.familyMaps),
+                    "general setting: test maps per generated family (32 x 32, one query each)")(
       "kinds", po::value<std::string>()->default_value("complex,simple"), "map kinds")(
       "settings", po::value<std::string>()->default_value(joinedList(o.settings)),
       "settings: paper (as written), curriculum (the project's first defaults: free start/goal pairs with a "

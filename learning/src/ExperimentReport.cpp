@@ -203,9 +203,15 @@ void writeIntroduction(std::ostream& md, const ReportInput& in) {
         "paper's protocol ("
      << in.protocolMaps << " maps, seed " << kinds[0].protocolSeed << "/" << kinds[1].protocolSeed << "); \""
      << in.testMaps << " maps\" are unseen maps from seeds " << kinds[0].testSeed << "/" << kinds[1].testSeed
-     << ". Training draws its maps from the run's seed (1.." << in.plan.seeds
-     << "), and chooses the kept network on " << in.evalMaps << " evaluation maps (seed " << d.evalSeed
-     << ", every " << in.evalEvery << " episodes): never on the test maps.\n"
+     << ". Training draws its maps from the run's seed (1.." << in.plan.seeds << ")";
+  const auto& settings = in.plan.settings;
+  const bool paperWorlds =
+      std::any_of(settings.begin(), settings.end(), [](const std::string& s) { return s != "general"; });
+  if (paperWorlds)
+    md << ", and the paper-world settings choose the kept network on " << in.evalMaps
+       << " evaluation maps (seed " << d.evalSeed << ", every " << in.evalEvery
+       << " episodes): never on the test maps (the general setting's selection is in its section)";
+  md << ".\n"
      << "- **Policies.** *Plain greedy* is the paper's metric: argmax Q at every step, no safeguard; a "
         "collision or "
         "the step limit (4 (W + H) = 160 steps) is a failure. *DQNPlanner* is the same network with the "
@@ -220,8 +226,7 @@ void writeIntroduction(std::ostream& md, const ReportInput& in) {
         "at "
         "or above the paper's improved success (70 % complex, 90 % simple), and the evaluation from which "
         "every later one stays there; \"never\" counts seeds that did not get there.\n";
-  const auto& settings = in.plan.settings;
-  if (std::all_of(settings.begin(), settings.end(), [](const std::string& s) { return s == "general"; })) {
+  if (!paperWorlds) {
     md << "\n";  // the general setting describes itself in its section
     return;
   }

@@ -545,6 +545,8 @@ std::vector<std::pair<std::string, std::string>> describeConfig(const TrainerCon
 TrainerConfig TrainerConfig::paperWorlds() {
   TrainerConfig c;
   c.episodes = kPaperWorldsEpisodes;
+  c.evalMaps = kPaperWorldsEvalMaps;
+  c.evalEvery = kPaperWorldsEvalEvery;
   c.maps.mapSet = "paper";
   c.fixedCorners = true;
   c.encoder = EncoderConfig{};

@@ -80,6 +80,9 @@ inline AgentConfig generalAgent() {
 /// \brief The training episodes of the paper comparison (paperWorlds(), paper() and --paper): its worlds are
 /// 20 x 20.
 inline constexpr int kPaperWorldsEpisodes = 6000;
+/// \brief Its model selection: kPaperWorldsEvalMaps unseen paper maps every kPaperWorldsEvalEvery episodes.
+inline constexpr int kPaperWorldsEvalMaps = 100;
+inline constexpr int kPaperWorldsEvalEvery = 100;
 
 /// \brief Every option of a training run. Each component validates its own part. The defaults train the
 /// general planner (the map mixture, pairs over free space, the canonical frame, the window prior and the
