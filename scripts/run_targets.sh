@@ -2,7 +2,7 @@
 # The general planner's targets (issue 11: T1 paper protocol, T2 generated families at 32^2 and 64^2, T3
 # geb079, T4 the octant balance, the complete mode's length) for the shipped model and its ablations, against
 # GridGreedy and GridWindow (without and with its visited-cell penalty, the network's prior). Trains the
-# ablation arms of the defaults (seed 1, the same 6000 episodes) into out/ablations/:
+# ablation arms of the defaults (seed 1, the same 15000 episodes) into out/ablations/:
 #   no_prior      --window-prior off
 #   no_canonical  --canonical-frame off
 #   no_regret     --regret-weight 0 (TD and screened replay alone)
@@ -11,7 +11,7 @@
 #   binary_visits --visit-cap 1 (a visited channel that says only whether a cell was visited)
 # then writes results/general/TARGETS.md with build/bench/ompl_dqn_targets on test seed SEED (2026, the
 # tool's default; the defaults were chosen on seed 77). MAPS=N (1000) sets the test maps per set; REUSE=1 keeps arms already trained.
-# About 25 minutes on 2 cores.
+# About 40 minutes on 2 idle cores (6 trainings of about 11 minutes of one core, then the measurement).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${OUT:-$root/out}/ablations
