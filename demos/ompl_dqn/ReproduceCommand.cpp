@@ -420,8 +420,11 @@ int reproduceCommand(const std::vector<std::string>& args) {
   }
   if (vm.count("shard")) o.shard = parseShard(vm["shard"].as<std::string>()), o.sharded = true;
   if (o.seeds < 1 || o.seeds > 1000) throw UsageError("--seeds must be in [1, 1000]");
-  if (o.episodes < 0) throw UsageError("--episodes must be >= 0 (0: each setting's own)");
-  if (o.paperEpisodes < 0) throw UsageError("--paper-episodes must be >= 0");
+  const std::string maxEpisodes = std::to_string(learning::kMaxEpisodes);
+  if (o.episodes < 0 || o.episodes > learning::kMaxEpisodes)
+    throw UsageError("--episodes must be in [0, " + maxEpisodes + "] (0: each setting's own)");
+  if (o.paperEpisodes < 0 || o.paperEpisodes > learning::kMaxEpisodes)
+    throw UsageError("--paper-episodes must be in [0, " + maxEpisodes + "] (0: --episodes)");
   if (o.protocolMaps < 1 || o.testMaps < 1) throw UsageError("--protocol-maps and --test-maps must be >= 1");
   if (o.protocolMaps > 100000 || o.testMaps > 100000)
     throw UsageError("--protocol-maps and --test-maps must be at most 100000");

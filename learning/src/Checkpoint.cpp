@@ -77,6 +77,8 @@ std::vector<std::pair<std::string, std::string>> fingerprintLines(const std::str
 std::string optionOf(const std::string& key) {
   static const std::map<std::string, std::string> names = [] {
     std::map<std::string, std::string> m;
+    for (const TrainingOption& o : trainingOptions())
+      if (!o.describedAs.empty()) m.emplace(o.describedAs, "--" + o.name);
     for (const TrainerConfig& c : {TrainerConfig{}, TrainerConfig::paper()})
       for (const TrainingOption& o : trainingOptions())
         if (o.describe)
@@ -103,8 +105,8 @@ std::string fingerprintDifferences(const std::string& saved, const std::string& 
     if (w != was.end() && n != is.end() && w->second == n->second) continue;
     if (++differing > 8) continue;
     out += (out.empty() ? "" : "; ") + maps::escapeExcerpt(optionOf(k), 60) + " " +
-           (w == was.end() ? std::string("unset") : maps::escapeExcerpt(w->second, 60)) + " in the checkpoint, " +
-           (n == is.end() ? std::string("unset") : n->second) + " now";
+           (w == was.end() ? std::string("unset") : maps::escapeExcerpt(w->second, 60)) +
+           " in the checkpoint, " + (n == is.end() ? std::string("unset") : n->second) + " now";
     ++named;
   }
   if (differing > named) out += "; and " + std::to_string(differing - named) + " more";

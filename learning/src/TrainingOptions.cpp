@@ -231,7 +231,7 @@ std::string hiddenText(const std::vector<int>& sizes) {
 }
 
 std::vector<TrainingOption> makeTable() {
-  constexpr long double kEpisodes = 100000000, kSteps = 1e12,
+  constexpr long double kEpisodes = kMaxEpisodes, kSteps = 1e12,
                         kU64 = std::numeric_limits<std::uint64_t>::max();
   constexpr double kBig = 1e6;
   std::vector<TrainingOption> t;
@@ -481,8 +481,10 @@ std::vector<TrainingOption> makeTable() {
                    kEnvironment, "fraction of episodes on the real maps"));
   t.push_back(integer("max-size", "", FIELD(maps.maxSide), maps::kMinFamilySide, kMaxGeneralSide,
                       kEnvironment, "--map-set general: generated map sides are drawn in [16, max-size]"));
+  t.back().describedAs = "max_side";
   t.push_back(integer("family-pool", "", FIELD(maps.familyPool), 1, kMaxFamilyPool, kEnvironment,
                       "--map-set general: generated training maps written as .bt"));
+  t.back().describedAs = "family_pool";
   {
     TrainingOption o = fileList("maps", "user_maps", FIELD(maps.userFiles), FIELD(maps.userShare),
                                 std::string("--map-set general: the user's training maps (repeatable; ") +

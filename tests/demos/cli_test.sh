@@ -131,8 +131,9 @@ expect_err_line "other options: --zmin -inf in the checkpoint, 0.1 now"
 
 # --- train --map-set general and its --maps files (issue 11): a bad file is one line naming it, exit 1,
 # before anything is written; a single user file trains; the log names what was read.
-general=(--map-set general --max-size 24 --family-pool 6 --eval-every 10 --eval-maps 6 --warmup 50 --buffer 500
-  --batch 16 --hidden 16,16 --checkpoint-every 0)
+general_run=(--map-set general --max-size 24 --family-pool 6 --eval-every 10 --eval-maps 6 --warmup 50 --buffer 500
+  --batch 16 --hidden 16,16)
+general=("${general_run[@]}" --checkpoint-every 0)
 printf 'type octile\nheight 3\nwidth 3\nmap\n@@@\n@.@\n@@@\n' >"$tmp/walled.map"
 printf 'not an octree' >"$tmp/corrupt.bt"
 for f in "$tmp/missing_user.yaml" "$tmp/corrupt.bt" "$tmp/walled.map"; do
@@ -163,6 +164,12 @@ expect 0 "train --maps with two files in one option" -- "$bin" train --episodes 
   --maps "$tmp/user.map" "$tmp/user2.map" --output "$tmp/g2.model"
 grep -q "user file $tmp/user2.map" "$tmp/err" || { echo "FAIL: the second --maps token was not read"; fails=$((fails + 1)); }
 ls "$tmp/g.model.maps/"*.bt >/dev/null 2>&1 || { echo "FAIL: the general pool was not written as .bt"; fails=$((fails + 1)); }
+# A resumed general run names the option that differs, not the option whose metadata carries it.
+expect 0 "a general run with a checkpoint" -- "$bin" train --episodes 10 "${general_run[@]}" --checkpoint-every 5 \
+  --output "$tmp/gc.model"
+expect 1 "resuming it with another --max-size" -- "$bin" train --episodes 20 "${general_run[@]/#24/32}" \
+  --checkpoint-every 5 --output "$tmp/gc.model" --resume
+expect_err_line "gc.model.ckpt: .*other options: --max-size 24 in the checkpoint, 32 now; resume with"
 
 expect 0 "plan with the trained model" -- "$bin" plan --model "$tmp/m.model" --random 40 --seed 3 --fallback search \
   --compare --png "$tmp/plan.png"

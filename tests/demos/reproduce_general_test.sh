@@ -57,12 +57,14 @@ grep -q " 0 to train" "$tmp/err" || { fail "the second invocation retrained"; ca
 
 # Bad options: one line, exit 2.
 for bad in "--settings general,bogus" "--family-maps 0" "--family-maps 100001" "--eval-maps -1" "--eval-every -1" \
-  "--eval-maps 10001"; do
+  "--eval-maps 10001" "--episodes -1" "--episodes 100000001" "--paper-episodes 100000001"; do
   # shellcheck disable=SC2086
   "$bin" reproduce $bad --output "$tmp/bad" >"$tmp/out" 2>"$tmp/err"
   rc=$?
   [ "$rc" = 2 ] || fail "reproduce $bad: exit $rc, expected 2"
   [ "$(wc -l <"$tmp/err")" = 1 ] || fail "reproduce $bad: not one line: $(cat "$tmp/err")"
+  grep -q -- "${bad%% *}" "$tmp/err" || fail "reproduce $bad: the error does not name ${bad%% *}: $(cat "$tmp/err")"
+  [ ! -e "$tmp/bad" ] || fail "reproduce $bad: wrote $tmp/bad"
 done
 if [ "$fails" -ne 0 ]; then echo "$fails general reproduce checks failed"; exit 1; fi
 echo "all general reproduce checks passed"

@@ -96,11 +96,11 @@ struct ReportInput {
   ExperimentPlan plan;  ///< Settings, kinds, seeds and ablations run.
   int protocolMaps{20};
   int testMaps{1000};
-  int evalMaps{100};                    ///< Model selection of the paper-world settings: maps,
-  int evalEvery{100};                   ///< every so many episodes.
-  int generalEvalMaps{400};             ///< The general setting's: queries from the training mixture,
-  int generalEvalEvery{300};            ///< every so many episodes.
-  int familyMaps{300};                  ///< The general setting's queries per family.
+  int evalMaps{kPaperWorldsEvalMaps};               ///< Model selection of the paper-world settings: maps,
+  int evalEvery{kPaperWorldsEvalEvery};             ///< every so many episodes.
+  int generalEvalMaps{TrainerConfig{}.evalMaps};    ///< The general setting's: queries from the training
+  int generalEvalEvery{TrainerConfig{}.evalEvery};  ///< mixture, every so many episodes.
+  int familyMaps{300};                              ///< The general setting's queries per family.
   std::map<std::string, int> episodes;  ///< Training episodes of each setting (paper, ..., general).
   std::vector<RunMetrics> runs;         ///< The measured runs, in schedule order.
   std::map<std::string, GreedyBaseline> baselines;  ///< By kind.

@@ -83,6 +83,8 @@ inline constexpr int kPaperWorldsEpisodes = 6000;
 /// \brief Its model selection: kPaperWorldsEvalMaps unseen paper maps every kPaperWorldsEvalEvery episodes.
 inline constexpr int kPaperWorldsEvalMaps = 100;
 inline constexpr int kPaperWorldsEvalEvery = 100;
+/// \brief The most training episodes a run (train --episodes, reproduce --episodes) may ask for.
+inline constexpr int kMaxEpisodes = 100000000;
 
 /// \brief Every option of a training run. Each component validates its own part. The defaults train the
 /// general planner (the map mixture, pairs over free space, the canonical frame, the window prior and the

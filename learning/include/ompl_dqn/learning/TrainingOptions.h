@@ -37,6 +37,9 @@ struct TrainingOption {
   std::function<void(TrainerConfig&, const std::string&)> set;
   /// \brief The (metadata key, value) pairs of the option (empty: not part of the run's fingerprint).
   std::function<std::vector<std::pair<std::string, std::string>>(const TrainerConfig&)> describe;
+  /// \brief The metadata key of the value when another option's describe writes it (--max-size: max_side,
+  /// written by --map-set), so that a checkpoint's differences name this option; empty otherwise.
+  std::string describedAs;
 };
 
 /// \brief The table, in the order of the model's metadata and --help.
