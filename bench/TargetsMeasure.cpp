@@ -16,6 +16,10 @@
 // window prior (0: the prior alone, GridWindow penalty 0.5): a diagnostic of what the correction adds.
 // FILE[@SCALE]:int8 or :float32 chooses the forward pass (default float32, the reference; DQNPlanner runs
 // int8): give the model twice, e.g. --model M:float32 --model M:int8, for both rows in one table.
+// --upscale K (default 1) draws every generated map and geb079 at K x K cells a cell, the query at the
+// centre cells of its blocks (T1's worlds stay 20 x 20): the same places at a finer resolution, as a user's
+// map at 0.05 m is a 0.1 m map at K = 2, to measure how the window's view of the same obstacles carries
+// over. The step limit grows with the sides, 4 (W + H).
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +41,24 @@ using namespace ompl_dqn;
 using namespace ompl_dqn::learning;
 
 namespace {
+
+int upscale = 1;  // --upscale: cells per cell of the drawn maps, each way
+
+// \p w at upscale x upscale cells a cell (maps::refineGrid), its start and goal at the centre cells of their
+// blocks.
+maps::RandomWorld upscaled(const maps::RandomWorld& w) {
+  if (upscale == 1) return w;
+  maps::RandomWorld out;
+  out.grid = maps::refineGrid(w.grid, upscale);
+  out.start = maps::refineCell(w.start, upscale);
+  out.goal = maps::refineCell(w.goal, upscale);
+  return out;
+}
+
+std::vector<maps::RandomWorld> upscaled(std::vector<maps::RandomWorld> worlds) {
+  for (maps::RandomWorld& w : worlds) w = upscaled(w);
+  return worlds;
+}
 
 std::uint64_t testSeed = kGeneralTestSeed;  // --seed
 int symmetryQueries = 200;                  // --symmetries
@@ -189,6 +211,8 @@ int main(int argc, char** argv) {
       models.push_back(argv[++i]);
     } else if (a == "--symmetries" && i + 1 < argc) {
       symmetryQueries = std::atoi(argv[++i]);
+    } else if (a == "--upscale" && i + 1 < argc) {
+      upscale = std::atoi(argv[++i]);
     } else if (a == "--seed" && i + 1 < argc) {
       testSeed = std::strtoull(argv[++i], nullptr, 10);
     } else if (a == "--sides" && i + 1 < argc) {
@@ -202,12 +226,16 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: ompl_dqn_targets [--model FILE[@SCALE][:int8|:float32]]... [--maps N] [--sides "
                    "32,64] [--seed S] "
-                   "[--symmetries K]\n");
+                   "[--symmetries K] [--upscale K]\n");
       return 2;
     }
   }
   if (symmetryQueries < 0 || symmetryQueries > 100000) {
     std::fprintf(stderr, "ompl_dqn_targets: --symmetries must be in [0, 100000]\n");
+    return 2;
+  }
+  if (upscale < 1 || upscale > maps::kMaxRefine) {
+    std::fprintf(stderr, "ompl_dqn_targets: --upscale must be in [1, %d]\n", maps::kMaxRefine);
     return 2;
   }
   if (count < 1 || count > 100000) {
@@ -276,12 +304,21 @@ int main(int argc, char** argv) {
 
   std::printf("\n## T2, T4: generated families, %d maps each, one query over free space (seed %llu)\n\n",
               count, static_cast<unsigned long long>(testSeed));
+  if (upscale > 1)
+    std::printf(
+        "Every map and geb079 drawn at %d x %d cells a cell (--upscale %d): a family's side is its size "
+        "before, "
+        "and the query sits at the centre cells of its blocks.\n\n",
+        upscale, upscale, upscale);
   printQueryLegend();
   std::printf("%s", kQueryHeader);
   for (int side : sides)
     for (maps::MapFamily family : maps::allMapFamilies()) {
-      const std::vector<maps::RandomWorld> worlds = familyTestQueries(family, side, count, testSeed);
-      queryRows(maps::mapFamilyName(family) + " " + std::to_string(side), worlds, policies, controls);
+      const std::vector<maps::RandomWorld> worlds =
+          upscaled(familyTestQueries(family, side, count, testSeed));
+      queryRows(maps::mapFamilyName(family) + " " + std::to_string(side) +
+                    (upscale > 1 ? " x" + std::to_string(upscale) : ""),
+                worlds, policies, controls);
     }
 
   const std::string geb = maps::findGeb079();
@@ -301,7 +338,7 @@ int main(int argc, char** argv) {
     const maps::Query q = maps::drawQuery(w.grid, rng, 8.0);
     w.start = q.start;
     w.goal = q.goal;
-    pairs.push_back(std::move(w));
+    pairs.push_back(upscaled(w));
   }
   std::printf(
       "\n## T3: geb079, z band [%.2f, %.2f) m, 100 random connected pairs at least 8 cells apart (seed "

@@ -78,6 +78,7 @@ std::string EpisodeSource::summary() const {
   const TrainingMaps& m = config_.maps;
   if (mixture_) {
     s << "training maps: general set, " << pool_.size() << " generated maps of sides 16.." << m.maxSide
+      << (m.maxRefine > 1 ? " (at 1.." + std::to_string(m.maxRefine) + " cells a cell each way)" : "")
       << " written as .bt under " << config_.output << ".maps and read back (";
     const std::vector<std::string> families = mixture_->families();
     bool first = true;

@@ -69,6 +69,11 @@ maps::OccupancyGrid crop(const maps::OccupancyGrid& grid, maps::Rng& rng) {
 MapMixture::MapMixture(const TrainingMaps& maps) : config_(maps) {
   for (const std::string& f : maps.userFiles) user_.push_back(readUserMap(f, maps.projection));
   geb079_ = readGeb079(geb079Projection_);
+  refineMax_ = std::max(1, std::min(maps.maxRefine, maps.maxSide / maps::kMinFamilySide));
+  if (geb079_)
+    for (int k = 1; k <= refineMax_; ++k)
+      geb079Refined_.push_back(
+          k == 1 ? geb079_ : std::make_shared<const maps::OccupancyGrid>(maps::refineGrid(*geb079_, k)));
 }
 
 std::vector<std::string> MapMixture::families() const {
@@ -82,25 +87,29 @@ std::vector<std::string> MapMixture::families() const {
 MixtureMap MapMixture::drawGenerated(maps::Rng& rng) const {
   const std::vector<maps::MapFamily>& generated = maps::allMapFamilies();
   const std::size_t k = maps::uniformBelow(rng, generated.size() + (geb079_ ? 1 : 0));
+  // --refine-max: the cells a cell, each way (drawn only when asked for: the default draws stay as they
+  // were).
+  const int refine = refineMax_ > 1 ? drawBetween(rng, 1, refineMax_) : 1;
   if (k == generated.size()) {
     // A crop without a start-goal pair (a corner of the scan that is all wall) is drawn again; after 64
     // such crops, the whole scan.
+    const maps::OccupancyGrid& scan = *geb079Refined_[static_cast<std::size_t>(refine - 1)];
     const int s = drawBetween(rng, 0, 7);
     for (int attempt = 0; attempt < 64; ++attempt) {
-      maps::OccupancyGrid g = transformGrid(crop(*geb079_, rng), s);
+      maps::OccupancyGrid g = transformGrid(crop(scan, rng), s);
       if (maps::hasTwoConnectedFreeCells(g))
         return {std::make_shared<const maps::OccupancyGrid>(std::move(g)), "geb079", {}};
     }
-    return {std::make_shared<const maps::OccupancyGrid>(transformGrid(*geb079_, s)), "geb079", {}};
+    return {std::make_shared<const maps::OccupancyGrid>(transformGrid(scan, s)), "geb079", {}};
   }
   maps::MapFamilyOptions o;
-  o.width = drawBetween(rng, maps::kMinFamilySide, config_.maxSide);
-  o.height = drawBetween(rng, maps::kMinFamilySide, config_.maxSide);
+  o.width = drawBetween(rng, maps::kMinFamilySide, config_.maxSide / refine);
+  o.height = drawBetween(rng, maps::kMinFamilySide, config_.maxSide / refine);
   o.density = kMinDensity + (kMaxDensity - kMinDensity) * maps::uniform01(rng);
   o.corridorWidth = drawBetween(rng, 1, kMaxCorridorWidth);
-  return {std::make_shared<const maps::OccupancyGrid>(maps::generateMapFamily(generated[k], o, rng)),
-          maps::mapFamilyName(generated[k]),
-          {}};
+  maps::OccupancyGrid g = maps::generateMapFamily(generated[k], o, rng);
+  if (refine > 1) g = maps::refineGrid(g, refine);
+  return {std::make_shared<const maps::OccupancyGrid>(std::move(g)), maps::mapFamilyName(generated[k]), {}};
 }
 
 MixtureMap MapMixture::draw(maps::Rng& rng) const {

@@ -41,6 +41,7 @@ void TrainingMaps::validate() const {
   if (userShare > 0.0 && userFiles.empty())
     throw std::invalid_argument("--maps-share > 0 needs at least one --maps file");
   if (!userFiles.empty() && !general()) throw std::invalid_argument("--maps needs --map-set general");
+  if (maxRefine > 1 && !general()) throw std::invalid_argument("--refine-max needs --map-set general");
   projection.validate();
 }
 

@@ -289,9 +289,12 @@ std::vector<TrainingOption> makeTable() {
       },
       [](const TrainerConfig& c) {
         if (!c.maps.general()) return Pairs{};
-        return Pairs{{"map_set", c.maps.mapSet},
-                     {"max_side", std::to_string(c.maps.maxSide)},
-                     {"family_pool", std::to_string(c.maps.familyPool)}};
+        Pairs p{{"map_set", c.maps.mapSet},
+                {"max_side", std::to_string(c.maps.maxSide)},
+                {"family_pool", std::to_string(c.maps.familyPool)}};
+        // Only when asked for, so that the runs before --refine-max keep their fingerprints.
+        if (c.maps.maxRefine > 1) p.emplace_back("refine_max", std::to_string(c.maps.maxRefine));
+        return p;
       }));
   t.back().paper = "paper";
   t.push_back(choice(
@@ -485,6 +488,11 @@ std::vector<TrainingOption> makeTable() {
   t.push_back(integer("family-pool", "", FIELD(maps.familyPool), 1, kMaxFamilyPool, kEnvironment,
                       "--map-set general: generated training maps written as .bt"));
   t.back().describedAs = "family_pool";
+  t.push_back(
+      integer("refine-max", "", FIELD(maps.maxRefine), 1, 4, kEnvironment,
+              "--map-set general: each generated map and geb079 crop at k x k cells a cell, k drawn in "
+              "[1, refine-max] (finer resolutions of the same places)"));
+  t.back().describedAs = "refine_max";
   {
     TrainingOption o = fileList("maps", "user_maps", FIELD(maps.userFiles), FIELD(maps.userShare),
                                 std::string("--map-set general: the user's training maps (repeatable; ") +

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/GridLimits.h"
 
 namespace ompl_dqn::maps {
 
@@ -141,6 +142,21 @@ void replaceUnknown(OccupancyGrid& grid, CellState state) {
   for (int y = 0; y < grid.height(); ++y)
     for (int x = 0; x < grid.width(); ++x)
       if (grid.at(x, y) == CellState::Unknown) grid.set(x, y, state);
+}
+
+OccupancyGrid refineGrid(const OccupancyGrid& grid, int k) {
+  if (k < 1 || k > kMaxRefine)
+    throw InvalidArgument("refineGrid: k must be in [1, " + std::to_string(kMaxRefine) + "], got " +
+                          std::to_string(k));
+  if (static_cast<double>(grid.width()) * k * grid.height() * k > static_cast<double>(maxGridCells()))
+    throw InvalidArgument("refineGrid: " + std::to_string(grid.width()) + " x " +
+                          std::to_string(grid.height()) + " cells at " + std::to_string(k) + " x " +
+                          std::to_string(k) + " a cell are more than the " + std::to_string(maxGridCells()) +
+                          " cells allowed");
+  OccupancyGrid out(grid.width() * k, grid.height() * k, grid.resolution() / k, grid.origin());
+  for (int y = 0; y < out.height(); ++y)
+    for (int x = 0; x < out.width(); ++x) out.set(x, y, grid.at(x / k, y / k));
+  return out;
 }
 
 }  // namespace ompl_dqn::maps

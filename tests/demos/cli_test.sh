@@ -147,6 +147,8 @@ done
 train_refuses "--maps needs --map-set general" --map-set paper --maps "$tmp/walled.map"
 train_refuses "--pairs must be free" --map-set general --pairs corners
 train_refuses "--max-size must be an integer in \[16, 128\], got '129'" --map-set general --max-size 129
+train_refuses "--refine-max needs --map-set general" --map-set paper --refine-max 2
+train_refuses "--refine-max must be an integer in \[1, 4\], got '5'" --map-set general --refine-max 5
 printf 'type octile\nheight 8\nwidth 10\nmap\n..........\n..@@@.....\n..........\n......@...\n..........\n..........\n...@......\n..........\n' \
   >"$tmp/user.map"
 expect 0 "train --map-set general with one user file" -- "$bin" train --episodes 20 "${general[@]}" \

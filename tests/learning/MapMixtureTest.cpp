@@ -373,3 +373,35 @@ TEST(MapMixture, TheTrainerEvaluatesWithTheSafeguardsWhenAsked) {
     }
   }
 }
+
+// --refine-max 3 on sides up to 48: every family map is a map of sides in [16, 48 / k] at k x k cells a
+// cell (its sides divisible by k, each block one state, the resolution / k), within 48 a side; all of k = 1,
+// 2, 3 are drawn; the geb079 crops are blocks of the scan refined likewise.
+TEST(MapMixture, RefineMaxDrawsEachMapAtKByKCellsACellWithinMaxSide) {
+  TrainingMaps m;
+  m.mapSet = "general";
+  m.maxSide = 48;
+  m.maxRefine = 3;
+  const MapMixture mixture(m);
+  maps::Rng rng(11);
+  const auto blocksOf = [](const maps::OccupancyGrid& g, int k) {
+    if (g.width() % k != 0 || g.height() % k != 0) return false;
+    for (int y = 0; y < g.height(); ++y)
+      for (int x = 0; x < g.width(); ++x)
+        if (g.at(x, y) != g.at(x - x % k, y - y % k)) return false;
+    return true;
+  };
+  std::set<int> seen;
+  for (int i = 0; i < 120; ++i) {
+    const MixtureMap d = mixture.drawGenerated(rng);
+    const maps::OccupancyGrid& g = *d.grid;
+    if (d.family == "geb079") continue;
+    EXPECT_LE(std::max(g.width(), g.height()), 48) << d.family;
+    int k = 3;
+    while (k > 1 && !blocksOf(g, k)) --k;
+    EXPECT_GE(std::min(g.width(), g.height()), 16 * k) << d.family;
+    EXPECT_DOUBLE_EQ(g.resolution() * k, 1.0) << d.family << " k " << k;
+    seen.insert(k);
+  }
+  EXPECT_EQ(seen, (std::set<int>{1, 2, 3}));
+}

@@ -54,3 +54,24 @@ TEST(OccupancyGrid, InflationByRadius) {
   EXPECT_EQ(g.at(6, 3), CellState::Free);
   EXPECT_EQ(g.count(CellState::Occupied), 13u);
 }
+
+TEST(OccupancyGrid, RefineSplitsEveryCellIntoABlockOverTheSameWorld) {
+  OccupancyGrid g(3, 2, 0.1, {1.0, -2.0});
+  g.set(1, 0, CellState::Occupied);
+  g.set(2, 1, CellState::Unknown);
+  const OccupancyGrid r = refineGrid(g, 2);
+  ASSERT_EQ(r.width(), 6);
+  ASSERT_EQ(r.height(), 4);
+  EXPECT_DOUBLE_EQ(r.resolution(), 0.05);
+  EXPECT_DOUBLE_EQ(r.origin().x, 1.0);
+  EXPECT_DOUBLE_EQ(r.upperCorner().x, g.upperCorner().x);
+  EXPECT_DOUBLE_EQ(r.upperCorner().y, g.upperCorner().y);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 6; ++x) EXPECT_EQ(r.at(x, y), g.at(x / 2, y / 2)) << x << "," << y;
+  EXPECT_EQ(r.count(CellState::Occupied), 4u);
+  EXPECT_EQ(r.count(CellState::Unknown), 4u);
+  EXPECT_EQ(refineCell({2, 1}, 3), (Cell{7, 4}));
+  EXPECT_EQ(refineGrid(g, 1), g);
+  EXPECT_THROW(refineGrid(g, 0), InvalidArgument);
+  EXPECT_THROW(refineGrid(g, kMaxRefine + 1), InvalidArgument);
+}

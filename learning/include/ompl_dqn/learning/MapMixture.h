@@ -36,7 +36,8 @@ class MapMixture {
   explicit MapMixture(const TrainingMaps& maps);
   /// \brief A generated map: a family drawn uniformly (geb079 among them when installed) at sides drawn in
   /// [16, maxSide] (random densities in [0.05, 0.35], corridor widths 1..3), or a crop of geb079 of sides in
-  /// [32, 96] (its own side where it is smaller) in one of the 8 symmetries.
+  /// [32, 96] (its own side where it is smaller) in one of the 8 symmetries; with maxRefine > 1, at k x k
+  /// cells a cell, k drawn in [1, maxRefine] (TrainingMaps::maxRefine).
   MixtureMap drawGenerated(maps::Rng& rng) const;
   /// \brief With probability userShare one of the user's maps (uniformly), else drawGenerated().
   MixtureMap draw(maps::Rng& rng) const;
@@ -54,6 +55,8 @@ class MapMixture {
   std::vector<MixtureMap> user_;
   std::shared_ptr<const maps::OccupancyGrid> geb079_;
   std::string geb079Projection_;
+  int refineMax_{1};                                                       // maxRefine within maxSide / 16
+  std::vector<std::shared_ptr<const maps::OccupancyGrid>> geb079Refined_;  // geb079 at k x k a cell, k = 1..
 };
 
 }  // namespace ompl_dqn::learning

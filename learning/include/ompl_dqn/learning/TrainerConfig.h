@@ -34,6 +34,11 @@ struct TrainingMaps {
   /// than 64 (with 6000) was chosen on evaluation maps (ompl_dqn_targets --seed 77, 400 maps a set, three
   /// training seeds; README, "Training").
   int maxSide{128};
+  /// \brief general: each generated map and geb079 crop is drawn at k x k cells a cell (maps::refineGrid), k
+  /// uniform in [1, maxRefine] (and at most maxSide / 16): the same places at finer resolutions, as users'
+  /// maps come at 0.05 m as well as 0.1 m. A family map is generated at sides in [16, maxSide / k] first, so
+  /// sides stay within maxSide; a crop is taken from the scan refined by k. 1: every map at its own cells.
+  int maxRefine{1};
   /// \brief general: generated maps (families and geb079 crops) written as .bt. 1000 rather than 300 was
   /// chosen on evaluation maps (ompl_dqn_targets --seed 77, 400 maps a set, three training seeds): mazes
   /// 64 x 64 rose from 18.4 to 20.4 %, the other families level.

@@ -110,4 +110,15 @@ void inflate(OccupancyGrid& grid, double radius);
 /// \brief Turns every Unknown cell into \p state.
 void replaceUnknown(OccupancyGrid& grid, CellState state);
 
+/// \brief The most cells a cell that refineGrid() splits into, each way.
+inline constexpr int kMaxRefine = 8;
+
+/// \brief \p grid at \p k x \p k cells a cell: resolution / k, the same origin and world extent, each cell's
+/// state in its k x k block. The same map at a finer resolution, as a user's 0.05 m map is a 0.1 m map at k =
+/// 2. Throws InvalidArgument unless k is in [1, kMaxRefine].
+OccupancyGrid refineGrid(const OccupancyGrid& grid, int k);
+
+/// \brief The cell of refineGrid(grid, k) at the centre of \p c's block.
+inline Cell refineCell(Cell c, int k) { return {c.x * k + k / 2, c.y * k + k / 2}; }
+
 }  // namespace ompl_dqn::maps
