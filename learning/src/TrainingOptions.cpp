@@ -489,7 +489,7 @@ std::vector<TrainingOption> makeTable() {
                       "--map-set general: generated training maps written as .bt"));
   t.back().describedAs = "family_pool";
   t.push_back(
-      integer("refine-max", "", FIELD(maps.maxRefine), 1, 4, kEnvironment,
+      integer("refine-max", "", FIELD(maps.maxRefine), 1, kMaxTrainingRefine, kEnvironment,
               "--map-set general: each generated map and geb079 crop at k x k cells a cell, k drawn in "
               "[1, refine-max] (finer resolutions of the same places)"));
   t.back().describedAs = "refine_max";

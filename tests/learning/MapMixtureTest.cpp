@@ -376,7 +376,8 @@ TEST(MapMixture, TheTrainerEvaluatesWithTheSafeguardsWhenAsked) {
 
 // --refine-max 3 on sides up to 48: every family map is a map of sides in [16, 48 / k] at k x k cells a
 // cell (its sides divisible by k, each block one state, the resolution / k), within 48 a side; all of k = 1,
-// 2, 3 are drawn; the geb079 crops are blocks of the scan refined likewise.
+// 2, 3 are drawn. (geb079's crops are cut from the refined scan at any offset and turned, so their blocks
+// need not align with the crop: they are not checked here.)
 TEST(MapMixture, RefineMaxDrawsEachMapAtKByKCellsACellWithinMaxSide) {
   TrainingMaps m;
   m.mapSet = "general";

@@ -19,6 +19,7 @@ namespace ompl_dqn::learning {
 inline constexpr int kMaxTrainingWorldSide = 1024;             ///< Cells a side of a random training world.
 inline constexpr int kMaxGeneralSide = 128;                    ///< --max-size of the general map set.
 inline constexpr int kMaxFamilyPool = 2000;                    ///< Generated maps of the general map set.
+inline constexpr int kMaxTrainingRefine = 4;                   ///< --refine-max of the general map set.
 inline constexpr int kMaxHiddenLayers = 16;                    ///< Hidden layers of the network.
 inline constexpr int kMaxHiddenWidth = 4096;                   ///< Units of one hidden layer.
 inline constexpr double kMaxReplayBytes = 4.0 * (1ull << 30);  ///< Memory of the replay buffer.
