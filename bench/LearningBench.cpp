@@ -10,6 +10,7 @@
 #include "ompl_dqn/learning/QuantizedNetwork.h"
 #include "ompl_dqn/learning/Screening.h"
 #include "ompl_dqn/learning/WindowSearch.h"
+#include "ompl_dqn/maps/MapFamilies.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
 using namespace ompl_dqn;
@@ -231,6 +232,49 @@ void windowScores(benchmark::State& state) {
   }
 }
 
+// The window prior's searches as the planner asks them: the shipped model rolled out with DQNPlanner's
+// safeguards (arg 0: 50 paper worlds, corner to corner; arg 1: 20 maps of each generated family at 32 x 32,
+// one query each over free space), then each path walked again with its visit counts, one search (penalty
+// kPriorVisitedPenalty) at every cell it scored. Unlike the single cell above, the branches see what a
+// rollout gives them; the time is per search.
+void windowScoresAlongRollouts(benchmark::State& state) {
+  std::vector<maps::RandomWorld> worlds;
+  if (state.range(0) == 0) {
+    worlds = protocolMaps(75, 50, 4);
+  } else {
+    for (maps::MapFamily family : maps::allMapFamilies()) {
+      std::vector<maps::RandomWorld> set = familyTestQueries(family, 32, 20, 4);
+      worlds.insert(worlds.end(), set.begin(), set.end());
+    }
+  }
+  const Policy policy = Policy::load(OMPL_DQN_SHIPPED_MODEL);
+  RolloutOptions options = plannerSafeguards();
+  options.tieFrame = policy.tieFrame();
+  std::vector<std::vector<maps::Cell>> paths;
+  for (const maps::RandomWorld& w : worlds)
+    paths.push_back(rollout(w.grid, w.start, w.goal, policy.scorer(), options).path);
+  WindowSearchScorer window(policy.encoderConfig().radius, kPriorVisitedPenalty);
+  std::vector<std::uint16_t> visits;
+  float s[kActions];
+  double searches = 0.0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < worlds.size(); ++i) {
+      const maps::RandomWorld& w = worlds[i];
+      visits.assign(w.grid.size(), 0);
+      const std::vector<maps::Cell>& path = paths[i];
+      ++visits[w.grid.index(path[0].x, path[0].y)];
+      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+        window(w.grid, path[k], w.goal, visits, s);
+        benchmark::DoNotOptimize(s);
+        ++visits[w.grid.index(path[k + 1].x, path[k + 1].y)];
+      }
+      searches += static_cast<double>(path.size() - 1);
+    }
+  }
+  state.counters["search"] =
+      benchmark::Counter(searches, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void forwardBatch(benchmark::State& state) {
   const ObservationEncoder enc;
   std::mt19937_64 rng(3);
@@ -268,6 +312,12 @@ BENCHMARK(update)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(encode)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(windowScores)->Name("WindowSearchScorer/radius4")->ArgName("map256")->Arg(0)->Arg(1);
+BENCHMARK(windowScoresAlongRollouts)
+    ->Name("WindowSearchScorer/prior_along_rollouts")
+    ->ArgName("families32")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(forwardBatch)
     ->Name("Forward/batch64_165-128-128-8")
     ->ArgName("dueling")

@@ -32,6 +32,7 @@ WindowSearchScorer::WindowSearchScorer(int radius, double visitedPenalty)
   const std::size_t cells = static_cast<std::size_t>(side_) * side_;
   entryCell_.assign(9 * cells, 0);
   entryNext_.assign(9 * cells, -1);
+  targets_.assign(4 * static_cast<std::size_t>(side_) + 1, 0);
 }
 
 void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
@@ -57,11 +58,12 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   int* const entryNext = entryNext_.data();
 
   // Singly linked bucket lists of entries; a cell enters again each time its cost drops, and its stale
-  // entries are skipped (it is closed by then). head[kBuckets] is the overflow list.
+  // entries are skipped (it is closed by then). Bucket b holds the costs in [base + b, base + b + 1);
+  // head[kBuckets] is the overflow list, the costs beyond.
   int head[kBuckets + 1];
   std::fill(head, head + kBuckets + 1, -1);
   int entries = 0;
-  std::int64_t base = std::numeric_limits<std::int64_t>::min() / 2;  // the targets enter the overflow list
+  std::int64_t base = 0;
   const auto bucketOf = [&](int k) {
     const std::int64_t key = static_cast<std::int64_t>(cost[k]) - base;  // floor: costs are >= 0
     return key < kBuckets ? static_cast<int>(key) : kBuckets;
@@ -73,24 +75,42 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
     head[b] = e;
   };
 
-  for (int v = 0; v < side; ++v) {
-    const int y = agent.y + v - r;
-    const bool rowInside = y >= 0 && y < height;
-    for (int u = 0; u < side; ++u) {
-      const int k = (u + 1) + (v + 1) * ps, x = agent.x + u - r;
-      const std::size_t i = static_cast<std::size_t>(y) * width + x;
-      const bool f = rowInside && x >= 0 && x < width && cells[i] == maps::CellState::Free;
-      isFree[k] = open[k] = f;
-      if (!f) continue;  // a blocked cell's cost is never read
-      cost[k] = kInf;
-      entering[k] = penalty_ * visited[i];
-      const maps::Cell c{x, y};
-      if (c == goal || u == 0 || v == 0 || u == side - 1 || v == side - 1) {
-        cost[k] = c == goal ? 0.0 : maps::octileDistance(c, goal);
-        push(k);
-      }
+  // The window's cells on the grid, row by row: free flags, the penalty of entering, costs unset. The
+  // cells off the grid and the frame stay blocked.
+  const int x0 = agent.x - r, y0 = agent.y - r;
+  const std::size_t framed = static_cast<std::size_t>(ps) * ps;
+  std::fill(isFree, isFree + framed, std::uint8_t{0});
+  const int uBegin = std::max(0, -x0), uEnd = std::min(side, width - x0);
+  for (int v = std::max(0, -y0), vEnd = std::min(side, height - y0); v < vEnd; ++v) {
+    const std::size_t row = static_cast<std::size_t>(y0 + v) * width + x0;
+    const int k0 = 1 + (v + 1) * ps;
+    for (int u = uBegin; u < uEnd; ++u) {
+      isFree[k0 + u] = cells[row + u] == maps::CellState::Free;
+      entering[k0 + u] = penalty_ * visited[row + u];
+      cost[k0 + u] = kInf;
     }
   }
+  std::copy(isFree, isFree + framed, open);
+  // The targets: the free border cells at their octile distance to the goal, and the goal when it is
+  // inside. The buckets start at the least of their costs.
+  int* const targets = targets_.data();
+  int targetCount = 0;
+  std::int64_t least = std::numeric_limits<std::int64_t>::max();
+  const auto target = [&](int u, int v) {
+    const int k = (u + 1) + (v + 1) * ps;
+    if (!isFree[k]) return;
+    const maps::Cell c{x0 + u, y0 + v};
+    cost[k] = c == goal ? 0.0 : maps::octileDistance(c, goal);
+    least = std::min(least, static_cast<std::int64_t>(cost[k]));
+    targets[targetCount++] = k;
+  };
+  for (int u = 0; u < side; ++u) target(u, 0), target(u, side - 1);
+  for (int v = 1; v < side - 1; ++v) target(0, v), target(side - 1, v);
+  if (const int u = goal.x - x0, v = goal.y - y0; u > 0 && u < side - 1 && v > 0 && v < side - 1)
+    target(u, v);
+  if (targetCount > 0) base = least;
+  for (int t = 0; t < targetCount; ++t) push(targets[t]);
+
   int offset[kActions];
   // Bit a set when cell k's neighbour by move a has its flag set.
   const auto around = [ps](const std::uint8_t* flag, int k) {
@@ -109,22 +129,7 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   const int centre = (r + 1) * (ps + 1);
   const unsigned centreMoves = moves(centre);
   unsigned wanted = centreMoves;  // the moves whose target cell is still open
-  while (wanted && head[kBuckets] >= 0) {
-    // Rebase on the least open cost of the overflow list and move what now fits into the buckets.
-    std::int64_t least = std::numeric_limits<std::int64_t>::max();
-    for (int e = head[kBuckets]; e >= 0; e = entryNext[e])
-      if (open[entryCell[e]]) least = std::min(least, static_cast<std::int64_t>(cost[entryCell[e]]));
-    if (least == std::numeric_limits<std::int64_t>::max()) break;
-    base = least;
-    const int overflow = head[kBuckets];
-    head[kBuckets] = -1;
-    for (int e = overflow, next; e >= 0; e = next) {
-      next = entryNext[e];
-      if (!open[entryCell[e]]) continue;
-      const int b = bucketOf(entryCell[e]);
-      entryNext[e] = head[b];
-      head[b] = e;
-    }
+  while (wanted) {
     for (int b = 0; b < kBuckets && wanted; ++b) {
       for (int e = head[b]; e >= 0 && wanted; e = entryNext[e]) {
         const int k = entryCell[e];
@@ -141,6 +146,22 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
         }
       }
       head[b] = -1;
+    }
+    if (!wanted || head[kBuckets] < 0) break;
+    // Rebase on the least open cost of the overflow list and move what now fits into the buckets.
+    least = std::numeric_limits<std::int64_t>::max();
+    for (int e = head[kBuckets]; e >= 0; e = entryNext[e])
+      if (open[entryCell[e]]) least = std::min(least, static_cast<std::int64_t>(cost[entryCell[e]]));
+    if (least == std::numeric_limits<std::int64_t>::max()) break;
+    base = least;
+    const int overflow = head[kBuckets];
+    head[kBuckets] = -1;
+    for (int e = overflow, next; e >= 0; e = next) {
+      next = entryNext[e];
+      if (!open[entryCell[e]]) continue;
+      const int b = bucketOf(entryCell[e]);
+      entryNext[e] = head[b];
+      head[b] = e;
     }
   }
   for (int a = 0; a < kActions; ++a) {

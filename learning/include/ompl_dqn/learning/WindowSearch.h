@@ -37,6 +37,7 @@ class WindowSearchScorer {
   std::vector<std::int8_t> fromCentre_;    // the move from the centre to the cell, -1 for cells not beside it
   // The pool of the open cells' bucket entries (a cell, the next entry of its bucket).
   std::vector<int> entryCell_, entryNext_;
+  std::vector<int> targets_;  // the free border cells (and the goal) of one search
 };
 
 }  // namespace ompl_dqn::learning
