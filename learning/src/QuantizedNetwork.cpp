@@ -28,10 +28,10 @@ struct Kernels {
   float (*maxAbs)(const float* x, int n);
   // q[j] = quantize(x[j], inverse), j < n.
   void (*quantize)(const float* x, int n, float inverse, std::int8_t* q);
-  // acc[8 rb + r] = the int32 sum over groups [g0, g1) of the weights of row 8 rb + r times x (4 int8 per
-  // group), every row block rb; weight block (rb, g) starts at w + 32 (rb groups + g).
-  void (*gemv)(const std::int8_t* w, int rowBlocks, int groups, int g0, int g1, const std::int8_t* x,
-               bool signedInput, std::int32_t* acc);
+  // acc[8 rb + r] = the int32 sum over the groups list[0, count) of the weights of row 8 rb + r times x (4
+  // int8 per group), every row block rb; weight block (rb, g) starts at w + 32 (rb groups + g).
+  void (*gemv)(const std::int8_t* w, int rowBlocks, int groups, const int* list, int count,
+               const std::int8_t* x, bool signedInput, std::int32_t* acc);
   // y[i] (+)= scale * acc[i], i < n (= when first).
   void (*dequantize)(const std::int32_t* acc, float scale, int n, bool first, float* y);
   // y[i] = max(bias[i] + rowScale[i] * y[i], 0), i < n.
@@ -58,12 +58,13 @@ void quantizePortable(const float* x, int n, float inverse, std::int8_t* q) {
   for (int j = 0; j < n; ++j) q[j] = quantize(x[j], inverse);
 }
 
-void gemvPortable(const std::int8_t* w, int rowBlocks, int groups, int g0, int g1, const std::int8_t* x, bool,
-                  std::int32_t* acc) {
+void gemvPortable(const std::int8_t* w, int rowBlocks, int groups, const int* list, int count,
+                  const std::int8_t* x, bool, std::int32_t* acc) {
   for (int rb = 0; rb < rowBlocks; ++rb) {
     std::int32_t a[kRowsPerBlock] = {0};
-    const std::int8_t* block = w + (static_cast<std::size_t>(rb) * groups + g0) * kBlockBytes;
-    for (int g = g0; g < g1; ++g, block += kBlockBytes) {
+    for (int i = 0; i < count; ++i) {
+      const int g = list[i];
+      const std::int8_t* block = w + (static_cast<std::size_t>(rb) * groups + g) * kBlockBytes;
       const std::int8_t* xg = x + kColsPerGroup * g;
       for (int r = 0; r < kRowsPerBlock; ++r)
         for (int c = 0; c < kColsPerGroup; ++c)
@@ -144,7 +145,7 @@ OMPL_DQN_AVX2 inline __m256i blockDot(__m256i a, const std::int8_t* block, __m25
 }
 
 template <bool Signed>
-OMPL_DQN_AVX2 void gemvAvx2T(const std::int8_t* w, int rowBlocks, int groups, int g0, int g1,
+OMPL_DQN_AVX2 void gemvAvx2T(const std::int8_t* w, int rowBlocks, int groups, const int* list, int count,
                              const std::int8_t* x, std::int32_t* acc) {
   const __m256i ones = _mm256_set1_epi16(1);
   const std::size_t stride = static_cast<std::size_t>(groups) * kBlockBytes;
@@ -152,9 +153,10 @@ OMPL_DQN_AVX2 void gemvAvx2T(const std::int8_t* w, int rowBlocks, int groups, in
   // Four row blocks at a time share each broadcast input group.
   for (; rb + 4 <= rowBlocks; rb += 4) {
     __m256i a0 = _mm256_setzero_si256(), a1 = a0, a2 = a0, a3 = a0;
-    const std::int8_t* p =
-        w + static_cast<std::size_t>(rb) * stride + static_cast<std::size_t>(g0) * kBlockBytes;
-    for (int g = g0; g < g1; ++g, p += kBlockBytes) {
+    const std::int8_t* const rows = w + static_cast<std::size_t>(rb) * stride;
+    for (int i = 0; i < count; ++i) {
+      const int g = list[i];
+      const std::int8_t* p = rows + static_cast<std::size_t>(g) * kBlockBytes;
       std::int32_t four;
       std::memcpy(&four, x + kColsPerGroup * g, sizeof four);
       const __m256i xs = _mm256_set1_epi32(four);
@@ -172,24 +174,25 @@ OMPL_DQN_AVX2 void gemvAvx2T(const std::int8_t* w, int rowBlocks, int groups, in
   }
   for (; rb < rowBlocks; ++rb) {
     __m256i a = _mm256_setzero_si256();
-    const std::int8_t* p =
-        w + static_cast<std::size_t>(rb) * stride + static_cast<std::size_t>(g0) * kBlockBytes;
-    for (int g = g0; g < g1; ++g, p += kBlockBytes) {
+    const std::int8_t* const rows = w + static_cast<std::size_t>(rb) * stride;
+    for (int i = 0; i < count; ++i) {
+      const int g = list[i];
       std::int32_t four;
       std::memcpy(&four, x + kColsPerGroup * g, sizeof four);
       const __m256i xs = _mm256_set1_epi32(four);
-      a = blockDot<Signed>(a, p, Signed ? _mm256_abs_epi8(xs) : xs, xs, ones);
+      a = blockDot<Signed>(a, rows + static_cast<std::size_t>(g) * kBlockBytes,
+                           Signed ? _mm256_abs_epi8(xs) : xs, xs, ones);
     }
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(acc + kRowsPerBlock * rb), a);
   }
 }
 
-void gemvAvx2(const std::int8_t* w, int rowBlocks, int groups, int g0, int g1, const std::int8_t* x,
-              bool signedInput, std::int32_t* acc) {
+void gemvAvx2(const std::int8_t* w, int rowBlocks, int groups, const int* list, int count,
+              const std::int8_t* x, bool signedInput, std::int32_t* acc) {
   if (signedInput)
-    gemvAvx2T<true>(w, rowBlocks, groups, g0, g1, x, acc);
+    gemvAvx2T<true>(w, rowBlocks, groups, list, count, x, acc);
   else
-    gemvAvx2T<false>(w, rowBlocks, groups, g0, g1, x, acc);
+    gemvAvx2T<false>(w, rowBlocks, groups, list, count, x, acc);
 }
 
 OMPL_DQN_AVX2 void dequantizeAvx2(const std::int32_t* acc, float scale, int n, bool first, float* y) {
@@ -335,6 +338,7 @@ QuantizedNetwork::QuantizedNetwork(const Mlp& network)
   lastB_.assign(last.b.data(), last.b.data() + lastRows_);
   // The padding of every quantized input stays 0: only the segments' columns are ever written.
   xq_.assign(static_cast<std::size_t>(widest), 0);
+  groupList_.assign(static_cast<std::size_t>(widest) / kColsPerGroup + 1, 0);
   xScale_.assign(maxSegments, 0.0f);
   acc_.assign(maxAcc, 0);
   h_.assign(static_cast<std::size_t>(widest), 0.0f);
@@ -363,11 +367,21 @@ void QuantizedNetwork::predictSample(const float* x, float* out) const {
         std::fill(q, q + n, std::int8_t{0});
       else
         kernels.quantize(in + seg.from, n, 127.0f / top, q);
+      // The segment's groups of 4 inputs that are not all 0 (a zero adds nothing to an int32 sum: the
+      // window's free and unvisited cells, the hidden units the ReLU cut), listed without a branch.
       const int g0 = seg.paddedFrom / kColsPerGroup;
       const int g1 = g0 + roundUp(n, kColsPerGroup) / kColsPerGroup;
+      int* const list = groupList_.data();
+      int count = 0;
+      for (int g = g0; g < g1; ++g) {
+        std::int32_t four;
+        std::memcpy(&four, xq_.data() + kColsPerGroup * g, sizeof four);
+        list[count] = g;
+        count += four != 0;
+      }
       // Only the network's input can be negative; hidden inputs are ReLU outputs.
       std::int32_t* acc = acc_.data() + s * static_cast<std::size_t>(paddedRows);
-      kernels.gemv(l.w.data(), l.rowBlocks, l.groups, g0, g1, xq_.data(), k == 0, acc);
+      kernels.gemv(l.w.data(), l.rowBlocks, l.groups, list, count, xq_.data(), k == 0, acc);
       xScale_[s] = top / 127.0f;
     }
     // Dequantized: the row's scale times the sum of the segments' scaled sums, then bias and ReLU (h_ is

@@ -81,6 +81,7 @@ class QuantizedNetwork {
   // Scratch: the quantized input of a layer (its padded columns), each segment's int32 sums, the fp32
   // activations of the last layer computed and its input, and the last layer's outputs.
   mutable std::vector<std::int8_t> xq_;
+  mutable std::vector<int> groupList_;  // the groups of 4 quantized inputs that are not all 0
   mutable std::vector<float> xScale_;
   mutable std::vector<std::int32_t> acc_;
   mutable std::vector<float> h_, last_;
