@@ -20,6 +20,9 @@
 // centre cells of its blocks (T1's worlds stay 20 x 20): the same places at a finer resolution, as a user's
 // map at 0.05 m is a 0.1 m map at K = 2, to measure how the window's view of the same obstacles carries
 // over. The step limit grows with the sides, 4 (W + H).
+// --step-limit K (default 1) runs every rollout with K times the planner's step limit, K * 4 (W + H): a
+// diagnostic of how many failures are the step budget running out while the policy still explores (the
+// planner's parameter max_steps), not a policy stuck for good; the complete mode's detour limit is unchanged.
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +36,7 @@
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/ModelFile.h"
+#include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/MapFamilies.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -58,6 +62,14 @@ maps::RandomWorld upscaled(const maps::RandomWorld& w) {
 std::vector<maps::RandomWorld> upscaled(std::vector<maps::RandomWorld> worlds) {
   for (maps::RandomWorld& w : worlds) w = upscaled(w);
   return worlds;
+}
+
+int stepLimit = 1;  // --step-limit: the rollouts' step limit in units of the planner's, 4 (W + H)
+
+// \p options with the step limit --step-limit times the planner's on \p grid (as they are without it).
+RolloutOptions limited(RolloutOptions options, const maps::OccupancyGrid& grid) {
+  if (stepLimit > 1) options.maxSteps = stepLimit * 4 * (grid.width() + grid.height());
+  return options;
 }
 
 std::uint64_t testSeed = kGeneralTestSeed;  // --seed
@@ -144,15 +156,21 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
     double reached[8] = {0}, total[8] = {0}, turnedReached[8] = {0}, turnedTotal[8] = {0};
     int successes = 0;
     const auto run = [&](const maps::RandomWorld& w) {
-      return rollout(w.grid, w.start, w.goal, p.score, p.with(plannerSafeguards())).reached;
+      return rollout(w.grid, w.start, w.goal, p.score, limited(p.with(plannerSafeguards()), w.grid));
     };
     std::vector<char> success;
     success.reserve(worlds.size());
+    std::vector<double> safeguardedRatios;  // path length / optimum of the rollouts that reached the goal
+    maps::GridSearch search;
     for (const maps::RandomWorld& w : worlds) {
-      const bool ok = run(w);
+      const RolloutResult r = run(w);
+      const bool ok = r.reached;
       countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, ok, reached, total);
       successes += ok;
       success.push_back(ok);
+      if (!ok) continue;
+      const maps::SearchResult best = search.astar(w.grid, w.start, w.goal);
+      if (best.solved() && best.length > 0.0) safeguardedRatios.push_back(pathLength(r.path) / best.length);
     }
     std::string versus = "–";
     if (k < controls && successes > bestControlSuccesses) {
@@ -163,12 +181,13 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
       versus = pairedDifference(success, bestControl) + " vs " + bestControlName;
     }
     for (const maps::RandomWorld& w : turned)
-      countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, run(w), turnedReached, turnedTotal);
-    RolloutOptions fb = p.with(plannerSafeguards());
+      countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, run(w).reached, turnedReached, turnedTotal);
+    RolloutOptions fb = limited(p.with(plannerSafeguards()), worlds.front().grid);  // a set shares a size
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
-    std::printf("| %s | %s | %.1f %% | %s | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(), p.name.c_str(),
-                100.0 * successes / static_cast<double>(worlds.size()), versus.c_str(),
+    std::printf("| %s | %s | %.1f %% | %.3f / %.3f | %s | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(),
+                p.name.c_str(), 100.0 * successes / static_cast<double>(worlds.size()),
+                percentile(safeguardedRatios, 0.5), percentile(safeguardedRatios, 0.95), versus.c_str(),
                 octantSpread(reached, total).c_str(), octantSpread(turnedReached, turnedTotal).c_str(),
                 100.0 * complete.successRate(), complete.medianLengthRatio(),
                 percentile(complete.lengthRatios, 0.95));
@@ -177,13 +196,17 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
 }
 
 const char* kQueryHeader =
-    "| set | policy | with safeguards | minus the best control, points [95 % interval] | octant min-max | "
-    "8 symmetries: octant min-max | complete mode | median length / optimal | 95th percentile "
-    "|\n|---|---|---|---|---|---|---|---|---|\n";
+    "| set | policy | with safeguards | safeguards: length / optimal, median / 95th percentile | minus the "
+    "best control, points "
+    "[95 % interval] | octant min-max | 8 symmetries: octant min-max | complete mode | median length / "
+    "optimal | 95th percentile |\n|---|---|---|---|---|---|---|---|---|---|\n";
 
 // What the columns of kQueryHeader hold.
 void printQueryLegend() {
   std::printf(
+      "Safeguards: length / optimal: over the queries the rollout with safeguards solves, its path's length "
+      "over the grid optimum, median and 95th percentile (nearest rank; the complete mode's columns are over "
+      "every query). "
       "Minus the best control: the policy's success with safeguards minus that of the control (GridGreedy, "
       "GridWindow or its penalty form) that succeeds most often on the set, query by query, with the 95 %% "
       "interval of that paired difference (normal approximation); above every control where the interval "
@@ -213,6 +236,8 @@ int main(int argc, char** argv) {
       symmetryQueries = std::atoi(argv[++i]);
     } else if (a == "--upscale" && i + 1 < argc) {
       upscale = std::atoi(argv[++i]);
+    } else if (a == "--step-limit" && i + 1 < argc) {
+      stepLimit = std::atoi(argv[++i]);
     } else if (a == "--seed" && i + 1 < argc) {
       testSeed = std::strtoull(argv[++i], nullptr, 10);
     } else if (a == "--sides" && i + 1 < argc) {
@@ -226,7 +251,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: ompl_dqn_targets [--model FILE[@SCALE][:int8|:float32]]... [--maps N] [--sides "
                    "32,64] [--seed S] "
-                   "[--symmetries K] [--upscale K]\n");
+                   "[--symmetries K] [--upscale K] [--step-limit K]\n");
       return 2;
     }
   }
@@ -236,6 +261,10 @@ int main(int argc, char** argv) {
   }
   if (upscale < 1 || upscale > maps::kMaxRefine) {
     std::fprintf(stderr, "ompl_dqn_targets: --upscale must be in [1, %d]\n", maps::kMaxRefine);
+    return 2;
+  }
+  if (stepLimit < 1 || stepLimit > 64) {
+    std::fprintf(stderr, "ompl_dqn_targets: --step-limit must be in [1, 64]\n");
     return 2;
   }
   if (count < 1 || count > 100000) {
@@ -288,6 +317,11 @@ int main(int argc, char** argv) {
       "# The learned planner against the controls\n\nMade by `%s`. GridWindow penalty 0.5 is the window "
       "control with a visited-cell penalty: the window prior the network starts from.\n\n",
       command.c_str());
+  if (stepLimit > 1)
+    std::printf(
+        "Every rollout runs with %d times the planner's step limit, %d x 4 (W + H) steps (--step-limit %d); "
+        "the complete mode's detour limit is unchanged.\n\n",
+        stepLimit, stepLimit, stepLimit);
   std::printf("## T1: paper protocol, %d solvable worlds per kind, corner query (seed %llu)\n\n", count,
               static_cast<unsigned long long>(testSeed));
   std::printf("| worlds | policy | plain greedy | with safeguards | safeguards: median length |\n");
@@ -295,8 +329,9 @@ int main(int argc, char** argv) {
   for (const auto& [kind, obstacles] : {std::pair{"complex", 75}, std::pair{"simple", 40}}) {
     const std::vector<maps::RandomWorld> worlds = protocolMaps(obstacles, count, testSeed);
     for (const TestedPolicy& p : policies) {
-      const PolicyOutcome plain = evaluatePolicy(worlds, p.score, p.with(plainGreedy()));
-      const PolicyOutcome safe = evaluatePolicy(worlds, p.score, p.with(plannerSafeguards()));
+      const maps::OccupancyGrid& g = worlds.front().grid;  // every paper world is 20 x 20
+      const PolicyOutcome plain = evaluatePolicy(worlds, p.score, limited(p.with(plainGreedy()), g));
+      const PolicyOutcome safe = evaluatePolicy(worlds, p.score, limited(p.with(plannerSafeguards()), g));
       std::printf("| %s | %s | %.1f %% | %.1f %% | %.3f |\n", kind, p.name.c_str(),
                   100.0 * plain.successRate(), 100.0 * safe.successRate(), safe.medianLengthRatio());
     }
