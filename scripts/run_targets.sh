@@ -25,17 +25,13 @@ names=(no_prior no_canonical no_regret margin no_visits binary_visits)
 declare -A arms=([no_prior]="--window-prior off" [no_canonical]="--canonical-frame off"
   [no_regret]="--regret-weight 0" [margin]="--regret-weight 0 --margin-weight 10"
   [no_visits]="--label-visit-penalty 0" [binary_visits]="--visit-cap 1")
-pids=()
+# shellcheck source=scripts/train_runs.sh
+source "$root/scripts/train_runs.sh"
 for arm in "${names[@]}"; do
-  if [ "${REUSE:-0}" != 1 ] || [ ! -f "$out/$arm.model" ]; then
-    rm -rf "$out/$arm".model*
-    # shellcheck disable=SC2086
-    "$bin" train ${arms[$arm]} --output "$out/$arm.model" >"$out/$arm.log" 2>&1 &
-    pids+=($!)
-  fi
-  if [ ${#pids[@]} -ge "$(nproc)" ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+  # shellcheck disable=SC2086
+  train_run "$bin" "$out" "$arm" ${arms[$arm]}
 done
-for p in "${pids[@]}"; do wait "$p"; done
+train_wait
 cd "$root"  # relative names in the report
 rel=$(realpath --relative-to="$root" "$out")
 models=(--model models/default.model)
