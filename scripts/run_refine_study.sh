@@ -22,9 +22,7 @@ for run in "${runs[@]}"; do
 done
 train_wait
 cd "$root"  # relative names in the reports
-rel=$(realpath --relative-to="$root" "$out")
-models=(--model models/default.model)
-for run in "${runs[@]}"; do models+=(--model "$rel/$run.model"); done
+train_models "$out" "${runs[@]}"
 measure() {  # FILE ARGS...: one ompl_dqn_targets report, written whole or not at all
   local file=$1
   shift

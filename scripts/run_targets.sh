@@ -33,9 +33,7 @@ for arm in "${names[@]}"; do
 done
 train_wait
 cd "$root"  # relative names in the report
-rel=$(realpath --relative-to="$root" "$out")
-models=(--model models/default.model)
-for arm in "${names[@]}"; do models+=(--model "$rel/$arm.model"); done
+train_models "$out" "${names[@]}"
 build/bench/ompl_dqn_targets --maps "$maps" --seed "$seed" "${models[@]}" >results/general/TARGETS.md.tmp
 mv results/general/TARGETS.md.tmp results/general/TARGETS.md
 echo "wrote results/general/TARGETS.md"

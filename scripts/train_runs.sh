@@ -21,3 +21,12 @@ train_wait() {
   for p in "${train_pids[@]}"; do wait "$p"; done
   train_pids=()
 }
+# train_models OUT NAME...: sets the array models to the --model arguments of models/default.model and of each
+# OUT/NAME.model, OUT relative to the working directory (the repository's root, where the measurements run).
+train_models() {
+  local rel
+  rel=$(realpath --relative-to=. "$1")
+  shift
+  models=(--model models/default.model)
+  for name in "$@"; do models+=(--model "$rel/$name.model"); done
+}
