@@ -36,7 +36,6 @@
 #include "ompl_dqn/learning/GridSymmetry.h"
 #include "ompl_dqn/learning/MapMixture.h"
 #include "ompl_dqn/learning/ModelFile.h"
-#include "ompl_dqn/maps/GridSearch.h"
 #include "ompl_dqn/maps/MapFamilies.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 #include "ompl_dqn/maps/RandomWorld.h"
@@ -155,22 +154,22 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
     const TestedPolicy& p = policies[k];
     double reached[8] = {0}, total[8] = {0}, turnedReached[8] = {0}, turnedTotal[8] = {0};
     int successes = 0;
+    // A set's maps (and their turned copies: W + H stays) share one size, and so one step limit.
+    const RolloutOptions safe = limited(p.with(plannerSafeguards()), worlds.front().grid);
     const auto run = [&](const maps::RandomWorld& w) {
-      return rollout(w.grid, w.start, w.goal, p.score, limited(p.with(plannerSafeguards()), w.grid));
+      return rollout(w.grid, w.start, w.goal, p.score, safe).reached;
     };
+    // With safeguards (no fallback) a path ends at the goal exactly when it reached it.
+    std::vector<std::vector<maps::Cell>> paths;
+    const PolicyOutcome safeguarded = evaluatePolicy(worlds, p.score, safe, &paths);
     std::vector<char> success;
     success.reserve(worlds.size());
-    std::vector<double> safeguardedRatios;  // path length / optimum of the rollouts that reached the goal
-    maps::GridSearch search;
-    for (const maps::RandomWorld& w : worlds) {
-      const RolloutResult r = run(w);
-      const bool ok = r.reached;
+    for (std::size_t i = 0; i < worlds.size(); ++i) {
+      const maps::RandomWorld& w = worlds[i];
+      const bool ok = paths[i].back() == w.goal;
       countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, ok, reached, total);
       successes += ok;
       success.push_back(ok);
-      if (!ok) continue;
-      const maps::SearchResult best = search.astar(w.grid, w.start, w.goal);
-      if (best.solved() && best.length > 0.0) safeguardedRatios.push_back(pathLength(r.path) / best.length);
     }
     std::string versus = "–";
     if (k < controls && successes > bestControlSuccesses) {
@@ -181,25 +180,25 @@ void queryRows(const std::string& set, const std::vector<maps::RandomWorld>& wor
       versus = pairedDifference(success, bestControl) + " vs " + bestControlName;
     }
     for (const maps::RandomWorld& w : turned)
-      countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, run(w).reached, turnedReached, turnedTotal);
-    RolloutOptions fb = limited(p.with(plannerSafeguards()), worlds.front().grid);  // a set shares a size
+      countInOctants(w.goal.x - w.start.x, w.goal.y - w.start.y, run(w), turnedReached, turnedTotal);
+    RolloutOptions fb = safe;
     fb.fallback = true;
     const PolicyOutcome complete = evaluatePolicy(worlds, p.score, fb);
     std::printf("| %s | %s | %.1f %% | %.3f / %.3f | %s | %s | %s | %.1f %% | %.3f | %.3f |\n", set.c_str(),
                 p.name.c_str(), 100.0 * successes / static_cast<double>(worlds.size()),
-                percentile(safeguardedRatios, 0.5), percentile(safeguardedRatios, 0.95), versus.c_str(),
-                octantSpread(reached, total).c_str(), octantSpread(turnedReached, turnedTotal).c_str(),
-                100.0 * complete.successRate(), complete.medianLengthRatio(),
-                percentile(complete.lengthRatios, 0.95));
+                percentile(safeguarded.lengthRatios, 0.5), percentile(safeguarded.lengthRatios, 0.95),
+                versus.c_str(), octantSpread(reached, total).c_str(),
+                octantSpread(turnedReached, turnedTotal).c_str(), 100.0 * complete.successRate(),
+                complete.medianLengthRatio(), percentile(complete.lengthRatios, 0.95));
     std::fflush(stdout);
   }
 }
 
 const char* kQueryHeader =
-    "| set | policy | with safeguards | safeguards: length / optimal, median / 95th percentile | minus the "
-    "best control, points "
-    "[95 % interval] | octant min-max | 8 symmetries: octant min-max | complete mode | median length / "
-    "optimal | 95th percentile |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    "| set | policy | with safeguards | safeguards: length / optimal, median / 95th percentile | "
+    "minus the best control, points [95 % interval] | octant min-max | 8 symmetries: octant min-max | "
+    "complete mode | median length / optimal | 95th percentile "
+    "|\n|---|---|---|---|---|---|---|---|---|---|\n";
 
 // What the columns of kQueryHeader hold.
 void printQueryLegend() {
