@@ -11,7 +11,8 @@ namespace ompl_dqn::learning {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kBuckets = 32;  // unit-width buckets above the base; costs beyond wait in an overflow list
+constexpr int kBuckets = 32;  // unit-width buckets above the base; costs beyond wait in an overflow bucket
+constexpr std::uint8_t kNoBucket = kBuckets + 1;
 }  // namespace
 
 WindowSearchScorer::WindowSearchScorer(int radius, double visitedPenalty)
@@ -21,17 +22,17 @@ WindowSearchScorer::WindowSearchScorer(int radius, double visitedPenalty)
     throw std::invalid_argument("visited_penalty must be >= 0");
   // Window-local arrays with a blocked one-cell frame, so that neighbours need no bounds checks.
   const std::size_t n = static_cast<std::size_t>(stride_) * stride_;
+  words_ = static_cast<int>((n + 63) / 64);
   cost_.assign(n, kInf);
   entering_.assign(n, 0.0);
   free_.assign(n, 0);
   open_.assign(n, 0);
-  fromCentre_.assign(n, -1);
+  keep_.assign(n, 0xFF);
   const int centre = (radius_ + 1) * (stride_ + 1);
-  for (int a = 0; a < kActions; ++a) fromCentre_[centre + maps::kMoveDx[a] + maps::kMoveDy[a] * stride_] = a;
-  // Each cell enters once as a target and once per neighbour that lowers its cost.
-  const std::size_t cells = static_cast<std::size_t>(side_) * side_;
-  entryCell_.assign(9 * cells, 0);
-  entryNext_.assign(9 * cells, -1);
+  for (int a = 0; a < kActions; ++a)
+    keep_[centre + maps::kMoveDx[a] + maps::kMoveDy[a] * stride_] = static_cast<std::uint8_t>(~(1u << a));
+  bucket_.assign(n, kNoBucket);
+  bits_.assign(static_cast<std::size_t>(kNoBucket + 1) * words_, 0);
   targets_.assign(4 * static_cast<std::size_t>(side_) + 1, 0);
 }
 
@@ -42,37 +43,36 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   // that cell's cost-to-target. The best move is then the first move of the best in-window path.
   //
   // Every step costs at least 1, so open cells whose costs share their integer part cannot lower each
-  // other's: such a bucket is closed in any order (Dial's buckets, of the least step's width), no heap. A
-  // cell's cost is the same sum of the same doubles whatever that order: the least, over its neighbours
-  // closed before it, of their cost plus the step. The search stops once the centre's neighbours that a
-  // move reaches are closed.
+  // other's: such a bucket is closed in any order (Dial's buckets, of the least step's width), no heap, and
+  // a cell closed before another can never be lowered by it. A cell's cost is the same sum of the same
+  // doubles whatever that order: the least, over its neighbours closed before it, of their cost plus the
+  // step. The search stops once the centre's neighbours that a move reaches are closed.
+  //
+  // A bucket is a bit set of the window's cells, and each open cell with a cost is in exactly one: a
+  // relaxation that lowers a cell moves its bit to its new bucket, so a bucket holds no stale entries and
+  // is closed in the order of its bits.
   const int r = radius_, side = side_, ps = stride_, width = grid.width(), height = grid.height();
+  const int words = words_;
   const maps::CellState* const cells = grid.cells().data();
   const std::uint16_t* const visited = visits.data();
   double* const cost = cost_.data();
   double* const entering = entering_.data();
   std::uint8_t* const isFree = free_.data();
-  std::uint8_t* const open = open_.data();  // free and not closed yet
-  const std::int8_t* const fromCentre = fromCentre_.data();
-  int* const entryCell = entryCell_.data();
-  int* const entryNext = entryNext_.data();
-
-  // Singly linked bucket lists of entries; a cell enters again each time its cost drops, and its stale
-  // entries are skipped (it is closed by then). Bucket b holds the costs in [base + b, base + b + 1);
-  // head[kBuckets] is the overflow list, the costs beyond.
-  int head[kBuckets + 1];
-  std::fill(head, head + kBuckets + 1, -1);
-  int entries = 0;
+  std::uint8_t* const open = open_.data();        // free and not closed yet
+  const std::uint8_t* const keep = keep_.data();  // clears the centre's neighbour's move from `wanted`
+  std::uint8_t* const bucketOfCell = bucket_.data();
+  // Bucket b's bits at bits + b words: the costs in [base + b, base + b + 1); kBuckets: the costs beyond;
+  // kNoBucket: the cells without a cost yet (never read: nothing moves out of it but a lowered cell).
+  std::uint64_t* const bits = bits_.data();
+  std::fill(bits, bits + static_cast<std::size_t>(kNoBucket + 1) * words, std::uint64_t{0});
   std::int64_t base = 0;
-  const auto bucketOf = [&](int k) {
-    const std::int64_t key = static_cast<std::int64_t>(cost[k]) - base;  // floor: costs are >= 0
+  const auto bucketOf = [&](double c) {
+    const std::int64_t key = static_cast<std::int64_t>(c) - base;  // floor: costs are >= 0
     return key < kBuckets ? static_cast<int>(key) : kBuckets;
   };
-  const auto push = [&](int k) {
-    const int b = bucketOf(k), e = entries++;
-    entryCell[e] = k;
-    entryNext[e] = head[b];
-    head[b] = e;
+  const auto place = [&](int k, int b) {
+    bits[b * words + (k >> 6)] |= std::uint64_t{1} << (k & 63);
+    bucketOfCell[k] = static_cast<std::uint8_t>(b);
   };
 
   // The window's cells on the grid, row by row: free flags, the penalty of entering, costs unset. The
@@ -88,6 +88,7 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
       isFree[k0 + u] = cells[row + u] == maps::CellState::Free;
       entering[k0 + u] = penalty_ * visited[row + u];
       cost[k0 + u] = kInf;
+      bucketOfCell[k0 + u] = kNoBucket;
     }
   }
   std::copy(isFree, isFree + framed, open);
@@ -109,7 +110,7 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   if (const int u = goal.x - x0, v = goal.y - y0; u > 0 && u < side - 1 && v > 0 && v < side - 1)
     target(u, v);
   if (targetCount > 0) base = least;
-  for (int t = 0; t < targetCount; ++t) push(targets[t]);
+  for (int t = 0; t < targetCount; ++t) place(targets[t], bucketOf(cost[targets[t]]));
 
   int offset[kActions];
   // Bit a set when cell k's neighbour by move a has its flag set.
@@ -129,39 +130,47 @@ void WindowSearchScorer::operator()(const maps::OccupancyGrid& grid, maps::Cell 
   const int centre = (r + 1) * (ps + 1);
   const unsigned centreMoves = moves(centre);
   unsigned wanted = centreMoves;  // the moves whose target cell is still open
+  const auto close = [&](int k) {
+    wanted &= keep[k];
+    open[k] = 0;
+    const double through = cost[k] + entering[k];  // a path that moves into this cell pays its penalty
+    for (unsigned m = moves(k) & around(open, k); m; m &= m - 1) {
+      // Into a later bucket when lower: c >= cost[k] + 1.
+      const int a = __builtin_ctz(m), n = k + offset[a];
+      const double c = through + ((a & 1) ? maps::kSqrt2 : 1.0);
+      if (!(c < cost[n])) continue;
+      const std::uint64_t bit = std::uint64_t{1} << (n & 63);
+      bits[bucketOfCell[n] * words + (n >> 6)] &= ~bit;
+      cost[n] = c;
+      place(n, bucketOf(c));
+    }
+  };
+  std::uint64_t* const overflow = bits + kBuckets * words;
   while (wanted) {
     for (int b = 0; b < kBuckets && wanted; ++b) {
-      for (int e = head[b]; e >= 0 && wanted; e = entryNext[e]) {
-        const int k = entryCell[e];
-        if (!open[k]) continue;
-        open[k] = 0;
-        if (fromCentre[k] >= 0) wanted &= ~(1u << fromCentre[k]);
-        const double through = cost[k] + entering[k];  // a path that moves into this cell pays its penalty
-        for (unsigned m = moves(k) & around(open, k); m; m &= m - 1) {
-          const int a = __builtin_ctz(m), n = k + offset[a];
-          const double c = through + ((a & 1) ? maps::kSqrt2 : 1.0);
-          if (!(c < cost[n])) continue;
-          cost[n] = c;
-          push(n);  // into a later bucket: c >= cost[k] + 1
+      std::uint64_t* const set = bits + b * words;  // nothing enters it while it is closed
+      for (int w = 0; w < words && wanted; ++w)
+        while (set[w] && wanted) {
+          const int k = (w << 6) | __builtin_ctzll(set[w]);
+          set[w] &= set[w] - 1;
+          close(k);
         }
-      }
-      head[b] = -1;
     }
-    if (!wanted || head[kBuckets] < 0) break;
-    // Rebase on the least open cost of the overflow list and move what now fits into the buckets.
+    if (!wanted) break;
+    // Rebase on the least cost beyond the buckets (all empty by now) and move what now fits into them.
     least = std::numeric_limits<std::int64_t>::max();
-    for (int e = head[kBuckets]; e >= 0; e = entryNext[e])
-      if (open[entryCell[e]]) least = std::min(least, static_cast<std::int64_t>(cost[entryCell[e]]));
+    for (int w = 0; w < words; ++w)
+      for (std::uint64_t s = overflow[w]; s; s &= s - 1)
+        least = std::min(least, static_cast<std::int64_t>(cost[(w << 6) | __builtin_ctzll(s)]));
     if (least == std::numeric_limits<std::int64_t>::max()) break;
     base = least;
-    const int overflow = head[kBuckets];
-    head[kBuckets] = -1;
-    for (int e = overflow, next; e >= 0; e = next) {
-      next = entryNext[e];
-      if (!open[entryCell[e]]) continue;
-      const int b = bucketOf(entryCell[e]);
-      entryNext[e] = head[b];
-      head[b] = e;
+    for (int w = 0; w < words; ++w) {
+      const std::uint64_t s0 = overflow[w];
+      overflow[w] = 0;
+      for (std::uint64_t s = s0; s; s &= s - 1) {
+        const int k = (w << 6) | __builtin_ctzll(s);
+        place(k, bucketOf(cost[k]));
+      }
     }
   }
   for (int a = 0; a < kActions; ++a) {

@@ -28,16 +28,17 @@ class WindowSearchScorer {
                   const std::vector<std::uint16_t>& visits, float scores[kActions]);
 
  private:
-  int radius_, side_, stride_;
+  int radius_, side_, stride_, words_;  // words_: 64-bit words of a bit set of the framed window's cells
   double penalty_;
   // Window-local, row-major with a blocked frame: index (u + 1) + (v + 1) stride_, stride_ = side + 2.
-  std::vector<double> cost_;               // least cost to a target and on to the goal
-  std::vector<double> entering_;           // the visited penalty of moving into the cell
-  std::vector<std::uint8_t> free_, open_;  // open: free and not closed yet
-  std::vector<std::int8_t> fromCentre_;    // the move from the centre to the cell, -1 for cells not beside it
-  // The pool of the open cells' bucket entries (a cell, the next entry of its bucket).
-  std::vector<int> entryCell_, entryNext_;
-  std::vector<int> targets_;  // the free border cells (and the goal) of one search
+  std::vector<double> cost_;          // least cost to a target and on to the goal
+  std::vector<double> entering_;      // the visited penalty of moving into the cell
+  std::vector<std::uint8_t> free_;    // free cells of the grid inside the window
+  std::vector<std::uint8_t> open_;    // free and not closed yet
+  std::vector<std::uint8_t> keep_;    // all bits but the move from the centre to the cell, if it is one
+  std::vector<std::uint8_t> bucket_;  // the bucket whose bit set holds the cell
+  std::vector<std::uint64_t> bits_;   // the buckets' bit sets, words_ words each
+  std::vector<int> targets_;          // the free border cells (and the goal) of one search
 };
 
 }  // namespace ompl_dqn::learning
