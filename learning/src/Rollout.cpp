@@ -70,6 +70,8 @@ maps::Cell moved(maps::Cell c, int a) { return {c.x + maps::kMoveDx[a], c.y + ma
 // Weighted A* from the start, f = g + w h (octile h), equal f broken by the policy: the rank of the move
 // that reached the node in its parent's scores (0: the scorer's first choice), then the earlier push.
 // Closed cells are not reopened; with the consistent octile h the path is at most w times optimal.
+// A parent's ranks are asked of the scorer only when the heap compares two entries of equal f, one of them
+// its child (a few percent of the expansions), so the order is the one every expansion's scores would give.
 // \p noVisits: all zero. \p g, \p parent, \p closed: the grid's size, +infinity, -1 and 0; the cells whose g
 // the search sets are appended to \p touched, for the caller to reset.
 bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
@@ -79,13 +81,32 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
                     std::vector<std::uint8_t>& closed, std::vector<std::size_t>& touched, RolloutResult& r) {
   struct Entry {
     double f;
-    int rank;
     std::uint64_t order;
     std::size_t index;
+    int from;  // the parent's expansion, -1 for the start
+    int move;  // the move from the parent
   };
-  const auto later = [](const Entry& a, const Entry& b) {
+  // Per expansion: its cell, and the rank of each move in its scores (-1 in [0] until they are asked).
+  std::vector<std::size_t> expanded;
+  std::vector<std::array<std::int8_t, kActions>> ranks;
+  float scores[kActions];
+  const auto rankOf = [&](const Entry& e) {
+    if (e.from < 0) return 0;
+    std::array<std::int8_t, kActions>& rank = ranks[static_cast<std::size_t>(e.from)];
+    if (rank[0] < 0) {
+      const maps::Cell c = grid.cellOf(expanded[static_cast<std::size_t>(e.from)]);
+      score(grid, c, goal, noVisits, scores);
+      ++r.scoredExpansions;
+      MoveOrder order(scores, options, grid, c, goal, noVisits);
+      for (int k = 0; k < kActions; ++k)
+        rank[static_cast<std::size_t>(order.next())] = static_cast<std::int8_t>(k);
+    }
+    return static_cast<int>(rank[static_cast<std::size_t>(e.move)]);
+  };
+  const auto later = [&](const Entry& a, const Entry& b) {
     if (a.f != b.f) return a.f > b.f;
-    if (a.rank != b.rank) return a.rank > b.rank;
+    const int ra = rankOf(a), rb = rankOf(b);
+    if (ra != rb) return ra > rb;
     return a.order > b.order;
   };
   const double w = options.fallbackWeight;
@@ -94,8 +115,7 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
   const std::size_t s = grid.index(start.x, start.y), t = grid.index(goal.x, goal.y);
   touched.push_back(s);  // first: a throwing push leaves nothing set that the reset would miss
   g[s] = 0.0;
-  open.push_back({w * maps::octileDistance(start, goal), 0, pushes++, s});
-  float scores[kActions];
+  open.push_back({w * maps::octileDistance(start, goal), pushes++, s, -1, 0});
   while (!open.empty()) {
     if (stop && stop()) {
       r.stopped = true;
@@ -109,10 +129,10 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
     ++r.expansions;
     if (e.index == t) break;
     const maps::Cell c = grid.cellOf(e.index);
-    score(grid, c, goal, noVisits, scores);
-    MoveOrder order(scores, options, grid, c, goal, noVisits);
-    for (int k = 0; k < kActions; ++k) {
-      const int a = order.next();
+    const int from = static_cast<int>(expanded.size());
+    expanded.push_back(e.index);
+    ranks.push_back({-1});
+    for (int a = 0; a < kActions; ++a) {
       if (!maps::moveAllowed(grid, c, maps::kMoveDx[a], maps::kMoveDy[a])) continue;
       const maps::Cell n = moved(c, a);
       const std::size_t ni = grid.index(n.x, n.y);
@@ -121,7 +141,7 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
       if (g[ni] == kInf) touched.push_back(ni);
       g[ni] = ng;
       parent[ni] = static_cast<std::int64_t>(e.index);
-      open.push_back({ng + w * maps::octileDistance(n, goal), k, pushes++, ni});
+      open.push_back({ng + w * maps::octileDistance(n, goal), pushes++, ni, from, a});
       std::push_heap(open.begin(), open.end(), later);
     }
   }

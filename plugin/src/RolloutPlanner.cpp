@@ -219,6 +219,7 @@ void RolloutPlanner::getPlannerData(ob::PlannerData& data) const {
   data.properties["revisits INTEGER"] = std::to_string(last_.revisits);
   data.properties["fallback used BOOLEAN"] = last_.fallbackUsed ? "1" : "0";
   data.properties["expansions INTEGER"] = std::to_string(last_.expansions);
+  data.properties["scored expansions INTEGER"] = std::to_string(last_.scoredExpansions);
   data.properties["rollout length REAL"] = std::to_string(rolloutLength_);
   if (!lastPath_) return;
   const std::vector<ob::State*>& states = lastPath_->getStates();

@@ -278,6 +278,111 @@ TEST(Rollout, FallbackSolvesEveryConnectedPairOfARandomBatchWithinItsBound) {
   EXPECT_GT(connected, 150);
 }
 
+// The fallback as first written, kept as the reference of the lazy one: weighted A* that asks the scorer at
+// every expansion and pushes the children in its move order, each entry ranked by its move's place in it.
+// Returns the path (empty when none) and counts the expansions.
+std::vector<maps::Cell> referenceFallback(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
+                                          const ActionScorer& score, double w, std::size_t& expansions) {
+  struct Entry {
+    double f;
+    int rank;
+    std::uint64_t order;
+    std::size_t index;
+  };
+  const auto later = [](const Entry& a, const Entry& b) {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.rank != b.rank) return a.rank > b.rank;
+    return a.order > b.order;
+  };
+  std::vector<double> g(grid.size(), std::numeric_limits<double>::infinity());
+  std::vector<std::int64_t> parent(grid.size(), -1);
+  std::vector<std::uint8_t> closed(grid.size(), 0);
+  const std::vector<std::uint16_t> noVisits(grid.size(), 0);
+  std::vector<Entry> open;
+  std::uint64_t pushes = 0;
+  const std::size_t s = grid.index(start.x, start.y), t = grid.index(goal.x, goal.y);
+  g[s] = 0.0;
+  open.push_back({w * maps::octileDistance(start, goal), 0, pushes++, s});
+  float scores[kActions];
+  expansions = 0;
+  while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), later);
+    const Entry e = open.back();
+    open.pop_back();
+    if (closed[e.index]) continue;
+    closed[e.index] = 1;
+    ++expansions;
+    if (e.index == t) break;
+    const maps::Cell c = grid.cellOf(e.index);
+    score(grid, c, goal, noVisits, scores);
+    std::array<int, kActions> order;
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return scores[a] > scores[b]; });
+    for (int k = 0; k < kActions; ++k) {
+      const int a = order[static_cast<std::size_t>(k)];
+      if (!maps::moveAllowed(grid, c, maps::kMoveDx[a], maps::kMoveDy[a])) continue;
+      const maps::Cell n{c.x + maps::kMoveDx[a], c.y + maps::kMoveDy[a]};
+      const std::size_t ni = grid.index(n.x, n.y);
+      const double ng = g[e.index] + ((a & 1) ? maps::kSqrt2 : 1.0);
+      if (closed[ni] || ng >= g[ni]) continue;
+      g[ni] = ng;
+      parent[ni] = static_cast<std::int64_t>(e.index);
+      open.push_back({ng + w * maps::octileDistance(n, goal), k, pushes++, ni});
+      std::push_heap(open.begin(), open.end(), later);
+    }
+  }
+  std::vector<maps::Cell> path;
+  if (!closed[t]) return path;
+  for (std::int64_t i = static_cast<std::int64_t>(t); i != -1; i = parent[static_cast<std::size_t>(i)])
+    path.push_back(grid.cellOf(static_cast<std::size_t>(i)));
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+TEST(Rollout, TheFallbackAsksForScoresOnlyWhereTheyOrderATieAndSearchesAsIfAskedEverywhere) {
+  // 200 random 32 x 32 maps at 20 % obstacles and 100 of 48 x 48 at 35 %, a random free pair each, the
+  // window control as the scorer (its ties between moves are frequent, no frame): the same path and
+  // expansions as the reference that scores every expansion, with the scorer asked for a small share of
+  // them.
+  maps::Rng rng(14);
+  WindowSearchScorer window(4, 0.5);
+  const ActionScorer score = [&](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell b,
+                                 const std::vector<std::uint16_t>& v,
+                                 float s[kActions]) { window(g, a, b, v, s); };
+  RolloutOptions o;
+  o.fallback = true;
+  o.maxSteps = 1;
+  o.detourLimit = 0.0;
+  std::size_t expanded = 0, scored = 0;
+  int searched = 0;
+  for (int i = 0; i < 300; ++i) {
+    maps::RandomWorldOptions wo = randomObstacles32();
+    if (i >= 200) {
+      wo.width = wo.height = 48;
+      wo.obstacles = 48 * 48 * 35 / 100;
+    }
+    const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
+    const auto [a, b] = freePair(w.grid, rng);
+    const RolloutResult r = rollout(w.grid, a, b, score, o);
+    if (!r.fallbackUsed) continue;
+    ++searched;
+    std::size_t referenceExpansions = 0;
+    const std::vector<maps::Cell> reference =
+        referenceFallback(w.grid, a, b, score, o.fallbackWeight, referenceExpansions);
+    EXPECT_EQ(r.reached, !reference.empty()) << "world " << i;
+    if (r.reached) {
+      EXPECT_EQ(r.path, reference) << "world " << i;
+    }
+    EXPECT_EQ(r.expansions, referenceExpansions) << "world " << i;
+    EXPECT_LE(r.scoredExpansions, r.expansions) << "world " << i;
+    expanded += r.expansions;
+    scored += r.scoredExpansions;
+  }
+  EXPECT_GT(searched, 250);
+  EXPECT_GT(scored, 0u);            // ties do occur, and the scores order them
+  EXPECT_LT(scored * 4, expanded);  // but at a small share of the expansions
+}
+
 TEST(Rollout, TheDetourLimitBoundsEveryPathOfTheCompleteMode) {
   // GridGreedy with the planner's safeguards wanders on 32 x 32 maps at 20 % obstacles. With the detour
   // limit (1.5, the default) the complete mode's every path is at most 1.5 x optimal, the rollout's or the
@@ -337,8 +442,9 @@ TEST(Rollout, AWorkspaceKeptFromRolloutToRolloutGivesWhatFreshBuffersGive) {
     wo.obstacles = wo.width * wo.height * 3 / 10;
     const maps::RandomWorld w = maps::generateRandomWorld(wo, rng);
     const auto [a, b] = freePair(w.grid, rng);
-    // Two steps, then the fallback: stopped, or its scorer throwing, 3 expansions into the search, so that
-    // the rollout's visits and the fallback's cells are left behind for the reset.
+    // Two steps, then the fallback: stopped 3 expansions into the search, or its scorer throwing at the
+    // fallback's first call, so that the rollout's visits and the fallback's cells are left behind for the
+    // reset.
     RolloutOptions short2 = o;
     short2.maxSteps = 2;
     if (i % 10 == 4) {
@@ -354,7 +460,7 @@ TEST(Rollout, AWorkspaceKeptFromRolloutToRolloutGivesWhatFreshBuffersGive) {
       int calls = 0;
       const ActionScorer throwing = [&](const maps::OccupancyGrid& g, maps::Cell p, maps::Cell q,
                                         const std::vector<std::uint16_t>& v, float s[kActions]) {
-        if (++calls > 5) throw std::runtime_error("scorer");
+        if (++calls > 2) throw std::runtime_error("scorer");
         score(g, p, q, v, s);
       };
       try {

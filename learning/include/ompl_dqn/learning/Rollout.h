@@ -28,7 +28,8 @@ struct RolloutOptions {
   bool maskInvalid{true};    ///< Never take a move that collides: take the best one that does not.
   bool avoidRevisits{true};  ///< Prefer the best move to a cell not yet visited.
   /// \brief When the rollout fails, search from the start: weighted A* (f = g + w h, octile h) with equal f
-  /// ordered by the scorer's preference for the move that reached a cell. Complete on the grid; the path is
+  /// ordered by the scorer's preference for the move that reached a cell (the scorer is asked for a cell's
+  /// scores only when that order is needed). Complete on the grid; the path is
   /// at most fallbackWeight times optimal (weighted A* with a consistent heuristic, no reopening).
   bool fallback{false};
   /// \brief The fallback's weight w >= 1 (1: an optimal path).
@@ -56,8 +57,11 @@ struct RolloutResult {
   int revisits{0};            ///< Steps into an already visited cell.
   bool fallbackUsed{false};   ///< The fallback search ran.
   bool detourStopped{false};  ///< The rollout stopped at the detour limit (then the fallback ran).
-  std::size_t expansions{0};  ///< Cells the fallback expanded (each asks the scorer once).
-  maps::Cell closest;         ///< The visited cell nearest the goal (Euclidean).
+  std::size_t expansions{0};  ///< Cells the fallback expanded.
+  /// \brief Expanded cells whose scores the fallback asked for: those whose children met an entry of equal
+  /// f in its queue, where the scores decide the order.
+  std::size_t scoredExpansions{0};
+  maps::Cell closest;  ///< The visited cell nearest the goal (Euclidean).
 };
 
 /// \brief The buffers of a rollout, the size of the grid, kept from one rollout to the next so that a rollout

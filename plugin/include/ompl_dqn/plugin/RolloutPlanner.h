@@ -37,7 +37,8 @@ namespace ompl_dqn::plugin {
 /// cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
 /// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
 /// PlannerData holds the last path; its properties "steps INTEGER", "masked moves INTEGER", "revisits
-/// INTEGER", "fallback used BOOLEAN", "expansions INTEGER" and "rollout length REAL" (metres, before
+/// INTEGER", "fallback used BOOLEAN", "expansions INTEGER", "scored expansions INTEGER" (the fallback's
+/// expansions whose scores it asked for, to order equal f) and "rollout length REAL" (metres, before
 /// shorten_band) go into OMPL benchmark logs.
 class RolloutPlanner : public ompl::base::Planner {
  public:
