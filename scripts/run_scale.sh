@@ -4,7 +4,8 @@
 # far pair per map (--family random --density 0.15, at least side / 4 apart). Planners: GridAStar (optimal
 # A*), DQN (the shipped model with its safeguards, no fallback) and dqn_fallback (the complete mode: the
 # rollout, then weighted A* w 1.5 ordered by the model when the rollout fails or leaves the 1.5 x detour
-# bound). One run each (the grid planners are deterministic), 60 s limit. Writes out/scale/ (OUT=DIR to
+# bound). One run each (the grid planners are deterministic), 60 s limit. Then 10 generated 256 x 256 mazes,
+# where the rollout fails and the complete mode's weighted A* does the work. Writes out/scale/ (OUT=DIR to
 # change) and copies the summaries (PREFIX.md: success, both clocks' medians, length / optimal) and their
 # figures into results/scale/ (RESULTS=DIR). SIDES="256 1024" and MAPS=10 pass through. About a minute on 2
 # cores.
@@ -29,6 +30,11 @@ for side in $sides; do
   build/demos/ompl_dqn benchmark --family random --density 0.15 --size "$side" --maps "$maps" --seed 12 \
     --config "$config" --output "$o/far_$side"
 done
+# Where the rollout fails and the complete mode's search does the work: generated mazes (one-cell walls,
+# corridors of several widths), one random pair a map over free space.
+echo "== 256 x 256 mazes: the complete mode's search"
+build/demos/ompl_dqn benchmark --family mazes --size 256 --maps "$maps" --seed 13 \
+  --config "$config" --output "$o/mazes_256"
 for f in "$out"/*.md "$out"/*.png; do cp "$f" "$results/"; done
 echo "run_scale wrote:"
 ls -1 "$results"

@@ -8,6 +8,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace ompl_dqn::learning::kernels {
 namespace {
@@ -37,18 +40,48 @@ void gemm(bool transA, bool transB, long m, long n, long k, const float* a, long
 // FMA), then added to y: Eigen's matrix-vector product's operations on each row, with the accumulators in
 // registers.
 template <typename P, int kCount>
-void addPackets(long i, const long* nz, int n, const float* a, long lda, const float* x, float* y) {
+void addPackets(long i, const int* nz, int n, const float* a, long lda, const float* x, float* y) {
   namespace ei = Eigen::internal;
   constexpr long kLanes = sizeof(P) / sizeof(float);
   P acc[kCount];
   for (P& c : acc) c = ei::pset1<P>(0.0f);
   for (int t = 0; t < n; ++t) {
     const P xj = ei::pset1<P>(x[nz[t]]);
-    const float* col = a + nz[t] * lda + i;
+    const float* col = a + static_cast<long>(nz[t]) * lda + i;
     for (int c = 0; c < kCount; ++c) acc[c] = ei::pmadd(ei::ploadu<P>(col + c * kLanes), xj, acc[c]);
   }
   for (int c = 0; c < kCount; ++c)
     ei::pstoreu(y + i + c * kLanes, ei::padd(ei::ploadu<P>(y + i + c * kLanes), acc[c]));
+}
+
+// The columns j in [j0, j1) where x[j] != 0 (-0 is 0, a NaN is not), in increasing order, into nz; their
+// count. nz has room for 16 entries past the chunk: the AVX-512 path stores a whole vector of indices.
+int nonzeroColumns(const float* x, long j0, long j1, int* nz) {
+  int n = 0;
+  long j = j0;
+#if defined(__AVX512F__)
+  // A compare into a mask, the indices compressed in a register and stored whole (a compressing store to
+  // memory is microcoded on some cores).
+  __m512i index = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(j0)),
+                                   _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  for (; j + 16 <= j1; j += 16) {
+    const __mmask16 m = _mm512_cmp_ps_mask(_mm512_loadu_ps(x + j), _mm512_setzero_ps(), _CMP_NEQ_UQ);
+    _mm512_storeu_si512(nz + n, _mm512_maskz_compress_epi32(m, index));
+    n += __builtin_popcount(m);
+    index = _mm512_add_epi32(index, _mm512_set1_epi32(16));
+  }
+#elif defined(__AVX2__)
+  for (; j + 8 <= j1; j += 8)
+    for (unsigned m = static_cast<unsigned>(
+             _mm256_movemask_ps(_mm256_cmp_ps(_mm256_loadu_ps(x + j), _mm256_setzero_ps(), _CMP_NEQ_UQ)));
+         m; m &= m - 1)
+      nz[n++] = static_cast<int>(j) + __builtin_ctz(m);
+#endif
+  for (; j < j1; ++j) {
+    nz[n] = static_cast<int>(j);
+    n += x[j] != 0.0f;
+  }
+  return n;
 }
 
 // Eigen 3.4's column-major matrix-vector product (GeneralMatrixVector.h) sums chunks of columns (all of them
@@ -78,14 +111,9 @@ void gemvSparse(long m, long k, const float* a, long lda, const float* x, float*
   const long chunk = k < 128 ? k : (lda * static_cast<long>(sizeof(float)) < 32000 ? 16 : 4);
   const long packed = m - m % 4;  // rows done in packets
   for (long i = 0; i < m; ++i) y[i] = 0.0f;
-  long nz[128];
+  int nz[128 + 16];
   for (long j0 = 0; j0 < k; j0 += chunk) {
-    const long j1 = std::min(j0 + chunk, k);
-    int n = 0;
-    for (long j = j0; j < j1; ++j) {
-      nz[n] = j;
-      n += x[j] != 0.0f;
-    }
+    const int n = nonzeroColumns(x, j0, std::min(j0 + chunk, k), nz);
     if (n == 0) continue;
     long i = 0;
     for (; i + 4 * kWide <= packed; i += 4 * kWide) addPackets<Wide, 4>(i, nz, n, a, lda, x, y);
@@ -93,7 +121,7 @@ void gemvSparse(long m, long k, const float* a, long lda, const float* x, float*
     for (; i + kNarrow <= packed; i += kNarrow) addPackets<Narrow, 1>(i, nz, n, a, lda, x, y);
     for (; i < m; ++i) {  // Eigen's scalar rows: a product, then a sum
       float c = 0.0f;
-      for (int t = 0; t < n; ++t) c += a[nz[t] * lda + i] * x[nz[t]];
+      for (int t = 0; t < n; ++t) c += a[static_cast<long>(nz[t]) * lda + i] * x[nz[t]];
       y[i] += c;
     }
   }
