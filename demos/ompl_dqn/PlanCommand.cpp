@@ -53,8 +53,7 @@ int planCommand(const std::vector<std::string>& args) {
   addRanged<long long>(o, "size", 2, kMaxWorldSide, 20, "side of the random world");
   addRanged<long long>(o, "seed", 0, std::numeric_limits<long long>::max(), 1,
                        "seed of the random world (solvable worlds only)");
-  o.add_options()(
-      "planner", po::value<std::string>()->default_value("DQN"), "DQN, or any benchmark planner")(
+  o.add_options()("planner", po::value<std::string>()->default_value("DQN"), "DQN, or any benchmark planner")(
       "plain", po::bool_switch(), "DQN without safeguards: the paper's plain greedy policy")(
       "fallback", po::value<std::string>()->default_value("none"), "DQN/GridGreedy fallback: none or search");
   addRanged<double>(o, "time", 0.001, 86400.0, 1.0, "time limit, seconds");
@@ -126,12 +125,13 @@ int planCommand(const std::vector<std::string>& args) {
   if (!vm.count("map")) frame.height = grid->height();
   if (const auto given = query.on(*grid, frame)) std::tie(start, goal) = *given;
   if (!start || !goal)
-    throw UsageError("this map names no start and goal: give --start X,Y --goal X,Y (cells) or --start-m X,Y "
-                     "--goal-m X,Y (metres)");
+    throw UsageError(
+        "this map names no start and goal: give --start X,Y --goal X,Y (cells) or --start-m X,Y "
+        "--goal-m X,Y (metres)");
   checkEndpoints(*grid, frame, *start, *goal,
                  vm.count("map") ? vm["map"].as<std::string>() : std::string("plan"));
-  std::cout << "start " << cellText(*grid, frame, *start) << ", goal " << cellText(*grid, frame, *goal) << " ("
-            << frame.describe() << ")\n";
+  std::cout << "start " << cellText(*grid, frame, *start) << ", goal " << cellText(*grid, frame, *goal)
+            << " (" << frame.describe() << ")\n";
 
   auto ss = plugin::makeGridSetup(grid, *start, *goal);
   const auto si = ss->getSpaceInformation();
@@ -189,7 +189,15 @@ int planCommand(const std::vector<std::string>& args) {
     maps::renderPng(*grid, vm["png"].as<std::string>(), r);
     std::cout << "wrote " << vm["png"].as<std::string>() << "\n";
   }
-  return status == ompl::base::PlannerStatus::EXACT_SOLUTION ? 0 : 3;
+  const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+  if (!exact && !optimal.solved())
+    std::cerr << "note: no path joins start and goal on this grid (GridDijkstra proves it)\n";
+  else if (!exact && fallback == "none" && planner->params().hasParam("fallback"))
+    std::cerr
+        << "note: a path exists (" << std::setprecision(2) << optimal.length * grid->resolution()
+        << " m at best) that the rollout did not reach; --fallback search (the complete mode) finds one "
+           "whenever one exists\n";
+  return exact ? 0 : 3;
 }
 
 }  // namespace ompl_dqn::cli

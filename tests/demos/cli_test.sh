@@ -462,6 +462,15 @@ grep -q "optimal 0.00 m (0.00 cells; ratio 1.000)" "$tmp/out" || { echo "FAIL: s
 expect 3 "plan_approximate_solution_has_no_ratio" -- "$bin" plan --planner GridGreedy --random 200 --seed 2
 grep -q "Approximate solution" "$tmp/out" && grep -q "; ratio n/a, approximate)" "$tmp/out" ||
   { echo "FAIL: approximate ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
+# A rollout that falls short where a path exists points at the complete mode; a query the grid proves
+# unreachable says so.
+grep -q "a path exists (.* m at best) that the rollout did not reach; --fallback search" "$tmp/err" ||
+  { echo "FAIL: plan_approximate_names_the_complete_mode"; cat "$tmp/err"; fails=$((fails + 1)); }
+printf 'type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n' >"$tmp/split.map"
+expect 3 "plan_unreachable_goal_is_named" -- "$bin" plan --planner GridAStar --map "$tmp/split.map" \
+  --start 0,0 --goal 4,0
+grep -q "note: no path joins start and goal on this grid" "$tmp/err" ||
+  { echo "FAIL: plan_unreachable_goal_is_named"; cat "$tmp/err"; fails=$((fails + 1)); }
 expect 2 "convert_cell_pixels_range" -- "$bin" convert "$tmp/bad.map" "$tmp/c.png" --cell-pixels -1
 expect_err_line "--cell-pixels must be in \[0, 64\]"
 
