@@ -194,7 +194,8 @@ int planCommand(const std::vector<std::string>& args) {
     std::cerr << "note: no path joins start and goal on this grid (GridDijkstra proves it)\n";
   else if (!exact && fallback == "none" && planner->params().hasParam("fallback"))
     std::cerr
-        << "note: a path exists (" << std::setprecision(2) << optimal.length * grid->resolution()
+        << "note: a path exists (" << std::fixed << std::setprecision(2)
+        << optimal.length * grid->resolution()
         << " m at best) that the rollout did not reach; --fallback search (the complete mode) finds one "
            "whenever one exists\n";
   return exact ? 0 : 3;

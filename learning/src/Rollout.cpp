@@ -83,18 +83,19 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
     double f;
     std::uint64_t order;
     std::size_t index;
-    int from;  // the parent's expansion, -1 for the start
-    int move;  // the move from the parent
+    std::size_t from;  // the parent's expansion, kStart for the start
+    int move;          // the move from the parent
   };
   // Per expansion: its cell, and the rank of each move in its scores (-1 in [0] until they are asked).
   std::vector<std::size_t> expanded;
   std::vector<std::array<std::int8_t, kActions>> ranks;
+  constexpr std::size_t kStart = std::numeric_limits<std::size_t>::max();
   float scores[kActions];
   const auto rankOf = [&](const Entry& e) {
-    if (e.from < 0) return 0;
-    std::array<std::int8_t, kActions>& rank = ranks[static_cast<std::size_t>(e.from)];
+    if (e.from == kStart) return 0;
+    std::array<std::int8_t, kActions>& rank = ranks[e.from];
     if (rank[0] < 0) {
-      const maps::Cell c = grid.cellOf(expanded[static_cast<std::size_t>(e.from)]);
+      const maps::Cell c = grid.cellOf(expanded[e.from]);
       score(grid, c, goal, noVisits, scores);
       ++r.scoredExpansions;
       MoveOrder order(scores, options, grid, c, goal, noVisits);
@@ -115,7 +116,7 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
   const std::size_t s = grid.index(start.x, start.y), t = grid.index(goal.x, goal.y);
   touched.push_back(s);  // first: a throwing push leaves nothing set that the reset would miss
   g[s] = 0.0;
-  open.push_back({w * maps::octileDistance(start, goal), pushes++, s, -1, 0});
+  open.push_back({w * maps::octileDistance(start, goal), pushes++, s, kStart, 0});
   while (!open.empty()) {
     if (stop && stop()) {
       r.stopped = true;
@@ -129,7 +130,7 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
     ++r.expansions;
     if (e.index == t) break;
     const maps::Cell c = grid.cellOf(e.index);
-    const int from = static_cast<int>(expanded.size());
+    const std::size_t from = expanded.size();
     expanded.push_back(e.index);
     ranks.push_back({-1});
     for (int a = 0; a < kActions; ++a) {

@@ -18,8 +18,10 @@ constexpr std::uint8_t kNoBucket = kBuckets + 1;
 WindowSearchScorer::WindowSearchScorer(int radius, double visitedPenalty)
     : radius_(radius), side_(2 * radius + 1), stride_(2 * radius + 3), penalty_(visitedPenalty) {
   if (radius < 1 || radius > 32) throw std::invalid_argument("radius must be in [1, 32]");
-  if (!(visitedPenalty >= 0.0) || !std::isfinite(visitedPenalty))
-    throw std::invalid_argument("visited_penalty must be >= 0");
+  // Bounded so that every cost stays far below 2^63 (its floor is cast to an integer): at most 65535 visits
+  // a cell and (2 radius + 1)^2 cells a path.
+  if (!(visitedPenalty >= 0.0 && visitedPenalty <= kMaxVisitedPenalty))
+    throw std::invalid_argument("visited_penalty must be in [0, 1e6]");
   // Window-local arrays with a blocked one-cell frame, so that neighbours need no bounds checks.
   const std::size_t n = static_cast<std::size_t>(stride_) * stride_;
   words_ = static_cast<int>((n + 63) / 64);

@@ -464,7 +464,7 @@ grep -q "Approximate solution" "$tmp/out" && grep -q "; ratio n/a, approximate)"
   { echo "FAIL: approximate ratio"; cat "$tmp/out"; fails=$((fails + 1)); }
 # A rollout that falls short where a path exists points at the complete mode; a query the grid proves
 # unreachable says so.
-grep -q "a path exists (.* m at best) that the rollout did not reach; --fallback search" "$tmp/err" ||
+grep -Eq "a path exists \([0-9]+\.[0-9]{2} m at best\) that the rollout did not reach; --fallback search" "$tmp/err" ||
   { echo "FAIL: plan_approximate_names_the_complete_mode"; cat "$tmp/err"; fails=$((fails + 1)); }
 printf 'type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n' >"$tmp/split.map"
 expect 3 "plan_unreachable_goal_is_named" -- "$bin" plan --planner GridAStar --map "$tmp/split.map" \

@@ -279,10 +279,12 @@ TEST(Rollout, FallbackSolvesEveryConnectedPairOfARandomBatchWithinItsBound) {
 }
 
 // The fallback as first written, kept as the reference of the lazy one: weighted A* that asks the scorer at
-// every expansion and pushes the children in its move order, each entry ranked by its move's place in it.
-// Returns the path (empty when none) and counts the expansions.
+// every expansion and pushes the children in its move order (equal scores in \p frame's action order when
+// one is given), each entry ranked by its move's place in it. Returns the path (empty when none) and counts
+// the expansions.
 std::vector<maps::Cell> referenceFallback(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cell goal,
-                                          const ActionScorer& score, double w, std::size_t& expansions) {
+                                          const ActionScorer& score, const FrameFn& frame, double w,
+                                          std::size_t& expansions) {
   struct Entry {
     double f;
     int rank;
@@ -315,9 +317,13 @@ std::vector<maps::Cell> referenceFallback(const maps::OccupancyGrid& grid, maps:
     if (e.index == t) break;
     const maps::Cell c = grid.cellOf(e.index);
     score(grid, c, goal, noVisits, scores);
+    const int symmetry = frame ? frame(grid, c, goal, noVisits) : 0;
     std::array<int, kActions> order;
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return scores[a] > scores[b]; });
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      if (scores[a] != scores[b]) return scores[a] > scores[b];
+      return applySymmetryToAction(symmetry, a) < applySymmetryToAction(symmetry, b);
+    });
     for (int k = 0; k < kActions; ++k) {
       const int a = order[static_cast<std::size_t>(k)];
       if (!maps::moveAllowed(grid, c, maps::kMoveDx[a], maps::kMoveDy[a])) continue;
@@ -340,24 +346,28 @@ std::vector<maps::Cell> referenceFallback(const maps::OccupancyGrid& grid, maps:
 }
 
 TEST(Rollout, TheFallbackAsksForScoresOnlyWhereTheyOrderATieAndSearchesAsIfAskedEverywhere) {
-  // 200 random 32 x 32 maps at 20 % obstacles and 100 of 48 x 48 at 35 %, a random free pair each, the
-  // window control as the scorer (its ties between moves are frequent, no frame): the same path and
-  // expansions as the reference that scores every expansion, with the scorer asked for a small share of
-  // them.
+  // 400 random 32 x 32 maps at 20 % obstacles and 200 of 48 x 48 at 35 %, a random free pair each, the
+  // window control as the scorer (its ties between moves are frequent), every other one with a tie frame
+  // that varies from cell to cell: the same path and expansions as the reference that scores every
+  // expansion, with the scorer asked for a small share of them.
   maps::Rng rng(14);
   WindowSearchScorer window(4, 0.5);
   const ActionScorer score = [&](const maps::OccupancyGrid& g, maps::Cell a, maps::Cell b,
                                  const std::vector<std::uint16_t>& v,
                                  float s[kActions]) { window(g, a, b, v, s); };
-  RolloutOptions o;
-  o.fallback = true;
-  o.maxSteps = 1;
-  o.detourLimit = 0.0;
+  RolloutOptions plain;
+  plain.fallback = true;
+  plain.maxSteps = 1;
+  plain.detourLimit = 0.0;
+  RolloutOptions framed = plain;
+  framed.tieFrame = [](const maps::OccupancyGrid&, maps::Cell a, maps::Cell,
+                       const std::vector<std::uint16_t>&) { return (3 * a.x + a.y) % kSymmetries; };
   std::size_t expanded = 0, scored = 0;
   int searched = 0;
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 600; ++i) {
+    const RolloutOptions& o = i % 2 ? framed : plain;
     maps::RandomWorldOptions wo = randomObstacles32();
-    if (i >= 200) {
+    if (i >= 400) {
       wo.width = wo.height = 48;
       wo.obstacles = 48 * 48 * 35 / 100;
     }
@@ -368,7 +378,7 @@ TEST(Rollout, TheFallbackAsksForScoresOnlyWhereTheyOrderATieAndSearchesAsIfAsked
     ++searched;
     std::size_t referenceExpansions = 0;
     const std::vector<maps::Cell> reference =
-        referenceFallback(w.grid, a, b, score, o.fallbackWeight, referenceExpansions);
+        referenceFallback(w.grid, a, b, score, o.tieFrame, o.fallbackWeight, referenceExpansions);
     EXPECT_EQ(r.reached, !reference.empty()) << "world " << i;
     if (r.reached) {
       EXPECT_EQ(r.path, reference) << "world " << i;
@@ -378,7 +388,7 @@ TEST(Rollout, TheFallbackAsksForScoresOnlyWhereTheyOrderATieAndSearchesAsIfAsked
     expanded += r.expansions;
     scored += r.scoredExpansions;
   }
-  EXPECT_GT(searched, 250);
+  EXPECT_GT(searched, 500);
   EXPECT_GT(scored, 0u);            // ties do occur, and the scores order them
   EXPECT_LT(scored * 4, expanded);  // but at a small share of the expansions
 }
@@ -484,5 +494,5 @@ TEST(Rollout, AWorkspaceKeptFromRolloutToRolloutGivesWhatFreshBuffersGive) {
   }
   EXPECT_EQ(compared, 48);
   EXPECT_GT(fallbacks, 5);  // the fallback's buffers were reused too
-  EXPECT_GE(thrown, 4);     // of 6: those whose goal lies more than 2 moves and 3 expansions away
+  EXPECT_GE(thrown, 4);     // of 6: those whose fallback asks for scores (where its queue meets a tie)
 }

@@ -215,6 +215,9 @@ TEST(WindowSearch, VisitedPenaltyIsPaidPerVisitInsideTheSearch) {
   EXPECT_FLOAT_EQ(s[2], -(2.0f + 2 * 0.5f + 15.0f));
   EXPECT_THROW(WindowSearchScorer(0), std::invalid_argument);
   EXPECT_THROW(WindowSearchScorer(4, -1.0), std::invalid_argument);
+  EXPECT_THROW(WindowSearchScorer(4, 2e6), std::invalid_argument);
+  EXPECT_THROW(WindowSearchScorer(4, std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_NO_THROW(WindowSearchScorer(4, WindowSearchScorer::kMaxVisitedPenalty));
 }
 
 TEST(WindowSearch, SolvesTheCupWhereMaskedGreedyLoops) {

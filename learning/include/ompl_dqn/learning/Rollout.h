@@ -29,7 +29,9 @@ struct RolloutOptions {
   bool avoidRevisits{true};  ///< Prefer the best move to a cell not yet visited.
   /// \brief When the rollout fails, search from the start: weighted A* (f = g + w h, octile h) with equal f
   /// ordered by the scorer's preference for the move that reached a cell (the scorer is asked for a cell's
-  /// scores only when that order is needed). Complete on the grid; the path is
+  /// scores only when that order is needed, at some later point of the search: the order is that of scoring
+  /// every expansion as long as the scorer and tieFrame are functions of their arguments, as this project's
+  /// are). Complete on the grid; the path is
   /// at most fallbackWeight times optimal (weighted A* with a consistent heuristic, no reopening).
   bool fallback{false};
   /// \brief The fallback's weight w >= 1 (1: an optimal path).

@@ -20,8 +20,10 @@ namespace ompl_dqn::learning {
 /// the scorer's).
 class WindowSearchScorer {
  public:
+  /// \brief The largest visited-cell penalty, cells per visit.
+  static constexpr double kMaxVisitedPenalty = 1e6;
   /// \brief A (2 radius + 1)^2 window (radius in [1, 32]; throws std::invalid_argument naming the option),
-  /// \p visitedPenalty >= 0 cells per visit.
+  /// \p visitedPenalty in [0, kMaxVisitedPenalty] cells per visit.
   explicit WindowSearchScorer(int radius = 4, double visitedPenalty = 0.0);
   /// \brief The scores (ActionScorer's signature).
   void operator()(const maps::OccupancyGrid& grid, maps::Cell agent, maps::Cell goal,
