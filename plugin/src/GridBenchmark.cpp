@@ -174,6 +174,11 @@ std::string percent(std::size_t part, std::size_t whole) {
   return whole ? fixed(100.0 * static_cast<double>(part) / static_cast<double>(whole), 1) + " %" : "–";
 }
 
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   const std::size_t n = v.size() / 2;
@@ -332,6 +337,7 @@ GridBenchmarkResult runGridBenchmark(const GridBenchmarkConfig& config, const Pa
       r.optimal = optimal[std::min(r.query, optimal.size() - 1)];
       r.success = exact && r.strictlyCorrect && std::isfinite(r.optimal);
       r.expansions = real(run, "expansions INTEGER", std::numeric_limits<double>::quiet_NaN());
+      r.scoredExpansions = real(run, "scored expansions INTEGER", std::numeric_limits<double>::quiet_NaN());
       r.fallbackUsed = flag(run, "fallback used BOOLEAN");
       result.runs.push_back(r);
     }
@@ -345,13 +351,14 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
   for (const std::string& name : planners) {
     PlannerSummary s;
     s.planner = name;
-    std::vector<double> times, solveTimes, lengths, ratios, expansions;
+    std::vector<double> times, solveTimes, lengths, ratios, expansions, scored;
     for (const RunRecord& r : runs) {
       if (r.planner != name) continue;
       ++s.runs;
       times.push_back(r.time);
       solveTimes.push_back(r.solveTime);
       if (std::isfinite(r.expansions)) expansions.push_back(r.expansions);
+      if (std::isfinite(r.scoredExpansions)) scored.push_back(r.scoredExpansions);
       s.fallbackRuns += r.fallbackUsed;
       const bool exact = r.solved && std::isfinite(r.length);
       if (exact && !r.strictlyCorrect) ++s.incorrectPaths;
@@ -366,9 +373,8 @@ std::vector<PlannerSummary> summarize(const std::vector<RunRecord>& runs,
     s.medianLength = median(lengths);
     s.medianRatio = median(ratios);
     s.p95Ratio = percentile95(ratios);
-    s.meanExpansions = expansions.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                          : std::accumulate(expansions.begin(), expansions.end(), 0.0) /
-                                                static_cast<double>(expansions.size());
+    s.meanExpansions = mean(expansions);
+    s.meanScoredExpansions = mean(scored);
     out.push_back(s);
   }
   return out;
@@ -383,11 +389,11 @@ std::string summaryMarkdown(const std::string& title, const std::vector<PlannerS
   for (const PlannerSummary& s : summaries)
     md << "| " << s.planner << " | " << s.runs << " | " << percent(s.successes, s.runs) << " | "
        << fixed(1e3 * s.medianTime, 3) << " | " << fixed(1e3 * s.medianSolveTime, 3) << " | "
-       << fixed(s.medianLength, 2) << " | "
-       << fixed(s.medianRatio, 3) << " | " << fixed(s.p95Ratio, 3) << " | " << s.incorrectPaths << " | "
-       << s.falseSolutions << " |\n";
+       << fixed(s.medianLength, 2) << " | " << fixed(s.medianRatio, 3) << " | " << fixed(s.p95Ratio, 3)
+       << " | " << s.incorrectPaths << " | " << s.falseSolutions << " |\n";
   md << "\nTime: OMPL's `time REAL`, the benchmark harness's clock around the run (it includes starting and "
-        "joining the termination-condition thread); solve time: the planner's own solve() (`solve time REAL`). "
+        "joining the termination-condition thread); solve time: the planner's own solve() (`solve time "
+        "REAL`). "
         "Success: an exact solution, accepted by OMPL's `correct solution strict` check, of a query the "
         "grid proves solvable. Length / optimal: median over successes of the solution length over the "
         "grid-optimal (8-connected, no corner cutting) length; 95th pct: its 95th percentile (nearest rank). "
@@ -424,9 +430,9 @@ std::string groupMarkdown(const std::string& title, const std::vector<GroupSumma
   std::ostringstream md;
   md << "### " << title << "\n\n"
      << "| set | queries | planner | success | length / optimal | 95th pct | fallback runs | mean expansions "
-        "| "
+        "| mean scored expansions | "
      << reference << " expansions |\n"
-     << "|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
+     << "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const GroupSummary& g : groups) {
     const auto ref = std::find_if(g.summaries.begin(), g.summaries.end(),
                                   [&](const PlannerSummary& s) { return s.planner == reference; });
@@ -434,14 +440,15 @@ std::string groupMarkdown(const std::string& title, const std::vector<GroupSumma
     for (const PlannerSummary& s : g.summaries)
       md << "| " << g.group << " | " << g.queries << " | " << s.planner << " | "
          << percent(s.successes, s.runs) << " | " << fixed(s.medianRatio, 3) << " | " << fixed(s.p95Ratio, 3)
-         << " | " << s.fallbackRuns << " | " << fixed(s.meanExpansions, 1) << " | " << fixed(refExpansions, 1)
-         << " |\n";
+         << " | " << s.fallbackRuns << " | " << fixed(s.meanExpansions, 1) << " | "
+         << fixed(s.meanScoredExpansions, 1) << " | " << fixed(refExpansions, 1) << " |\n";
   }
   md << "\nPer set of queries (map family): success, median and 95th-percentile (nearest rank) length over "
         "the "
         "grid optimum over successes; fallback runs: runs whose search fallback ran; mean expansions: cells "
         "expanded per run (the fallback's search for rollout planners, 0 when it did not run; the search for "
-        "GridAStar and GridDijkstra), beside "
+        "GridAStar and GridDijkstra); mean scored expansions: of those, the cells whose scores the fallback "
+        "asked for (to order entries of equal f), beside "
      << reference << "'s on the same queries; – where a planner records none.\n";
   return md.str();
 }

@@ -213,7 +213,7 @@ expect 0 "benchmark_config_dqn_without_model_is_the_default" -- env OMPL_DQN_MOD
 for p in dqn dqn_plain dqn_fallback gridwindow; do
   grep -q "| $p | 2 |" "$tmp/bini.md" || { echo "FAIL: no $p row"; cat "$tmp/bini.md"; fails=$((fails + 1)); }
 done
-grep -q " fallback runs | mean expansions | gridastar expansions |" "$tmp/bini.md" &&
+grep -q " fallback runs | mean expansions | mean scored expansions | gridastar expansions |" "$tmp/bini.md" &&
   grep -q "| offices | 2 | dqn_fallback | 100.0 % |" "$tmp/bini.md" ||
   { echo "FAIL: the fallback did not solve every offices query"; cat "$tmp/bini.md"; fails=$((fails + 1)); }
 expect 1 "benchmark_DQN_with_a_missing_default" -- env OMPL_DQN_MODEL="$tmp/none.model" "$bin" benchmark \

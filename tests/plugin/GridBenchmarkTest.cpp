@@ -97,6 +97,7 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   // The searches' expansions come through the log's PlannerData properties; RRTConnect records none.
   EXPECT_TRUE(std::isnan(r.summaries[0].meanExpansions));
   EXPECT_GT(r.summaries[1].meanExpansions, 0.0);
+  EXPECT_TRUE(std::isnan(r.summaries[1].meanScoredExpansions));  // only a rollout planner's fallback scores
   for (const auto& run : r.runs) {
     if (run.planner == "GridAStar") {
       EXPECT_GE(run.expansions, 1.0);
@@ -121,8 +122,9 @@ TEST(GridBenchmark, LogBecomesADatabaseWithOneRowPerRun) {
   for (const auto& run : r.runs) EXPECT_GT(run.solveTime, 0.0) << run.planner;
   for (const auto& s : r.summaries) EXPECT_GT(s.medianSolveTime, 0.0) << s.planner;
   // The wrapped planners' parameters reach the log: RRTConnect's range is among its settings.
-  EXPECT_EQ(countRows(db, "SELECT COUNT(*) FROM plannerConfigs WHERE name = 'geometric_RRTConnect' AND "
-                          "settings LIKE '%range%'"),
+  EXPECT_EQ(countRows(db,
+                      "SELECT COUNT(*) FROM plannerConfigs WHERE name = 'geometric_RRTConnect' AND "
+                      "settings LIKE '%range%'"),
             1);
 }
 
@@ -366,12 +368,14 @@ TEST(GridBenchmark, GroupSummariesSplitRunsByFamilyWithPercentileAndReferenceExp
     r.solved = r.strictlyCorrect = r.success = true;
     r.optimal = 10.0;
     r.length = 10.0 + static_cast<double>(q);  // ratios 1.0, 1.1, ..., 2.9 on alpha; 3.0 on beta
-    r.expansions = 0.0;
+    r.expansions = q == 3 ? 30.0 : 0.0;
+    r.scoredExpansions = q == 3 ? 5.0 : 0.0;
     r.fallbackUsed = q == 3;
     runs.push_back(r);
     r.planner = "GridAStar";
     r.length = 10.0;
     r.expansions = 7.0;
+    r.scoredExpansions = std::numeric_limits<double>::quiet_NaN();
     r.fallbackUsed = false;
     runs.push_back(r);
   }
@@ -383,9 +387,18 @@ TEST(GridBenchmark, GroupSummariesSplitRunsByFamilyWithPercentileAndReferenceExp
   EXPECT_NEAR(groups[0].summaries[0].medianRatio, 1.95, 1e-12);  // (1.9 + 2.0) / 2
   EXPECT_NEAR(groups[0].summaries[0].p95Ratio, 2.8, 1e-12);      // the 19th of 20 (nearest rank)
   EXPECT_EQ(groups[0].summaries[0].fallbackRuns, 1u);
+  EXPECT_DOUBLE_EQ(groups[0].summaries[0].meanExpansions, 1.5);         // 30 / 20
+  EXPECT_DOUBLE_EQ(groups[0].summaries[0].meanScoredExpansions, 0.25);  // 5 / 20
   EXPECT_DOUBLE_EQ(groups[0].summaries[1].meanExpansions, 7.0);
+  EXPECT_TRUE(std::isnan(groups[0].summaries[1].meanScoredExpansions));
   EXPECT_EQ(groups[1].group, "beta");
   EXPECT_NEAR(groups[1].summaries[0].medianRatio, 3.0, 1e-12);
   const std::string md = plugin::groupMarkdown("T", groups);
-  EXPECT_NE(md.find("| beta | 1 | P | 100.0 % | 3.000 | 3.000 | 0 | 0.0 | 7.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| alpha | 20 | P | 100.0 % | 1.950 | 2.800 | 1 | 1.5 | 0.2 | 7.0 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| beta | 1 | P | 100.0 % | 3.000 | 3.000 | 0 | 0.0 | 0.0 | 7.0 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| beta | 1 | GridAStar | 100.0 % | 1.000 | 1.000 | 0 | 7.0 | – | 7.0 |"),
+            std::string::npos)
+      << md;
 }

@@ -128,28 +128,32 @@ struct RunRecord {
   /// \brief Seconds inside the planner's own solve() ("solve time REAL", SolveTimer): without the
   /// termination-condition thread the harness starts and joins around every run.
   double solveTime{0.0};
-  double length{0.0};           ///< Solution length in metres (when solved).
-  double optimal{0.0};          ///< Grid-optimal length in metres (infinity when unsolvable).
+  double length{0.0};   ///< Solution length in metres (when solved).
+  double optimal{0.0};  ///< Grid-optimal length in metres (infinity when unsolvable).
   /// \brief Cells the planner expanded ("expansions INTEGER" of its PlannerData: GridAStar's search, a
   /// rollout planner's fallback search); NaN when it records none.
   double expansions{0.0};
+  /// \brief Of those, the cells whose scores a rollout planner's fallback asked for ("scored expansions
+  /// INTEGER"); NaN when it records none.
+  double scoredExpansions{0.0};
   bool fallbackUsed{false};  ///< A rollout planner's fallback search ran ("fallback used BOOLEAN").
 };
 
 /// \brief Per-planner summary.
 struct PlannerSummary {
-  std::string planner;            ///< Planner name.
-  std::size_t runs{0};            ///< Runs.
-  std::size_t successes{0};       ///< Successful runs (RunRecord::success).
-  std::size_t incorrectPaths{0};  ///< Exact solutions that OMPL did not find strictly correct.
-  std::size_t falseSolutions{0};  ///< Exact solutions of queries the grid proves unsolvable.
-  double medianTime{0.0};         ///< Median time over all runs, seconds (OMPL's clock).
-  double medianSolveTime{0.0};    ///< Median solve time over all runs, seconds (the planner's own).
-  double medianLength{0.0};       ///< Median length over successes, metres (NaN when none).
-  double medianRatio{0.0};        ///< Median length / optimum over successes (NaN when none).
-  double p95Ratio{0.0};           ///< 95th percentile (nearest rank) of length / optimum over successes.
-  double meanExpansions{0.0};     ///< Mean RunRecord::expansions over all runs (NaN when none recorded).
-  std::size_t fallbackRuns{0};    ///< Runs whose fallback search ran.
+  std::string planner;               ///< Planner name.
+  std::size_t runs{0};               ///< Runs.
+  std::size_t successes{0};          ///< Successful runs (RunRecord::success).
+  std::size_t incorrectPaths{0};     ///< Exact solutions that OMPL did not find strictly correct.
+  std::size_t falseSolutions{0};     ///< Exact solutions of queries the grid proves unsolvable.
+  double medianTime{0.0};            ///< Median time over all runs, seconds (OMPL's clock).
+  double medianSolveTime{0.0};       ///< Median solve time over all runs, seconds (the planner's own).
+  double medianLength{0.0};          ///< Median length over successes, metres (NaN when none).
+  double medianRatio{0.0};           ///< Median length / optimum over successes (NaN when none).
+  double p95Ratio{0.0};              ///< 95th percentile (nearest rank) of length / optimum over successes.
+  double meanExpansions{0.0};        ///< Mean RunRecord::expansions over all runs (NaN when none recorded).
+  double meanScoredExpansions{0.0};  ///< Mean RunRecord::scoredExpansions over all runs (NaN when none).
+  std::size_t fallbackRuns{0};       ///< Runs whose fallback search ran.
 };
 
 /// \brief Called after each run with the planner's solution path (world points; empty when unsolved).
@@ -192,8 +196,8 @@ std::vector<GroupSummary> summarizeGroups(const std::vector<RunRecord>& runs,
                                           const std::vector<std::string>& planners);
 
 /// \brief A Markdown table, a row per group and planner: success, median and 95th-percentile length ratio to
-/// the optimum, fallback runs, mean expansions, and beside them \p reference's mean expansions on the same
-/// group (when \p reference is one of the planners).
+/// the optimum, fallback runs, mean expansions and mean scored expansions, and beside them \p reference's
+/// mean expansions on the same group (when \p reference is one of the planners).
 std::string groupMarkdown(const std::string& title, const std::vector<GroupSummary>& groups,
                           const std::string& reference = "GridAStar");
 
