@@ -55,7 +55,8 @@ void addPackets(long i, const int* nz, int n, const float* a, long lda, const fl
 }
 
 // The columns j in [j0, j1) where x[j] != 0 (-0 is 0, a NaN is not), in increasing order, into nz; their
-// count. nz has room for 16 entries past the chunk: the AVX-512 path stores a whole vector of indices.
+// count. The AVX-512 path stores a whole vector of 16 indices at nz + n, which ends before nz + (j1 - j0)
+// since n <= j - j0 and j + 16 <= j1: nz needs room for j1 - j0 entries, as the scalar loop does.
 int nonzeroColumns(const float* x, long j0, long j1, int* nz) {
   int n = 0;
   long j = j0;
@@ -111,7 +112,7 @@ void gemvSparse(long m, long k, const float* a, long lda, const float* x, float*
   const long chunk = k < 128 ? k : (lda * static_cast<long>(sizeof(float)) < 32000 ? 16 : 4);
   const long packed = m - m % 4;  // rows done in packets
   for (long i = 0; i < m; ++i) y[i] = 0.0f;
-  int nz[128 + 16];
+  int nz[128];  // a chunk's columns: at most 127 (k < 128) or 16
   for (long j0 = 0; j0 < k; j0 += chunk) {
     const int n = nonzeroColumns(x, j0, std::min(j0 + chunk, k), nz);
     if (n == 0) continue;
