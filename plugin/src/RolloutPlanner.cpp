@@ -11,6 +11,7 @@
 #include "CheckedParam.h"
 #include "QueryEndpoints.h"
 #include "ompl_dqn/learning/Experiment.h"
+#include "ompl_dqn/plugin/GridMotionValidator.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 
 namespace ompl_dqn::plugin {
@@ -175,6 +176,11 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
     if (toGoal && count == 1) path->append(goal.get());
     return path;
   };
+  // Between cell centres GridMotionValidator accepts exactly the moves the grid allows (its no-corner-cutting
+  // rule), the only moves a rollout, its fallback and the shortening make: where it checks this very grid,
+  // only the segments from the start state and to the goal state, which need not be centres, are asked.
+  const auto* exact = dynamic_cast<const GridMotionValidator*>(si_->getMotionValidator().get());
+  const bool centresValid = !lazy_ && exact != nullptr && &exact->checker().grid() == &grid;
   learning::RolloutOptions options = options_;
   options.tieFrame = tieFrame();
   // With a foreign checker a move between valid cell centres can still be invalid: block its cell and retry.
@@ -189,8 +195,11 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
     }
     lastPath_ = toPath(last_.path.size(), true);
     std::size_t bad = 0;
-    for (std::size_t i = 1; i < lastPath_->getStateCount() && bad == 0; ++i)
-      if (!si_->checkMotion(lastPath_->getState(i - 1), lastPath_->getState(i))) bad = i;
+    const std::size_t states = lastPath_->getStateCount();
+    for (std::size_t i = 1; i < states && bad == 0; ++i)
+      if ((!centresValid || i == 1 || i + 1 == states) &&
+          !si_->checkMotion(lastPath_->getState(i - 1), lastPath_->getState(i)))
+        bad = i;
     if (bad == 0) break;
     if (!lazy_ || last_.path[bad] == gc) {
       last_.reached = false;

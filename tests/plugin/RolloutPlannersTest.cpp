@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -217,4 +218,29 @@ TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
   scaled->setCorrectionScale(0.5);
   EXPECT_THROW(scaled->setModel(dir.file("tiny.model")), ompl::Exception);
   EXPECT_EQ(scaled->getModel(), "");
+}
+
+TEST(GridGreedy, AsksTheGridMotionValidatorOnlyForTheSegmentsOffCellCentres) {
+  // On the grid's own exact motion validator, the moves between cell centres are the grid's allowed moves:
+  // of the path (0, 3) -> (8, 3) round a wall, only the segment from the start state and the one to the goal
+  // state are checked. With another validator (OMPL's discrete one) every segment is, and the path is the same.
+  auto grid = std::make_shared<maps::OccupancyGrid>(10, 8);
+  for (int y = 1; y <= 5; ++y) grid->set(4, y, maps::CellState::Occupied);
+  for (const bool own : {true, false}) {
+    auto ss = plugin::makeGridSetup(grid, maps::Cell{0, 3}, maps::Cell{8, 3});
+    const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
+    if (!own) {
+      si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+      si->setStateValidityCheckingResolution(0.001);
+    }
+    ss->setPlanner(std::make_shared<plugin::GridGreedy>(si));
+    ss->setup();
+    ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << own;
+    const std::size_t segments = ss->getSolutionPath().getStateCount() - 1;
+    ASSERT_GT(segments, 2u);
+    const unsigned checked = si->getMotionValidator()->getValidMotionCount() +
+                             si->getMotionValidator()->getInvalidMotionCount();
+    EXPECT_EQ(checked, own ? 2u : segments) << own;
+    EXPECT_TRUE(ss->getSolutionPath().check()) << own;
+  }
 }

@@ -25,6 +25,8 @@ class GridMotionValidator : public ompl::base::MotionValidator {
   /// \brief As above; on failure sets \p lastValid to the last free state on the segment and its fraction.
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
+  /// \brief The validity checker whose grid the motions are checked on.
+  const GridStateValidityChecker& checker() const { return *checker_; }
 
  private:
   std::shared_ptr<const GridStateValidityChecker> checker_;
