@@ -84,8 +84,9 @@ if(OMPL_DQN_BUILD_TESTS)
 endif()
 
 # ---- install + export: find_package(ompl_dqn) ------------------------------
-# The shipped default model (scripts/make_default_model.sh), which plan and benchmark use when none is given.
-install(FILES models/default.model DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dqn/models)
+# The shipped models: the default (scripts/make_default_model.sh), which plan and benchmark use when none is
+# given, and the fast one (scripts/make_fast_model.sh, --model fast).
+install(FILES models/default.model models/fast.model DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_dqn/models)
 include(CMakePackageConfigHelpers)
 install(EXPORT ompl_dqnTargets NAMESPACE ompl_dqn:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_dqn)
 configure_package_config_file(cmake/ompl_dqnConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/ompl_dqnConfig.cmake"

@@ -3,7 +3,8 @@ add_executable(ompl_dqn_bench GridSearchBench.cpp LearningBench.cpp ValidityBenc
 target_link_libraries(ompl_dqn_bench PRIVATE ompl_dqn::plugin ompl_dqn::learning benchmark::benchmark benchmark::benchmark_main
                                              ompl_dqn_warnings)
 # The shipped model, for the planner's step (PlannerStep/shipped_model).
-target_compile_definitions(ompl_dqn_bench PRIVATE OMPL_DQN_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
+target_compile_definitions(ompl_dqn_bench PRIVATE OMPL_DQN_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/models/default.model"
+                                                 OMPL_DQN_SHIPPED_FAST_MODEL="${PROJECT_SOURCE_DIR}/models/fast.model")
 
 # The planners under stress (time limits, memory, solve/clear, threads): build/bench/ompl_dqn_stress
 add_executable(ompl_dqn_stress PlannerStress.cpp)

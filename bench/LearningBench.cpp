@@ -166,6 +166,11 @@ void plannerRollout(benchmark::State& state) {
   rolloutSteps(state, Policy::load(OMPL_DQN_SHIPPED_MODEL, precisionArg(state)), protocolMaps(75, 50, 4));
 }
 
+// The same rollout of the shipped fast model (models/fast.model: no window prior, hidden layers of 64).
+void plannerRolloutFast(benchmark::State& state) {
+  rolloutSteps(state, Policy::load(OMPL_DQN_SHIPPED_FAST_MODEL), protocolMaps(75, 50, 4));
+}
+
 // The same rollout on side x side worlds at 15 % obstacles, corner to corner (4 solvable worlds): the time
 // per step must not grow with the map (no per-step allocation, no O(map) work per step or per rollout: the
 // visit counts are the workspace's, reset cell by cell).
@@ -336,6 +341,7 @@ BENCHMARK(plannerRollout)
     ->Arg(0)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(plannerRolloutFast)->Name("PlannerStep/rollout_fast_model")->Unit(benchmark::kMicrosecond);
 BENCHMARK(plannerRolloutLarge)
     ->Name("PlannerStep/rollout_15pct")
     ->ArgName("side")

@@ -20,7 +20,7 @@ target_compile_definitions(ompl_dqn PRIVATE
   OMPL_DQN_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   OMPL_DQN_INSTALL_FULL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}"
   OMPL_DQN_BUILD_DIR="${PROJECT_BINARY_DIR}"
-  OMPL_DQN_SOURCE_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
+  OMPL_DQN_SOURCE_MODELS="${PROJECT_SOURCE_DIR}/models")
 install(TARGETS ompl_dqn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Short programs that show drop-in use; tests/cmake_export builds them against the installed package too.

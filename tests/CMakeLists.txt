@@ -70,7 +70,8 @@ if(OMPL_DQN_SANITIZE)
   set(planner_factory_env "${OMPL_DQN_TEST_ENV}:fast_unwind_on_malloc=0")
 endif()
 gtest_discover_tests(test_planner_factory DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${planner_factory_env}")
-target_compile_definitions(test_plugin PRIVATE OMPL_DQN_SOURCE_MODEL="${PROJECT_SOURCE_DIR}/models/default.model")
+target_compile_definitions(test_plugin PRIVATE OMPL_DQN_SOURCE_MODEL="${PROJECT_SOURCE_DIR}/models/default.model"
+                                               OMPL_DQN_SOURCE_FAST_MODEL="${PROJECT_SOURCE_DIR}/models/fast.model")
 
 # The fuzz targets' seed corpus and past findings, replayed without libFuzzer (tests/fuzz/ReplayMain.cpp).
 foreach(target octomap ros_map movingai ompl_grid_text pnm model checkpoint)

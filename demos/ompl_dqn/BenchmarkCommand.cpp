@@ -1,9 +1,9 @@
 // ompl_dqn benchmark: one OMPL Benchmark experiment over a map set, its log, database, summary and figures.
 
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -167,8 +167,16 @@ void addExperimentPlanner(const std::string& file, const std::string& name, cons
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
   const std::string lower = lowerCase(name);
   if (lower.rfind("dqn", 0) == 0) {
-    const std::filesystem::path model(params.count("model") ? params["model"] : "");
-    x.models[name] = model.empty() || model.is_absolute() ? model.string() : (base / model).string();
+    // model:FILE relative to the experiment file, or a shipped model's name (model:fast).
+    const std::string given = params.count("model") ? params["model"] : "";
+    const std::filesystem::path model(given);
+    std::error_code ec;
+    const bool shipped =
+        std::find(kShippedModels.begin(), kShippedModels.end(), given) != kShippedModels.end() &&
+        !std::filesystem::exists(base / model, ec);
+    x.models[name] = shipped                                ? modelArgument(given)
+                     : model.empty() || model.is_absolute() ? given
+                                                            : (base / model).string();
     params.erase("model");
   } else {
     // TYPE or TYPE_SUFFIX: a second instance of a type under its own name (gridwindow_penalty = ...).
@@ -246,7 +254,8 @@ void checkOutputPrefix(const std::string& prefix) {
 }
 
 // PREFIX_queries.csv: every query of the run (numbered in the whole map set, as the log's `query`), its
-// endpoints in the map file's cell numbering and in metres, and its grid-optimal length, so that a query drawn at random can be rerun with plan or read off a figure.
+// endpoints in the map file's cell numbering and in metres, and its grid-optimal length, so that a query
+// drawn at random can be rerun with plan or read off a figure.
 void writeQueries(const std::string& file, const std::vector<plugin::GridQuery>& queries,
                   const maps::CellFrame& frame, const std::vector<plugin::RunRecord>& runs) {
   std::vector<double> optimal(queries.size(), std::numeric_limits<double>::quiet_NaN());
@@ -266,10 +275,12 @@ void writeQueries(const std::string& file, const std::vector<plugin::GridQuery>&
       const plugin::GridQuery& q = queries[k];
       const maps::Cell s = frame.toFile(q.start), g = frame.toFile(q.goal);
       const maps::WorldPoint sm = q.grid->cellCenter(q.start), gm = q.grid->cellCenter(q.goal);
-      out << q.id.value_or(k) << ',' << field(q.label) << ',' << field(q.group) << ',' << s.x << ',' << s.y << ',' << g.x << ',' << g.y << ','
-          << sm.x << ',' << sm.y << ',' << gm.x << ',' << gm.y << ',';
-      if (std::isfinite(optimal[k])) out << optimal[k] << ',' << optimal[k] / q.grid->resolution();
-      else out << "inf,inf";
+      out << q.id.value_or(k) << ',' << field(q.label) << ',' << field(q.group) << ',' << s.x << ',' << s.y
+          << ',' << g.x << ',' << g.y << ',' << sm.x << ',' << sm.y << ',' << gm.x << ',' << gm.y << ',';
+      if (std::isfinite(optimal[k]))
+        out << optimal[k] << ',' << optimal[k] / q.grid->resolution();
+      else
+        out << "inf,inf";
       out << '\n';
     }
   });
@@ -300,7 +311,8 @@ std::size_t pictureQuery(const po::variables_map& vm, std::size_t total) {
 
 int benchmarkCommand(const std::vector<std::string>& args) {
   std::string plannerList;
-  for (const auto& p : plugin::defaultBenchmarkPlanners()) plannerList += (plannerList.empty() ? "" : ",") + p;
+  for (const auto& p : plugin::defaultBenchmarkPlanners())
+    plannerList += (plannerList.empty() ? "" : ",") + p;
   po::options_description maps("Map set (one of --map, --random or --family)");
   maps.add_options()("map", po::value<std::string>(), "a map file (.bt .ot .yaml .map .txt .pgm .ppm .png)")(
       "scen", po::value<std::string>(), "MovingAI .scen: take start and goal from its lines");
@@ -338,8 +350,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       "default model ($OMPL_DQN_MODEL, else models/default.model) unless "
       "--model DQN=FILE names another")(
       "model", po::value<std::vector<std::string>>(),
-      "NAME=FILE: a trained model as planner NAME (default safeguards) and NAME_plain (none); repeatable; "
-      "with --config, replaces the model of the experiment's planner NAME");
+      "NAME=FILE: a trained model (a file from ompl_dqn train, or a shipped model: default, fast) as planner "
+      "NAME (default safeguards) and NAME_plain (none); repeatable; with --config, replaces the model of the "
+      "experiment's planner NAME (whose [planner] line may name one with model:FILE or model:fast)");
   addRanged<long long>(run, "runs", 1, kMaxRunsPerQuery, 1, "runs of each planner on each query");
   addRanged<double>(run, "time", 0.001, 86400.0, 1.0, "time limit of a run, seconds");
   addRanged<double>(run, "memory", 1.0, 1048576.0, 4096.0, "memory limit of a run, MB");
@@ -392,8 +405,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
   if (vm.count("scen") && !haveMap) throw UsageError("--scen needs --map");
   const QueryOption query = queryFrom(vm);
   if (!haveMap && (query.cells || query.metres))
-    throw UsageError("--start/--goal and --start-m/--goal-m need --map (random worlds and families draw their "
-                     "own queries)");
+    throw UsageError(
+        "--start/--goal and --start-m/--goal-m need --map (random worlds and families draw their "
+        "own queries)");
   const std::uint64_t seed = static_cast<std::uint64_t>(vm["seed"].as<long long>());
   maps::Rng rng(seed);
   std::vector<plugin::GridQuery> queries;
@@ -525,10 +539,10 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       const std::string name = m.substr(0, eq);
       if (experiment &&
           experiment->models.count(name)) {  // overrides the experiment file's model of that name
-        config.models[name] = m.substr(eq + 1);
+        config.models[name] = modelArgument(m.substr(eq + 1));
         continue;
       }
-      if (!config.models.emplace(name, m.substr(eq + 1)).second)
+      if (!config.models.emplace(name, modelArgument(m.substr(eq + 1))).second)
         throw UsageError("--model " + name + " given twice");
       config.planners.push_back(name);
       config.planners.push_back(name + "_plain");
@@ -621,8 +635,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
      << "` (Planner Arena's problem; the shards of a map set share it), a run per planner, query and "
         "repetition; the run property `query` is the query's number in the map set"
      << (config.firstSolution ? "; optimizing planners stopped at their first solution" : "")
-     << "; sampling seed " << *config.samplingSeed << ".\n\n![summary](" << stem << "_summary.png)\n![paths on " << queries[drawnQuery].label << "]("
-     << stem << "_paths.png)\n";
+     << "; sampling seed " << *config.samplingSeed << ".\n\n![summary](" << stem
+     << "_summary.png)\n![paths on " << queries[drawnQuery].label << "](" << stem << "_paths.png)\n";
   maps::writeFileAtomically(prefix + ".md", [&](std::ostream& out) { out << md.str(); });
   writeQueries(prefix + "_queries.csv", queries, frame, result.runs);
   writeBenchmarkFigure(prefix + "_summary.png", title, result.runs, config.planners);
@@ -637,8 +651,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
 
   std::cout << plugin::summaryMarkdown(title, result.summaries) << tables << "\nwrote " << prefix << ".log, "
             << prefix << ".db, " << prefix << ".md, " << prefix << "_queries.csv (cells: " << frame.describe()
-            << "; metres), " << prefix << "_summary.png, " << prefix
-            << "_paths.png\n";
+            << "; metres), " << prefix << "_summary.png, " << prefix << "_paths.png\n";
   return 0;
 }
 

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kEnvironment = "OMPL_DQN_MODEL";
-const char* kShippedName = "ompl_dqn/models/default.model";  // under the data directory
+const char* kShippedDir = "ompl_dqn/models";  // under the data directory
 
 // The running program, or "" where /proc/self/exe cannot be read.
 fs::path runningProgram() {
@@ -30,16 +30,38 @@ bool isUnder(const fs::path& file, const fs::path& dir) {
 
 }  // namespace
 
-std::vector<std::string> defaultModelCandidates() {
-  if (const char* env = std::getenv(kEnvironment); env != nullptr && *env != '\0') return {env};
+std::vector<std::string> shippedModelCandidates(const std::string& name) {
+  const std::string file = name + ".model";
   std::vector<std::string> out;
   const fs::path exe = runningProgram();
   if (!exe.empty())
-    out.push_back((exe.parent_path() / ".." / OMPL_DQN_INSTALL_DATADIR / kShippedName).lexically_normal());
-  const std::string installed = fs::path(OMPL_DQN_INSTALL_FULL_DATADIR) / kShippedName;
+    out.push_back(
+        (exe.parent_path() / ".." / OMPL_DQN_INSTALL_DATADIR / kShippedDir / file).lexically_normal());
+  const std::string installed = fs::path(OMPL_DQN_INSTALL_FULL_DATADIR) / kShippedDir / file;
   if (std::find(out.begin(), out.end(), installed) == out.end()) out.push_back(installed);
-  if (!exe.empty() && isUnder(exe, OMPL_DQN_BUILD_DIR)) out.push_back(OMPL_DQN_SOURCE_MODEL);
+  if (!exe.empty() && isUnder(exe, OMPL_DQN_BUILD_DIR))
+    out.push_back(fs::path(OMPL_DQN_SOURCE_MODELS) / file);
   return out;
+}
+
+std::vector<std::string> defaultModelCandidates() {
+  if (const char* env = std::getenv(kEnvironment); env != nullptr && *env != '\0') return {env};
+  return shippedModelCandidates("default");
+}
+
+std::string modelArgument(const std::string& arg) {
+  std::error_code ec;
+  if (std::find(kShippedModels.begin(), kShippedModels.end(), arg) == kShippedModels.end() ||
+      fs::exists(arg, ec))
+    return arg;
+  if (arg == "default") return defaultModelFile();
+  const std::vector<std::string> places = shippedModelCandidates(arg);
+  for (const std::string& p : places)
+    if (fs::is_regular_file(p, ec)) return p;
+  std::string looked;
+  for (const std::string& p : places) looked += (looked.empty() ? "" : ", ") + p;
+  throw std::runtime_error("no shipped model '" + arg + "': looked in " + looked +
+                           "; make it with scripts/make_" + arg + "_model.sh or give --model FILE");
 }
 
 std::string defaultModelFile() {

@@ -1,15 +1,29 @@
 #pragma once
 // The shipped default model: where plan and benchmark find it when no model file is given.
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace ompl_dqn::cli {
 
-/// The places defaultModelFile() looks, in order: $OMPL_DQN_MODEL when it is set (and then nowhere else);
-/// the installed copy relative to the running program (BIN/../share/ompl_dqn/models/default.model, so an
-/// installed tree can be moved); the copy under the configured install prefix; and, when the program runs
-/// from its build tree, the source tree's models/default.model.
+/// The models the package ships (models/NAME.model): the default general planner, and the fast one without
+/// the window prior (scripts/make_fast_model.sh).
+inline const std::array<std::string, 2> kShippedModels{"default", "fast"};
+
+/// Where the shipped model \p name may be, in order: the installed copy relative to the running program
+/// (BIN/../share/ompl_dqn/models/NAME.model, so an installed tree can be moved); the copy under the
+/// configured install prefix; and, when the program runs from its build tree, the source tree's
+/// models/NAME.model.
+std::vector<std::string> shippedModelCandidates(const std::string& name);
+
+/// A --model argument as a file: the argument itself when it is a file or not the name of a shipped model
+/// (kShippedModels), else that shipped model (for "default", defaultModelFile()). Throws
+/// std::runtime_error naming the places it looked when the shipped model is in none of them.
+std::string modelArgument(const std::string& arg);
+
+/// The places defaultModelFile() looks, in order: $OMPL_DQN_MODEL when it is set (and then nowhere else),
+/// else shippedModelCandidates("default").
 std::vector<std::string> defaultModelCandidates();
 
 /// The first of defaultModelCandidates() that is a file. Throws std::runtime_error with one line naming every

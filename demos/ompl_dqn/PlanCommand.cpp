@@ -45,9 +45,10 @@ std::string lengthRatio(double length, double optimal, bool exact) {
 int planCommand(const std::vector<std::string>& args) {
   po::options_description o("Options");
   o.add_options()("model", po::value<std::string>(),
-                  "model file from ompl_dqn train for the DQN planner (default: $OMPL_DQN_MODEL, else the "
-                  "shipped models/default.model)")("map", po::value<std::string>(),
-                                                   "map file (.bt .ot .yaml .map .txt .pgm .ppm .png)");
+                  "model file from ompl_dqn train for the DQN planner, or a shipped model: default (the "
+                  "default: $OMPL_DQN_MODEL, else the shipped models/default.model) or fast "
+                  "(models/fast.model, no window prior: a cheaper step, longer paths)")(
+      "map", po::value<std::string>(), "map file (.bt .ot .yaml .map .txt .pgm .ppm .png)");
   addRanged<long long>(o, "random", 0, kMaxWorldSide * kMaxWorldSide, std::nullopt,
                        "instead of --map: a random SIZE x SIZE world with this many obstacle cells");
   addRanged<long long>(o, "size", 2, kMaxWorldSide, 20, "side of the random world");
@@ -137,7 +138,8 @@ int planCommand(const std::vector<std::string>& args) {
   const auto si = ss->getSpaceInformation();
   ompl::base::PlannerPtr planner;
   if (plannerName == "DQN") {
-    const std::string model = vm.count("model") ? vm["model"].as<std::string>() : defaultModelFile();
+    const std::string model =
+        vm.count("model") ? modelArgument(vm["model"].as<std::string>()) : defaultModelFile();
     std::cout << "model: " << model << "\n";
     planner = plugin::makeDqnPlanner("DQN", model, vm["plain"].as<bool>(), si);
   } else {

@@ -194,6 +194,17 @@ grep -q "OMPL_DQN_MODEL is unset); make one with scripts/make_default_model.sh" 
   { echo "FAIL: the missing default does not say how to make one"; fails=$((fails + 1)); }
 expect 1 "default_model_missing_environment_file_named" -- env OMPL_DQN_MODEL="$tmp/none.model" "$bin" plan --random 40
 expect_err_line "looked in OMPL_DQN_MODEL=$tmp/none.model (no such file)"
+# A shipped model by name: --model fast is models/fast.model wherever the program finds its models.
+expect 0 "plan_with_the_shipped_fast_model_by_name" -- "$bin" plan --model fast --random 40 --seed 3
+grep -qx "model: ${source_model%default.model}fast.model" "$tmp/out" ||
+  { echo "FAIL: --model fast is not models/fast.model"; cat "$tmp/out"; fails=$((fails + 1)); }
+expect 1 "shipped_model_by_name_missing_names_where_it_looked" -- "$tmp/moved/bin/ompl_dqn" plan --model fast \
+  --random 40
+expect_err_line "no shipped model 'fast': looked in $tmp/moved/share/ompl_dqn/models/fast.model, "
+expect 0 "benchmark_with_the_shipped_fast_model_by_name" -- "$bin" benchmark --random 40 --maps 2 --planners \
+  GridAStar --model quick=fast --time 0.5 --output "$tmp/bmfast"
+grep -q "^| quick | 2 | 100.0 % " "$tmp/bmfast.md" ||
+  { echo "FAIL: the fast model did not run as planner quick"; cat "$tmp/bmfast.md"; fails=$((fails + 1)); }
 mkdir -p "$tmp/moved/share/ompl_dqn/models"
 cp "$source_model" "$tmp/moved/share/ompl_dqn/models/default.model"
 expect 0 "default_model_installed_beside_the_program" -- "$tmp/moved/bin/ompl_dqn" plan --random 40 --seed 3

@@ -1,5 +1,6 @@
-// The shipped default model (models/default.model, scripts/make_default_model.sh): it loads, its recorded
-// training options agree with what the loaded encoder and network are, and DQNPlanner plans with it.
+// The shipped models (models/default.model, scripts/make_default_model.sh; models/fast.model,
+// scripts/make_fast_model.sh): they load, their recorded training options agree with what the loaded encoder
+// and network are, and DQNPlanner plans with them.
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 
@@ -20,27 +21,28 @@ using namespace ompl_dqn;
 namespace {
 
 const std::string kShipped = OMPL_DQN_SOURCE_MODEL;
+const std::string kShippedFast = OMPL_DQN_SOURCE_FAST_MODEL;
 
 std::string recorded(const learning::Model& m, const std::string& key) {
   const auto it = m.metadata.find(key);
   return it == m.metadata.end() ? std::string("(not recorded)") : it->second;
 }
 
-// A SimpleSetup on world \p w whose planner is a DQNPlanner of the shipped model with the search fallback.
+// A SimpleSetup on world \p w whose planner is a DQNPlanner of the shipped model \p file with the search
+// fallback.
 std::pair<ompl::geometric::SimpleSetupPtr, std::shared_ptr<plugin::DQNPlanner>> shippedPlanner(
-    const maps::RandomWorld& w) {
+    const maps::RandomWorld& w, const std::string& file = kShipped) {
   auto ss = plugin::makeGridSetup(std::make_shared<maps::OccupancyGrid>(w.grid), w.start, w.goal);
   auto planner = std::make_shared<plugin::DQNPlanner>(ss->getSpaceInformation());
-  planner->setModel(kShipped);
+  planner->setModel(file);
   planner->setFallback("search");
   ss->setPlanner(planner);
   return {ss, planner};
 }
 
-}  // namespace
-
-TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
-  const learning::Model m = learning::loadModel(kShipped);
+void expectRecordedOptionsMatch(const std::string& file) {
+  SCOPED_TRACE(file);
+  const learning::Model m = learning::loadModel(file);
   const learning::EncoderConfig& e = m.encoder;
   EXPECT_EQ(recorded(m, "window_radius"), std::to_string(e.radius));
   EXPECT_EQ(recorded(m, "visited_channel"), e.visitedChannel ? "1" : "0");
@@ -51,9 +53,9 @@ TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
   const int version = std::stoi(format.substr(16));
   EXPECT_GE(version, static_cast<int>(learning::kOldestModelVersion));
   EXPECT_LE(version, static_cast<int>(learning::kModelVersion));
-  std::ifstream file(kShipped, std::ios::binary);
+  std::ifstream in(file, std::ios::binary);
   char header[12] = {};
-  ASSERT_TRUE(file.read(header, sizeof header));
+  ASSERT_TRUE(in.read(header, sizeof header));
   std::uint32_t written = 0;  // the header's version, after the 8-byte magic
   std::memcpy(&written, header + 8, 4);
   EXPECT_EQ(static_cast<int>(written), version);
@@ -76,16 +78,32 @@ TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
   for (std::size_t i = 1; i + 1 < sizes.size(); ++i)
     hidden += (hidden.empty() ? "" : ",") + std::to_string(sizes[i]);
   EXPECT_EQ(recorded(m, "hidden"), hidden);
+  EXPECT_EQ(recorded(m, "window_prior"), e.windowPrior ? "1" : "0");
 }
 
-TEST(ShippedModel, PlansEverySolvablePaperWorldWithTheSearchFallback) {
-  maps::Rng rng(7);
-  for (int i = 0; i < 20; ++i) {
-    maps::RandomWorldOptions o = maps::complexWorld();
-    o.solvableOnly = true;
-    const auto [ss, planner] = shippedPlanner(maps::generateRandomWorld(o, rng));
-    ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "world " << i;
-    EXPECT_TRUE(ss->getSolutionPath().check()) << "world " << i;
+}  // namespace
+
+TEST(ShippedModel, LoadsAndItsRecordedOptionsMatchTheEncoderAndNetwork) {
+  expectRecordedOptionsMatch(kShipped);
+}
+
+TEST(ShippedModel, TheFastModelLoadsWithoutTheWindowPriorAndItsRecordedOptionsMatch) {
+  expectRecordedOptionsMatch(kShippedFast);
+  const learning::Model m = learning::loadModel(kShippedFast);
+  EXPECT_FALSE(m.encoder.windowPrior);
+  EXPECT_EQ(m.network.sizes(), (std::vector<int>{m.network.sizes().front(), 64, 64, 8}));
+}
+
+TEST(ShippedModel, BothPlanEverySolvablePaperWorldWithTheSearchFallback) {
+  for (const std::string& file : {kShipped, kShippedFast}) {
+    maps::Rng rng(7);
+    for (int i = 0; i < 20; ++i) {
+      maps::RandomWorldOptions o = maps::complexWorld();
+      o.solvableOnly = true;
+      const auto [ss, planner] = shippedPlanner(maps::generateRandomWorld(o, rng), file);
+      ASSERT_EQ(ss->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << file << " world " << i;
+      EXPECT_TRUE(ss->getSolutionPath().check()) << file << " world " << i;
+    }
   }
 }
 
