@@ -28,6 +28,8 @@ void GridSearch::reserve(const OccupancyGrid& grid) {
     stamp_.assign(n, 0);
     closed_.assign(n, 0);
     free_.assign(n, 0);
+    banded_.clear();
+    bandOnly_ = true;
     current_ = 0;
   }
 }
@@ -37,6 +39,7 @@ void GridSearch::reset(const OccupancyGrid& grid) {
   // no bounds checks: padded index (x + 1) + (y + 1) * (width + 2).
   const int pw = grid.width() + 2;
   reserve(grid);
+  bandOnly_ = false;
   const CellState* cells = grid.cells().data();
   for (int y = 0; y < grid.height(); ++y) {
     std::uint8_t* row = free_.data() + static_cast<std::size_t>(y + 1) * pw + 1;
@@ -80,13 +83,22 @@ SearchResult GridSearch::astarWithin(const OccupancyGrid& grid, const std::vecto
     result.status = SearchStatus::InvalidGoal;
     return result;
   }
-  // Passable: the free cells of the band (the rest, border included, blocked).
+  // Passable: the free cells of the band (the rest, border included, blocked). The previous band is
+  // unmarked cell by cell; a passability array another search filled is cleared whole.
   reserve(grid);
-  std::fill(free_.begin(), free_.end(), 0);
+  if (bandOnly_) {
+    for (const std::int32_t k : banded_) free_[static_cast<std::size_t>(k)] = 0;
+  } else {
+    std::fill(free_.begin(), free_.end(), 0);
+  }
+  banded_.clear();
+  bandOnly_ = true;
   const int pw = grid.width() + 2;
   const auto pass = [&](int x, int y) {
-    if (grid.inBounds(x, y))
-      free_[static_cast<std::size_t>(x + 1) + static_cast<std::size_t>(y + 1) * pw] = grid.isFree(x, y);
+    if (!grid.inBounds(x, y) || !grid.isFree(x, y)) return;
+    const std::size_t k = static_cast<std::size_t>(x + 1) + static_cast<std::size_t>(y + 1) * pw;
+    if (!free_[k]) banded_.push_back(static_cast<std::int32_t>(k));
+    free_[k] = 1;
   };
   for (std::size_t i = 0; i < corridor.size(); ++i) {
     const Cell& c = corridor[i];

@@ -149,7 +149,8 @@ double checkedLength(const OccupancyGrid& g, const std::vector<Cell>& path) {
   double len = 0.0;
   for (std::size_t k = 1; k < path.size(); ++k) {
     const int dx = path[k].x - path[k - 1].x, dy = path[k].y - path[k - 1].y;
-    EXPECT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && moveAllowed(g, path[k - 1], dx, dy)) << "move " << k;
+    EXPECT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && moveAllowed(g, path[k - 1], dx, dy))
+        << "move " << k;
     len += (dx != 0 && dy != 0) ? kSqrt2 : 1.0;
   }
   return len;
@@ -215,6 +216,29 @@ TEST(GridSearch, ABandSearchIsNeverLongerThanItsCorridorNorShorterThanTheOptimum
     EXPECT_NEAR(band.astarWithin(w.grid, detour.path, 20).length, optimum, 1e-9) << "world " << i;
   }
   EXPECT_GT(checked, 150);
+}
+
+TEST(GridSearch, ABandSearchAfterAnyOtherSearchIsThatOfAFreshSearcher) {
+  // One searcher reused in every order (a wide band, then a narrow one; A* filling its passability with
+  // the whole grid, then a band) gives each band search the path of a searcher that ran nothing before.
+  Rng rng(12);
+  GridSearch reused;
+  int checked = 0;
+  for (int i = 0; i < 100; ++i) {
+    const RandomWorld w = generateRandomWorld(i % 2 ? complexWorld() : simpleWorld(), rng);
+    GridSearch fresh;
+    const SearchResult detour = fresh.astar(w.grid, w.start, w.goal, 3.0);
+    if (!detour.solved()) continue;
+    ++checked;
+    for (int b : {3, 0, 1, 0}) {
+      if (b == 1) (void)reused.astar(w.grid, w.start, w.goal);
+      const SearchResult s = reused.astarWithin(w.grid, detour.path, b);
+      const SearchResult t = GridSearch().astarWithin(w.grid, detour.path, b);
+      EXPECT_EQ(s.path, t.path) << "world " << i << " band " << b;
+      EXPECT_EQ(s.expansions, t.expansions) << "world " << i << " band " << b;
+    }
+  }
+  EXPECT_GT(checked, 50);
 }
 
 TEST(GridSearch, ABandSearchRefusesAnEmptyCorridorOrBlockedEnds) {

@@ -71,8 +71,9 @@ class GridSearch {
   /// \brief A* restricted to a band around a path: the optimal path from \p corridor's first cell to its
   /// last over the free cells within Chebyshev distance \p band of some corridor cell and the cells beside
   /// its diagonal moves (band >= 0; a diagonal move needs both cells beside it free and in the band). When
-  /// the corridor is itself a path of allowed moves, the result is solved and no longer than it. Cost O(corridor (2 band + 1)^2) to mark the
-  /// band, plus the band's cells, plus one pass over the grid's extent to clear it.
+  /// the corridor is itself a path of allowed moves, the result is solved and no longer than it. Cost
+  /// O(corridor (2 band + 1)^2) to mark the band (and to unmark the previous call's), plus the search of the
+  /// band's cells: nothing of the grid's size, unless another search filled the passability array since.
   SearchResult astarWithin(const OccupancyGrid& grid, const std::vector<Cell>& corridor, int band,
                            const StopFn& stop = {});
   /// \brief Optimal distance in cells from \p source to every cell (infinity where unreachable or blocked),
@@ -102,7 +103,11 @@ class GridSearch {
       stamp_;  // g_/parent_/closed_ are valid where stamp_ == current_ (padded indices)
   std::vector<std::uint8_t> closed_;
   std::vector<std::uint8_t> free_;  // passability with a blocked border
-  int width_{-1}, height_{-1};      // the shape the buffers (and free_'s border) were laid out for
+  // With bandOnly_, free_ is 0 but at the padded indices banded_ lists (astarWithin's band, to be unmarked);
+  // without, it may hold the whole grid (reset()).
+  std::vector<std::int32_t> banded_;
+  bool bandOnly_{true};
+  int width_{-1}, height_{-1};  // the shape the buffers (and free_'s border) were laid out for
   std::uint32_t current_{0};
   struct Entry {
     double f;            // g + heuristic
