@@ -38,6 +38,7 @@ int inspectCommand(const std::vector<std::string>& args) {
             << ", coarse radius " << e.coarseRadius << " (block " << e.coarseBlock
             << (e.coarseVisited ? ", with its visited channel" : "") << "), canonical frame "
             << (e.canonicalFrame ? "on" : "off") << ", window prior " << (e.windowPrior ? "on" : "off")
+            << (e.windowPrior && e.priorRadius > 0 ? " (radius " + std::to_string(e.priorRadius) + ")" : "")
             << ", distance scale " << e.distanceScale << ": " << learning::ObservationEncoder(e).size()
             << " inputs\n  network:";
   for (int s : m.network.sizes()) std::cout << " " << s;

@@ -36,6 +36,7 @@ void saveModel(const Model& model, const std::string& file) {
   w.pod(static_cast<std::uint8_t>(model.encoder.windowPrior));
   w.pod(static_cast<std::int32_t>(model.encoder.visitCap));
   w.pod(static_cast<std::uint8_t>(model.encoder.coarseVisited));
+  w.pod(static_cast<std::int32_t>(model.encoder.priorRadius));
   w.pod(model.network.dueling() ? kDuelingHead : kPlainHead);
   w.network(model.network);
   w.pod(static_cast<std::uint32_t>(model.metadata.size()));
@@ -73,6 +74,7 @@ Model loadModel(const std::string& file) {
   if (version >= 4) m.encoder.windowPrior = r.pod<std::uint8_t>("encoder") != 0;
   if (version >= 6) m.encoder.visitCap = r.pod<std::int32_t>("encoder");
   if (version >= 7) m.encoder.coarseVisited = r.pod<std::uint8_t>("encoder") != 0;
+  if (version >= 8) m.encoder.priorRadius = r.pod<std::int32_t>("encoder");
   try {
     m.encoder.validate();
   } catch (const std::invalid_argument& e) {

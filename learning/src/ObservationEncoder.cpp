@@ -21,6 +21,11 @@ void EncoderConfig::validate() const {
   if (coarseBlock < 1 || coarseBlock > 64) throw std::invalid_argument("coarse block must be in [1, 64]");
   if (coarseVisited && coarseRadius == 0)
     throw std::invalid_argument("--coarse-visited needs the coarse view (--coarse-radius > 0)");
+  if (priorRadius < 0 || priorRadius > radius)
+    throw std::invalid_argument("prior radius must be in [0, the window radius " + std::to_string(radius) +
+                                "] (0: the window radius)");
+  if (priorRadius > 0 && !windowPrior)
+    throw std::invalid_argument("--prior-radius needs the window prior (--window-prior on)");
   if (canonicalFrame && coarseRadius > 0 && coarseBlock % 2 == 0)
     throw std::invalid_argument(
         "the canonical frame needs an odd coarse block (even blocks are not centred)");
@@ -82,9 +87,9 @@ void ObservationEncoder::writePrior(const maps::OccupancyGrid& grid, maps::Cell 
   // One search per thread and radius: the encoder itself stays const and shareable.
   thread_local std::unique_ptr<WindowSearchScorer> search;
   thread_local int radius = 0;
-  if (!search || radius != config_.radius) {
-    search = std::make_unique<WindowSearchScorer>(config_.radius, kPriorVisitedPenalty);
-    radius = config_.radius;
+  if (!search || radius != config_.priorSearchRadius()) {
+    radius = config_.priorSearchRadius();
+    search = std::make_unique<WindowSearchScorer>(radius, kPriorVisitedPenalty);
   }
   float world[kActions];
   (*search)(grid, agent, goal, visits, world);

@@ -348,6 +348,9 @@ std::vector<TrainingOption> makeTable() {
            "the window control's move scores (Dijkstra inside the window, octile distance on) as 8 more "
            "inputs that the network adds to its outputs: it learns a correction of the window search"));
   t.back().paper = "off";
+  t.push_back(integer("prior-radius", "prior_radius", FIELD(encoder.priorRadius), 0, 32, kEnvironment,
+                      "radius of the window prior's search, at most --radius (0: the window's): a smaller "
+                      "search is a cheaper step (1: the moves' own octile distances and visited penalties)"));
   {
     TrainingOption o = custom("hidden", kLearner,
                               "hidden layer sizes: 1 to " + std::to_string(kMaxHiddenLayers) +

@@ -177,13 +177,13 @@ TEST(CanonicalFrame, RecordedInTheModelFileAndVersionTwoFilesLoadWithoutIt) {
   m.network = Mlp({m.encoder.size(), 8, kActions}, rng);
   saveModel(m, dir.file("v3.model"));
   EXPECT_TRUE(loadModel(dir.file("v3.model")).encoder.canonicalFrame);
-  // The same model as a version 2 file: no canonical-frame, window-prior, visit-cap, coarse-visited and
-  // network-head bytes after the encoder's 21.
+  // The same model as a version 2 file: no canonical-frame, window-prior, visit-cap, coarse-visited,
+  // prior-radius and network-head bytes after the encoder's 21.
   m.encoder.canonicalFrame = false;
   saveModel(m, dir.file("v3off.model"));
   std::ifstream in(dir.file("v3off.model"), std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  bytes.erase(20 + 21, 8);
+  bytes.erase(20 + 21, 12);
   const std::uint32_t version = 2;
   const std::uint64_t length = bytes.size();
   std::memcpy(&bytes[8], &version, 4);

@@ -15,9 +15,10 @@ using namespace ompl_dqn::learning;
 namespace {
 
 // Offsets in a model file: the header is 20 bytes, then the encoder's fields.
-constexpr std::size_t kVisitCap = 20 + 23;             // after the header and the version 5 encoder fields
-constexpr std::size_t kCoarseVisited = kVisitCap + 4;  // version 7 on
-constexpr std::size_t kHeadByte = kCoarseVisited + 1;  // after the encoder
+constexpr std::size_t kVisitCap = 20 + 23;                // after the header and the version 5 encoder fields
+constexpr std::size_t kCoarseVisited = kVisitCap + 4;     // version 7 on
+constexpr std::size_t kPriorRadius = kCoarseVisited + 1;  // version 8 on
+constexpr std::size_t kHeadByte = kPriorRadius + 4;       // after the encoder
 
 Model sample() {
   std::mt19937_64 rng(3);
@@ -195,7 +196,7 @@ TEST(ModelFile, AVersion4FileLoadsWithThePlainHead) {
   saveModel(m, dir.file("m.model"));
   std::string good = bytesOf(dir.file("m.model"));
   std::string payload = good.substr(20, good.size() - 24);
-  payload.erase(kVisitCap - 20, 6);  // version 4 had no visit cap, coarse visited and head bytes
+  payload.erase(kVisitCap - 20, 10);  // version 4 had no visit cap, coarse visited, prior radius and head
   good[8] = 4;
   const Model back = loadModel(dir.write("v4.model", framed(good, payload)));
   EXPECT_FALSE(back.network.dueling());
@@ -213,7 +214,7 @@ TEST(ModelFile, AVersion5FileLoadsWithTheBinaryVisitedChannel) {
   std::memcpy(&cap, good.data() + kVisitCap, 4);
   EXPECT_EQ(cap, 3);
   std::string payload = good.substr(20, good.size() - 24);
-  payload.erase(kVisitCap - 20, 5);  // version 5 had no visit cap and no coarse visited byte
+  payload.erase(kVisitCap - 20, 9);  // version 5 had no visit cap, coarse visited byte and prior radius
   good[8] = 5;
   const Model back = loadModel(dir.write("v5.model", framed(good, payload)));
   EXPECT_EQ(back.encoder.visitCap, 1);
@@ -237,7 +238,7 @@ TEST(ModelFile, AVersion6FileLoadsWithoutTheCoarseVisitedChannel) {
   // matches the encoder's, which the loader names.
   std::string good = bytesOf(dir.file("cv.model"));
   std::string payload = good.substr(20, good.size() - 24);
-  payload.erase(kCoarseVisited - 20, 1);
+  payload.erase(kCoarseVisited - 20, 5);  // and no prior radius
   good[8] = 6;
   expectRejected(dir.write("v6.model", framed(good, payload)), "does not match the encoder's");
   // A version 6 file of a model without it loads as before.
@@ -245,11 +246,39 @@ TEST(ModelFile, AVersion6FileLoadsWithoutTheCoarseVisitedChannel) {
   saveModel(plain, dir.file("p.model"));
   good = bytesOf(dir.file("p.model"));
   payload = good.substr(20, good.size() - 24);
-  payload.erase(kCoarseVisited - 20, 1);
+  payload.erase(kCoarseVisited - 20, 5);  // and no prior radius
   good[8] = 6;
   const Model old = loadModel(dir.write("v6p.model", framed(good, payload)));
   EXPECT_FALSE(old.encoder.coarseVisited);
   EXPECT_EQ(old.encoder, plain.encoder);
+}
+
+TEST(ModelFile, APriorRadiusRoundTripsAndAVersion7FileLoadsWithTheWindowsRadius) {
+  TempDir dir;
+  std::mt19937_64 rng(6);
+  Model m;
+  m.encoder.windowPrior = true;
+  m.encoder.priorRadius = 2;
+  m.network = Mlp({m.encoder.size(), 8, kActions}, rng);
+  saveModel(m, dir.file("pr.model"));
+  const Model back = loadModel(dir.file("pr.model"));
+  EXPECT_EQ(back.encoder, m.encoder);
+  std::int32_t radius = 0;
+  const std::string good = bytesOf(dir.file("pr.model"));
+  std::memcpy(&radius, good.data() + kPriorRadius, 4);
+  EXPECT_EQ(radius, 2);
+  // Without the field (version 7), the prior searches the window's radius.
+  std::string v7 = good, payload = good.substr(20, good.size() - 24);
+  payload.erase(kPriorRadius - 20, 4);
+  v7[8] = 7;
+  const Model old = loadModel(dir.write("v7.model", framed(v7, payload)));
+  EXPECT_EQ(old.encoder.priorRadius, 0);
+  EXPECT_EQ(old.encoder.priorSearchRadius(), old.encoder.radius);
+  // A radius beyond the window's is named.
+  payload = good.substr(20, good.size() - 24);
+  const std::int32_t bad = m.encoder.radius + 1;
+  std::memcpy(payload.data() + (kPriorRadius - 20), &bad, 4);
+  expectRejected(dir.write("wide.model", framed(good, payload)), "prior radius must be in [0");
 }
 
 TEST(ModelFile, AVisitCapOutsideItsRangeIsRefused) {

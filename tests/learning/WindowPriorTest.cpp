@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../maps/TempDir.h"
@@ -54,6 +55,51 @@ TEST(WindowPrior, TheObservationsLastEightValuesAreGridWindowsScoresRelativeToTh
     ++checked;
   }
   EXPECT_GE(checked, 2);
+}
+
+TEST(WindowPrior, APriorRadiusSearchesThatSmallerWindowAndIsValidatedAgainstTheWindow) {
+  // --prior-radius 1 in the 9 x 9 window: the prior's values are GridWindow's at radius 1 (each move's step,
+  // its target's penalty and octile distance on), relative to the best; the rest of the observation is the
+  // full-radius prior's.
+  EncoderConfig full;
+  full.windowPrior = true;
+  EncoderConfig small = full;
+  small.priorRadius = 1;
+  EXPECT_EQ(small.priorSearchRadius(), 1);
+  EXPECT_EQ(full.priorSearchRadius(), full.radius);
+  EXPECT_EQ(ObservationEncoder(small).size(), ObservationEncoder(full).size());
+  maps::Rng rng(5);
+  const maps::RandomWorld w = maps::generateRandomWorld(maps::complexWorld(), rng);
+  std::vector<std::uint16_t> visits(w.grid.size(), 0);
+  visits[w.grid.index(1, 18)] = 2;
+  WindowSearchScorer control(1, kPriorVisitedPenalty);
+  std::vector<float> a(static_cast<std::size_t>(ObservationEncoder(small).size())), b(a.size());
+  int differ = 0, checked = 0;
+  for (int y = 0; y < w.grid.height(); ++y)
+    for (int x = 0; x < w.grid.width(); ++x) {
+      if (!w.grid.isFree(x, y) || maps::Cell{x, y} == w.goal) continue;
+      ObservationEncoder(small).encode(w.grid, {x, y}, w.goal, visits, a.data());
+      ObservationEncoder(full).encode(w.grid, {x, y}, w.goal, visits, b.data());
+      float scores[kActions], best = -INFINITY;
+      control(w.grid, {x, y}, w.goal, visits, scores);
+      for (float s : scores) best = std::max(best, s);
+      for (int k = 0; k < kActions; ++k) {
+        const float expected =
+            std::isfinite(scores[k]) ? std::max(scores[k] - best, -kPriorFloor) : -kPriorFloor;
+        ASSERT_FLOAT_EQ(a[static_cast<std::size_t>(small.priorOffset() + k)], expected) << x << "," << y;
+      }
+      EXPECT_TRUE(std::equal(a.begin(), a.begin() + small.priorOffset(), b.begin()));
+      differ += !std::equal(a.begin() + small.priorOffset(), a.end(), b.begin() + full.priorOffset());
+      ++checked;
+    }
+  EXPECT_GT(differ, 0);
+  EXPECT_GT(checked, 100);
+  EncoderConfig wide = full;
+  wide.priorRadius = full.radius + 1;
+  EXPECT_THROW(wide.validate(), std::invalid_argument);
+  EncoderConfig noPrior;
+  noPrior.priorRadius = 1;
+  EXPECT_THROW(noPrior.validate(), std::invalid_argument);
 }
 
 TEST(WindowPrior, ANetworkThatOutputsZeroPlansExactlyAsGridWindowWithItsPenalty) {

@@ -66,6 +66,9 @@ void expectRecordedOptionsMatch(const std::string& file) {
   if (m.metadata.count("canonical_frame")) {
     EXPECT_EQ(recorded(m, "canonical_frame"), e.canonicalFrame ? "1" : "0");
   }
+  if (m.metadata.count("prior_radius")) {
+    EXPECT_EQ(recorded(m, "prior_radius"), std::to_string(e.priorRadius));
+  }
   if (m.metadata.count("coarse_visited")) {
     EXPECT_EQ(recorded(m, "coarse_visited"), e.coarseVisited ? "1" : "0");
   }

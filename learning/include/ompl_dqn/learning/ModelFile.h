@@ -26,12 +26,12 @@ struct Model {
 };
 
 /// \brief Current format version.
-inline constexpr std::uint32_t kModelVersion = 7;  // 2: coarse view; 3: canonical frame; 4: window prior;
+inline constexpr std::uint32_t kModelVersion = 8;  // 2: coarse view; 3: canonical frame; 4: window prior;
                                                    // 5: network head (plain or dueling); 6: visit cap;
-                                                   // 7: coarse visited channel
+                                                   // 7: coarse visited channel; 8: prior radius
 /// \brief Oldest version read (version 2 files load with canonicalFrame = false, versions before 4 with
 /// windowPrior = false, before 5 with the plain head, before 6 with visitCap = 1, before 7 with
-/// coarseVisited = false).
+/// coarseVisited = false, before 8 with priorRadius = 0).
 inline constexpr std::uint32_t kOldestModelVersion = 2;
 
 /// \brief The loader's limits: layers of a network, and rows or columns of one layer.

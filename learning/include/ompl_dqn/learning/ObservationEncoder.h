@@ -53,6 +53,12 @@ struct EncoderConfig {
   /// outputs (Mlp::setInputSkip), so that it learns a correction of the window search from the rest of its
   /// view: what the window alone allows is where it starts.
   bool windowPrior{false};
+  /// \brief The window prior's search radius, at most the window's (0: the window's, radius): a smaller
+  /// search is a cheaper prior (1: each move's step, visited penalty and octile distance on, GridGreedy's
+  /// scores with GridWindow's penalty).
+  int priorRadius{0};
+  /// \brief The radius the window prior searches (priorRadius, or radius when it is 0).
+  int priorSearchRadius() const { return priorRadius > 0 ? priorRadius : radius; }
   /// \brief Throws std::invalid_argument naming the option.
   void validate() const;
   /// \brief Length of the observation vector: windows, the coarse view (blocked, then visited), goal dx/d,
@@ -65,7 +71,8 @@ struct EncoderConfig {
     return a.radius == b.radius && a.visitedChannel == b.visitedChannel && a.visitCap == b.visitCap &&
            a.distanceScale == b.distanceScale && a.coarseRadius == b.coarseRadius &&
            a.coarseBlock == b.coarseBlock && a.coarseVisited == b.coarseVisited &&
-           a.canonicalFrame == b.canonicalFrame && a.windowPrior == b.windowPrior;
+           a.canonicalFrame == b.canonicalFrame && a.windowPrior == b.windowPrior &&
+           a.priorRadius == b.priorRadius;
   }
 };
 
