@@ -266,8 +266,10 @@ void writeQueries(const std::string& file, const std::vector<plugin::GridQuery>&
       const plugin::GridQuery& q = queries[k];
       const maps::Cell s = frame.toFile(q.start), g = frame.toFile(q.goal);
       const maps::WorldPoint sm = q.grid->cellCenter(q.start), gm = q.grid->cellCenter(q.goal);
-      out << q.id.value_or(k) << ',' << field(q.label) << ',' << field(q.group) << ',' << s.x << ',' << s.y << ',' << g.x << ',' << g.y << ','
-          << sm.x << ',' << sm.y << ',' << gm.x << ',' << gm.y << ',';
+      out << q.id.value_or(k) << ',' << field(q.label) << ',' << field(q.group) << ',' << s.x << ',' << s.y
+          << ',' << g.x << ',' << g.y << ',' << maps::metreText(*q.grid, sm.x) << ','
+          << maps::metreText(*q.grid, sm.y) << ',' << maps::metreText(*q.grid, gm.x) << ','
+          << maps::metreText(*q.grid, gm.y) << ',';
       if (std::isfinite(optimal[k])) out << optimal[k] << ',' << optimal[k] / q.grid->resolution();
       else out << "inf,inf";
       out << '\n';

@@ -158,16 +158,8 @@ maps::WorldPoint parsePoint(const std::string& option, const std::string& text) 
   return {x, y};
 }
 
-std::string metresText(double x, double y) {
-  std::ostringstream m;
-  m.precision(6);
-  m << "(" << x << ", " << y << ") m";
-  return m.str();
-}
-
 std::string centreText(const maps::OccupancyGrid& grid, const maps::Cell& c) {
-  const maps::WorldPoint p = grid.cellCenter(c);
-  return metresText(p.x, p.y);
+  return maps::metreText(grid, grid.cellCenter(c));
 }
 }  // namespace
 
@@ -207,15 +199,16 @@ std::optional<std::pair<maps::Cell, maps::Cell>> QueryOption::on(const maps::Occ
   const auto cellAt = [&](const char* option, const maps::WorldPoint& p) {
     const double x0 = grid.origin().x, y0 = grid.origin().y, r = grid.resolution();
     if (!(x0 <= p.x && p.x < x0 + grid.width() * r && y0 <= p.y && p.y < y0 + grid.height() * r)) {
-      std::ostringstream m;
-      m.precision(6);
-      m << "--" << option << ": " << metresText(p.x, p.y) << " is outside the map, which spans x [" << x0 << ", "
-        << x0 + grid.width() * r << ") m, y [" << y0 << ", " << y0 + grid.height() * r << ") m";
-      throw std::runtime_error(m.str());
+      const maps::WorldPoint hi = grid.upperCorner();
+      throw std::runtime_error("--" + std::string(option) + ": (" + shortestDecimal(p.x) + ", " +
+                               shortestDecimal(p.y) + ") m is outside the map, which spans x [" +
+                               maps::metreText(grid, x0) + ", " + maps::metreText(grid, hi.x) + ") m, y [" +
+                               maps::metreText(grid, y0) + ", " + maps::metreText(grid, hi.y) + ") m");
     }
     return grid.worldToCell(p);
   };
-  return std::make_pair(cellAt("start-m", startM), cellAt("goal-m", goalM));
+  const maps::Cell start = cellAt("start-m", startM);  // the start is checked first
+  return std::make_pair(start, cellAt("goal-m", goalM));
 }
 
 std::string cellText(const maps::OccupancyGrid& grid, const maps::CellFrame& frame, const maps::Cell& cell) {
@@ -245,15 +238,15 @@ void checkEndpoints(const maps::OccupancyGrid& grid, const maps::CellFrame& fram
 void reportProjection(const std::string& file, const maps::LoadedMap& map) {
   if (!map.band) return;
   const maps::ZBandUsed& b = *map.band;
+  const auto z = [&](double v) { return maps::metreText(map.grid, v); };
   std::ostringstream m;
-  m.precision(4);
   if (b.floorDetected)
-    m << file << ": floor found at z = " << b.floorTop << " m; z band [" << b.zmin << ", " << b.zmax
+    m << file << ": floor found at z = " << z(b.floorTop) << " m; z band [" << z(b.zmin) << ", " << z(b.zmax)
       << ") m (--zmin/--zmax to choose another)";
   else if (std::isinf(b.zmin) && std::isinf(b.zmax))
     m << file << ": no floor found; projected over the whole height (--zmin/--zmax to choose a band)";
   else
-    m << file << ": z band [" << b.zmin << ", " << b.zmax << ") m";
+    m << file << ": z band [" << z(b.zmin) << ", " << z(b.zmax) << ") m";
   std::cerr << m.str() << "\n";
   if (b.known > 0 && static_cast<double>(b.free) < 0.05 * static_cast<double>(b.known))
     std::cerr << file << ": warning: only " << b.free << " of the " << b.known

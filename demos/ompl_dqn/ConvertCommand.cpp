@@ -42,9 +42,10 @@ int convertCommand(const std::vector<std::string>& args) {
     maps::writeRosMap(m.grid, output);
   }
   const auto& g = m.grid;
-  std::cout << input << ": " << g.width() << " x " << g.height() << " cells at " << g.resolution() << " m, "
-            << g.count(maps::CellState::Free) << " free, " << g.count(maps::CellState::Occupied)
-            << " occupied, " << g.count(maps::CellState::Unknown) << " unknown -> " << output << "\n";
+  std::cout << input << ": " << g.width() << " x " << g.height() << " cells at "
+            << maps::metreText(g, g.resolution()) << " m, " << g.count(maps::CellState::Free) << " free, "
+            << g.count(maps::CellState::Occupied) << " occupied, " << g.count(maps::CellState::Unknown)
+            << " unknown -> " << output << "\n";
   return 0;
 }
 

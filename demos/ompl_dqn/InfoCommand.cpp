@@ -65,22 +65,22 @@ int infoCommand(const std::vector<std::string>& args) {
   const std::string file = vm["map"].as<std::string>();
   const maps::LoadedMap m = maps::loadMap(file, projectionFrom(vm));
   const maps::OccupancyGrid& g = m.grid;
-  const double res = g.resolution();
+  const auto metres = [&](double v) { return maps::metreText(g, v); };
+  const maps::WorldPoint lo = g.origin(), hi = g.upperCorner();
   std::cout << std::setprecision(6);
   std::cout << "map: " << file << "\n"
             << "size: " << g.width() << " x " << g.height() << " cells\n"
-            << "resolution: " << res << " m a cell\n"
-            << "origin (lower-left corner of cell (0, 0)): (" << g.origin().x << ", " << g.origin().y
-            << ") m\n"
-            << "extent: x [" << g.origin().x << ", " << g.origin().x + g.width() * res << ") m, y ["
-            << g.origin().y << ", " << g.origin().y + g.height() * res << ") m\n"
+            << "resolution: " << metres(g.resolution()) << " m a cell\n"
+            << "origin (lower-left corner of cell (0, 0)): " << maps::metreText(g, lo) << "\n"
+            << "extent: x [" << metres(lo.x) << ", " << metres(hi.x) << ") m, y [" << metres(lo.y) << ", "
+            << metres(hi.y) << ") m\n"
             << "cells: " << g.count(maps::CellState::Free) << " free, " << g.count(maps::CellState::Occupied)
             << " occupied, " << g.count(maps::CellState::Unknown) << " unknown\n";
   if (m.band) {
     const maps::ZBandUsed& b = *m.band;
-    std::cout << "z band: [" << b.zmin << ", " << b.zmax << ") m";
+    std::cout << "z band: [" << metres(b.zmin) << ", " << metres(b.zmax) << ") m";
     if (b.floorDetected)
-      std::cout << " (from the floor found at z = " << b.floorTop << " m, + --robot-height)";
+      std::cout << " (from the floor found at z = " << metres(b.floorTop) << " m, + --robot-height)";
     else if (std::isinf(b.zmin) && std::isinf(b.zmax))
       std::cout << " (no floor found: the whole height)";
     else

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -136,6 +137,53 @@ void inflate(OccupancyGrid& grid, double radius) {
   }
   for (std::size_t i = 0; i < d.size(); ++i)
     if (d[i] <= r2) grid.set(grid.cellOf(i), CellState::Occupied);
+}
+
+namespace {
+
+// Decimal digits that survive the round trip through a double (std::numeric_limits<double>::digits10): more
+// would print the binary value's noise (1000.0950000000001) rather than the number it stands for.
+constexpr int kSignificantDigits = std::numeric_limits<double>::digits10;
+
+// Digits before the decimal point of |v|; 0 below 1.
+int wholeDigits(double v) {
+  const double a = std::abs(v);
+  return a >= 1.0 ? static_cast<int>(std::floor(std::log10(a))) + 1 : 0;
+}
+
+// Finite \p v in fixed notation with at most \p decimals decimals and kSignificantDigits significant digits,
+// trailing zeros (and a trailing point) dropped.
+std::string fixedTrimmed(double v, int decimals) {
+  const int p = std::clamp(std::min(decimals, kSignificantDigits - wholeDigits(v)), 0, kSignificantDigits);
+  char buf[400];  // DBL_MAX has 309 digits before the point
+  std::snprintf(buf, sizeof buf, "%.*f", p, v);
+  std::string s(buf);
+  if (s.find('.') != std::string::npos) {
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  return s == "-0" ? "0" : s;
+}
+
+// The decimals \p v needs, written with kSignificantDigits significant digits.
+int decimalsOf(double v) {
+  const std::string s = fixedTrimmed(v, kSignificantDigits);
+  const auto dot = s.find('.');
+  return dot == std::string::npos ? 0 : static_cast<int>(s.size() - dot - 1);
+}
+
+}  // namespace
+
+std::string metreText(const OccupancyGrid& grid, double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  const int decimals = std::max(
+      {decimalsOf(grid.origin().x), decimalsOf(grid.origin().y), decimalsOf(grid.resolution() / 2.0)});
+  return fixedTrimmed(v, decimals);
+}
+
+std::string metreText(const OccupancyGrid& grid, WorldPoint p) {
+  return "(" + metreText(grid, p.x) + ", " + metreText(grid, p.y) + ") m";
 }
 
 void replaceUnknown(OccupancyGrid& grid, CellState state) {

@@ -165,9 +165,7 @@ std::string cellText(const OccupancyGrid& grid, const CellFrame& frame, const Ce
   const Cell f = frame.toFile(c);
   s << "(" << f.x << ", " << f.y << ")";
   if (metres) {
-    const WorldPoint w = grid.cellCenter(c);
-    s.precision(6);
-    s << " = (" << w.x << ", " << w.y << ") m";
+    s << " = " << metreText(grid, grid.cellCenter(c));
   }
   return s.str();
 }

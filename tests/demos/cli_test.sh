@@ -549,5 +549,29 @@ grep -q "^| DQN | " "$tmp/dqncase.md" && grep -q "^| DQN_plain | " "$tmp/dqncase
   { echo "FAIL: lower-case dqn is not the default model"; cat "$tmp/dqncase.md"; fails=$((fails + 1)); }
 # --- end issue 13 item 1
 
+# --- review fixes
+# Metres name cells exactly far from the origin: the centres info lists are points plan takes in metres.
+printf 'P5\n10 10\n255\n' >"$tmp/far.pgm"
+head -c 100 /dev/zero | tr '\0' '\376' >>"$tmp/far.pgm"
+printf 'image: far.pgm\nresolution: 0.01\norigin: [1000.0, 2000.0, 0.0]\n' >"$tmp/o1k.yaml"
+printf 'image: far.pgm\nresolution: 0.05\norigin: [523456.78, 4501234.56, 0.0]\n' >"$tmp/utm.yaml"
+for far in o1k utm; do
+  expect 0 "metres_exact_info_$far" -- "$bin" info "$tmp/$far.yaml" --cells 3
+  cp "$tmp/out" "$tmp/$far.info"
+  metres=($(grep -o '= ([-0-9.e+]*, [-0-9.e+]*) m$' "$tmp/out" | tr -d ' =()m'))
+  expect 0 "metres_exact_plan_between_listed_centres_$far" -- "$bin" plan --map "$tmp/$far.yaml" --planner GridAStar \
+    --start-m "${metres[0]}" --goal-m "${metres[2]}"
+done
+grep -q '^extent: x \[1000, 1000.1) m, y \[2000, 2000.1) m$' "$tmp/o1k.info" &&
+  grep -q '^  (9, 9) \[cells\] = (1000.095, 2000.095) m$' "$tmp/o1k.info" ||
+  { echo "FAIL: o1k metres"; cat "$tmp/o1k.info"; fails=$((fails + 1)); }
+grep -q '^origin (lower-left corner of cell (0, 0)): (523456.78, 4501234.56) m$' "$tmp/utm.info" &&
+  grep -q '^extent: x \[523456.78, 523457.28) m, y \[4501234.56, 4501235.06) m$' "$tmp/utm.info" ||
+  { echo "FAIL: UTM metres"; cat "$tmp/utm.info"; fails=$((fails + 1)); }
+expect 1 "metres_exact_outside_extent" -- "$bin" plan --map "$tmp/utm.yaml" --start-m 523457.28,4501234.6 \
+  --goal-m 523456.8,4501234.6
+expect_err_line "--start-m: (523457.28, 4501234.6) m is outside the map, which spans x \[523456.78, 523457.28) m, y \[4501234.56, 4501235.06) m"
+# --- end review fixes
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "ompl_dqn/maps/Errors.h"
 #include "ompl_dqn/maps/OccupancyGrid.h"
 
@@ -74,4 +76,25 @@ TEST(OccupancyGrid, RefineSplitsEveryCellIntoABlockOverTheSameWorld) {
   EXPECT_EQ(refineGrid(g, 1), g);
   EXPECT_THROW(refineGrid(g, 0), InvalidArgument);
   EXPECT_THROW(refineGrid(g, kMaxRefine + 1), InvalidArgument);
+}
+
+TEST(OccupancyGrid, MetreTextNamesCellCentresAndExtentsExactly) {
+  // Far from the origin, 6 significant digits named the wrong cell (1000.1 is outside a 10-cell map).
+  const OccupancyGrid o1k(10, 10, 0.01, {1000.0, 2000.0});
+  EXPECT_EQ(metreText(o1k, o1k.cellCenter({9, 5})), "(1000.095, 2000.055) m");
+  EXPECT_EQ(o1k.worldToCell({1000.095, 2000.055}), (Cell{9, 5}));
+  EXPECT_EQ(metreText(o1k, o1k.upperCorner().x), "1000.1");
+  EXPECT_EQ(metreText(o1k, o1k.origin().x), "1000");
+  // UTM: the origin's own decimals are kept.
+  const OccupancyGrid utm(20, 20, 0.05, {523456.78, 4501234.56});
+  EXPECT_EQ(metreText(utm, utm.cellCenter({0, 19})), "(523456.805, 4501235.535) m");
+  EXPECT_EQ(metreText(utm, utm.upperCorner()), "(523457.78, 4501235.56) m");
+  EXPECT_EQ(metreText(utm, utm.origin()), "(523456.78, 4501234.56) m");
+  // Trailing zeros dropped, no negative zero, no binary noise, infinities named.
+  const OccupancyGrid g(4, 4, 0.08, {-8.0, 0.1 + 0.2});
+  EXPECT_EQ(metreText(g, -8.0), "-8");
+  EXPECT_EQ(metreText(g, -0.0), "0");
+  EXPECT_EQ(metreText(g, 0.1 + 0.2), "0.3");
+  EXPECT_EQ(metreText(g, g.cellCenter({1, 0}).x), "-7.88");
+  EXPECT_EQ(metreText(g, -std::numeric_limits<double>::infinity()), "-inf");
 }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ompl_dqn::maps {
@@ -106,6 +107,16 @@ class OccupancyGrid {
 /// \brief Marks every cell whose centre lies within \p radius metres of the centre of an Occupied cell
 /// as Occupied (a disk-shaped robot of that radius). radius <= 0 leaves the grid unchanged.
 void inflate(OccupancyGrid& grid, double radius);
+
+/// \brief \p v, metres in \p grid's frame (a coordinate, an extent, a z bound of its projection), as text
+/// that names it exactly: fixed notation with as many decimals as the grid's origin and half its resolution
+/// need, so that every cell corner and centre is written exactly; trailing zeros dropped, at most 15
+/// significant digits. At resolution 0.01 and origin (1000, 2000) a centre reads 1000.095, not 1000.1; far
+/// from the origin (UTM) 523456.805, not 523457. Infinities read inf and -inf.
+std::string metreText(const OccupancyGrid& grid, double v);
+
+/// \brief "(x, y) m", each coordinate as metreText() writes it.
+std::string metreText(const OccupancyGrid& grid, WorldPoint p);
 
 /// \brief Turns every Unknown cell into \p state.
 void replaceUnknown(OccupancyGrid& grid, CellState state);
