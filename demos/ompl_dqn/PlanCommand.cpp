@@ -190,8 +190,16 @@ int planCommand(const std::vector<std::string>& args) {
     std::cout << "wrote " << vm["png"].as<std::string>() << "\n";
   }
   const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+  const auto stoppedProperty = data.properties.find("stopped BOOLEAN");
+  const bool stopped = status == ompl::base::PlannerStatus::TIMEOUT ||
+                       (stoppedProperty != data.properties.end() && stoppedProperty->second == "1");
   if (!exact && !optimal.solved())
     std::cerr << "note: no path joins start and goal on this grid (GridDijkstra proves it)\n";
+  else if (!exact && stopped)
+    std::cerr << "note: the time limit (--time " << shortestDecimal(vm["time"].as<double>())
+              << " s) ended the search before it reached the goal; a path exists (" << std::fixed
+              << std::setprecision(2) << optimal.length * grid->resolution()
+              << " m at best): raise --time to let it finish\n";
   else if (!exact && fallback == "none" && planner->params().hasParam("fallback"))
     std::cerr
         << "note: a path exists (" << std::fixed << std::setprecision(2)

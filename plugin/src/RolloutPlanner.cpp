@@ -218,6 +218,7 @@ void RolloutPlanner::getPlannerData(ob::PlannerData& data) const {
   data.properties["masked moves INTEGER"] = std::to_string(last_.maskedMoves);
   data.properties["revisits INTEGER"] = std::to_string(last_.revisits);
   data.properties["fallback used BOOLEAN"] = last_.fallbackUsed ? "1" : "0";
+  data.properties["stopped BOOLEAN"] = last_.stopped ? "1" : "0";
   data.properties["expansions INTEGER"] = std::to_string(last_.expansions);
   data.properties["scored expansions INTEGER"] = std::to_string(last_.scoredExpansions);
   data.properties["rollout length REAL"] = std::to_string(rolloutLength_);

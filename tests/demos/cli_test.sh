@@ -571,6 +571,14 @@ grep -q '^origin (lower-left corner of cell (0, 0)): (523456.78, 4501234.56) m$'
 expect 1 "metres_exact_outside_extent" -- "$bin" plan --map "$tmp/utm.yaml" --start-m 523457.28,4501234.6 \
   --goal-m 523456.8,4501234.6
 expect_err_line "--start-m: (523457.28, 4501234.6) m is outside the map, which spans x \[523456.78, 523457.28) m, y \[4501234.56, 4501235.06) m"
+# A search the time limit ends says so and how to let it finish.
+awk 'BEGIN { W = 1000; H = 1000; print "type octile"; print "height " H; print "width " W; print "map"
+  for (y = 0; y < H; ++y) { s = ""
+    for (x = 0; x < W; ++x) s = s (((x == 600 && y >= 100 && y <= 900) || ((y == 100 || y == 900) && x >= 100 && x <= 600)) ? "@" : ".")
+    print s } }' >"$tmp/cup.map"
+expect 3 "plan_fallback_search_stopped_by_time_says_so" -- "$bin" plan --map "$tmp/cup.map" --planner GridGreedy \
+  --fallback search --time 0.001 --start 100,500 --goal 900,500
+expect_err_line "the time limit (--time 0.001 s) ended the search before it reached the goal; .* raise --time"
 # --- end review fixes
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi

@@ -123,6 +123,28 @@ TEST(GridGreedy, PlainGreedyFallsShortWithAnApproximateSolution) {
   EXPECT_TRUE(ss->getSolutionPath().check());
 }
 
+TEST(GridGreedy, PlannerDataSaysWhenTheTerminationConditionStoppedIt) {
+  auto grid = std::make_shared<maps::OccupancyGrid>(30, 3);
+  auto ss = plugin::makeGridSetup(grid, maps::Cell{0, 1}, maps::Cell{29, 1});
+  auto planner = std::make_shared<plugin::GridGreedy>(ss->getSpaceInformation());
+  planner->setFallback("search");
+  ss->setPlanner(planner);
+  ss->setup();
+  ob::PlannerData data(ss->getSpaceInformation());
+  ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  planner->getPlannerData(data);
+  EXPECT_EQ(data.properties.at("stopped BOOLEAN"), "0");
+  // Stopped after a few steps: an approximate solution that the time limit, not the method, cut short.
+  planner->clear();
+  ss->getProblemDefinition()->clearSolutionPaths();
+  int polls = 0;
+  EXPECT_EQ(planner->solve(ob::PlannerTerminationCondition([&] { return ++polls > 5; })),
+            ob::PlannerStatus::APPROXIMATE_SOLUTION);
+  ob::PlannerData stopped(ss->getSpaceInformation());
+  planner->getPlannerData(stopped);
+  EXPECT_EQ(stopped.properties.at("stopped BOOLEAN"), "1");
+}
+
 TEST(GridGreedy, WorksWithAForeignValidityCheckerOverCircles) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   space->setBounds(0.0, 10.0);

@@ -37,9 +37,10 @@ namespace ompl_dqn::plugin {
 /// cannot be sampled, TIMEOUT when the termination condition stops it before it reaches anything,
 /// APPROXIMATE_SOLUTION (the path to the visited cell nearest the goal) when it falls short, EXACT_SOLUTION.
 /// PlannerData holds the last path; its properties "steps INTEGER", "masked moves INTEGER", "revisits
-/// INTEGER", "fallback used BOOLEAN", "expansions INTEGER", "scored expansions INTEGER" (the fallback's
-/// expansions whose scores it asked for, to order equal f) and "rollout length REAL" (metres, before
-/// shorten_band) go into OMPL benchmark logs.
+/// INTEGER", "fallback used BOOLEAN", "stopped BOOLEAN" (the termination condition ended the rollout or its
+/// fallback before either finished: a time limit, not the method, decided the result), "expansions INTEGER",
+/// "scored expansions INTEGER" (the fallback's expansions whose scores it asked for, to order equal f) and
+/// "rollout length REAL" (metres, before shorten_band) go into OMPL benchmark logs.
 class RolloutPlanner : public ompl::base::Planner {
  public:
   /// \brief The most cells of side `cell_size` a problem without a grid checker may span (256 MB of cells).
