@@ -1,6 +1,7 @@
 #include "ompl_dqn/maps/FileInput.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -68,6 +69,12 @@ std::string readFileHead(const std::string& file, std::size_t maxBytes) {
   std::ifstream in;
   const auto size = openInput(file, in);
   return readUpTo(file, in, static_cast<std::size_t>(std::min<std::uintmax_t>(size, maxBytes)));
+}
+
+std::string fileExtension(const std::string& file) {
+  std::string ext = std::filesystem::path(file).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
 }
 
 }  // namespace ompl_dqn::maps

@@ -1,10 +1,7 @@
 #include "ompl_dqn/maps/MapFile.h"
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
-
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/FileInput.h"
 #include "ompl_dqn/maps/Image.h"
 #include "ompl_dqn/maps/MovingAI.h"
 #include "ompl_dqn/maps/OmplGridText.h"
@@ -16,8 +13,7 @@ const char* supportedMapExtensions() { return ".bt .ot .yaml .yml .map .txt .pgm
 
 LoadedMap loadMap(const std::string& file, const OctoMapProjection& projection) {
   projection.validate();
-  std::string ext = std::filesystem::path(file).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = fileExtension(file);
   LoadedMap m;
   if (ext == ".bt" || ext == ".ot") {
     ZBandUsed band;

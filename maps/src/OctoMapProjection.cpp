@@ -291,7 +291,7 @@ OccupancyGrid readFullTree(const std::string& file, const std::string& bytes, co
 
 OccupancyGrid readOctoMap(const std::string& file, const OctoMapProjection& projection, ZBandUsed* used) {
   projection.validate();
-  const std::string ext = std::filesystem::path(file).extension().string();
+  const std::string ext = fileExtension(file);
   if (ext != ".bt" && ext != ".ot") throw InvalidArgument(file + ": OctoMap files end in .bt or .ot");
   // The first line is checked before the file is read whole.
   const std::string magic = ext == ".bt" ? "# Octomap OcTree binary file" : "# Octomap OcTree file";

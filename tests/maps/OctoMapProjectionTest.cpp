@@ -9,6 +9,7 @@
 #include "../ExpectError.h"
 #include "TempDir.h"
 #include "ompl_dqn/maps/Errors.h"
+#include "ompl_dqn/maps/MapFile.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 #include "ompl_dqn/maps/RandomWorld.h"
 
@@ -102,6 +103,19 @@ TEST(OctoMapProjection, RandomWorldRoundTripsThroughBt) {
   changed.set(w.start, CellState::Occupied);
   writeOctoMap(changed, dir.file("c.bt"));
   EXPECT_NE(readOctoMap(dir.file("c.bt")), w.grid);
+}
+
+TEST(OctoMapProjection, ExtensionsAreReadInAnyCase) {
+  TempDir dir;
+  const std::string bt = handBuiltTree(dir);
+  const OccupancyGrid want = readOctoMap(bt);
+  std::filesystem::copy_file(bt, dir.file("upper.BT"));
+  EXPECT_EQ(readOctoMap(dir.file("upper.BT")), want);
+  EXPECT_EQ(loadMap(dir.file("upper.BT")).grid, want);
+  octomap::OcTree tree(0.5);
+  ASSERT_TRUE(tree.readBinary(bt));
+  ASSERT_TRUE(tree.write(dir.file("mixed.Ot")));
+  EXPECT_EQ(readOctoMap(dir.file("mixed.Ot")), want);
 }
 
 TEST(OctoMapProjection, RealScanGeb079) {
