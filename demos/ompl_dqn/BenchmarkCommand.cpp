@@ -465,10 +465,10 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       const std::size_t limit = static_cast<std::size_t>(vm["scenarios"].as<long long>());
       for (std::size_t i = 0; i < scen.size() && (limit == 0 || i < limit); ++i) {
         if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
-          throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true,
+          throw maps::FormatError(vm["scen"].as<std::string>(), scen[i].line, true,
                                   "scenario map size differs from the map's");
         checkEndpoints(*grid, frame, scen[i].start, scen[i].goal,
-                       vm["scen"].as<std::string>() + " line " + std::to_string(i + 2));
+                       vm["scen"].as<std::string>() + " line " + std::to_string(scen[i].line));
         queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
       }
     } else if (m.start && m.goal) {

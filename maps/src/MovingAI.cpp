@@ -100,6 +100,7 @@ std::vector<Scenario> readMovingAIScenarios(const std::string& file) {
     sc.start = {sx, sc.mapHeight - 1 - sy};
     sc.goal = {gx, sc.mapHeight - 1 - gy};
     sc.optimalLength = parseDouble(file, ln, f[8], "optimal length");
+    sc.line = ln;
     out.push_back(sc);
   }
   if (out.empty()) throw FormatError(file, "no scenarios");

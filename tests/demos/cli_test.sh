@@ -579,6 +579,15 @@ awk 'BEGIN { W = 1000; H = 1000; print "type octile"; print "height " H; print "
 expect 3 "plan_fallback_search_stopped_by_time_says_so" -- "$bin" plan --map "$tmp/cup.map" --planner GridGreedy \
   --fallback search --time 0.001 --start 100,500 --goal 900,500
 expect_err_line "the time limit (--time 0.001 s) ended the search before it reached the goal; .* raise --time"
+# .scen lines are named by their line in the file, with or without the version header and blank lines.
+printf '0\trows.map\t5\t4\t0\t0\t2\t3\t9\n\n\n0\trows.map\t5\t4\t1\t1\t0\t0\t3\n' >"$tmp/noheader.scen"
+expect 1 "scen_blocked_start_named_by_its_file_line" -- "$bin" benchmark --map "$tmp/rows.map" \
+  --scen "$tmp/noheader.scen" --planners GridAStar --output "$tmp/nh"
+expect_err_line "noheader.scen line 4: the start cell (1, 1)"
+printf '0\trows.map\t6\t4\t0\t0\t2\t3\t9\n' >"$tmp/size.scen"
+expect 1 "scen_size_mismatch_named_by_its_file_line" -- "$bin" benchmark --map "$tmp/rows.map" \
+  --scen "$tmp/size.scen" --planners GridAStar --output "$tmp/nh"
+expect_err_line "size.scen:1: scenario map size differs"
 # --- end review fixes
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi

@@ -138,6 +138,18 @@ TEST(MovingAI, MapAndScenariosAgreeWithDijkstra) {
   for (const Scenario& s : sc) EXPECT_NEAR(dijkstra(g, s.start, s.goal).length, s.optimalLength, 1e-9);
 }
 
+TEST(MovingAI, ScenariosKnowTheirLineWithoutAHeaderAndAfterBlankLines) {
+  TempDir dir;
+  const auto sc = readMovingAIScenarios(
+      dir.write("n.scen", "0\tt.map\t6\t3\t0\t0\t0\t2\t10\n\n\r\n0\tt.map\t6\t3\t0\t0\t4\t0\t4\n"));
+  ASSERT_EQ(sc.size(), 2u);
+  EXPECT_EQ(sc[0].line, 1u);
+  EXPECT_EQ(sc[1].line, 4u);
+  const auto versioned =
+      readMovingAIScenarios(dir.write("v.scen", "version 1\n\n0\tt.map\t6\t3\t0\t0\t4\t0\t4\n"));
+  EXPECT_EQ(versioned.at(0).line, 3u);
+}
+
 TEST(MovingAI, BadInputIsNamedWithItsLine) {
   TempDir dir;
   expectError([&] { readMovingAIMap(dir.write("a.map", "type octile\nheight 2\nwidth 3\nmap\n...\n..\n")); },

@@ -2,6 +2,7 @@
 /// \file MovingAI.h
 /// \brief MovingAI benchmark maps (`.map`) and scenarios (`.scen`), https://movingai.com/benchmarks/.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct Scenario {
   Cell start;                 ///< Start, in this project's cells (y flipped as in readMovingAIMap).
   Cell goal;                  ///< Goal, in this project's cells.
   double optimalLength{0.0};  ///< Optimal octile length stated by the file, in cells.
+  std::size_t line{0};        ///< Its line in the file (from 1), for messages about it.
 };
 
 /// \brief Reads a MovingAI `.scen` file (`version 1` header, nine tab-separated fields a line).
