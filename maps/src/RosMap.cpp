@@ -36,6 +36,20 @@ T optionalScalar(const std::string& file, const YAML::Node& root, const char* ke
   return root[key] ? scalar<T>(file, root, key, type) : fallback;
 }
 
+// 'negate' as map_server writes it (0 or 1) or as Nav2's map_io also reads it, a YAML boolean (true, false);
+// false when absent.
+bool negateOf(const std::string& file, const YAML::Node& root) {
+  const YAML::Node n = root["negate"];
+  if (!n) return false;
+  int number = -1;
+  bool flag = false;
+  if (YAML::convert<int>::decode(n, number) && (number == 0 || number == 1)) return number == 1;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, flag))
+    throw FormatError(file, static_cast<std::size_t>(n.Mark().line + 1), true,
+                      "'negate' must be 0, 1, true or false");
+  return flag;
+}
+
 std::string shortest(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -81,11 +95,10 @@ OccupancyGrid readRosMap(const std::string& yamlFile) {
   checkPhysicalRange(yamlFile, resolution, {o[0], o[1]});
   if (std::abs(o[2]) > 1e-12)
     throw FormatError(yamlFile, "'origin' yaw must be 0 (rotated maps are not supported)");
-  const int negate = optionalScalar<int>(yamlFile, root, "negate", "0 or 1", 0);
+  const bool negate = negateOf(yamlFile, root);
   const double occTh = optionalScalar<double>(yamlFile, root, "occupied_thresh", "a number", 0.65);
   const double freeTh = optionalScalar<double>(yamlFile, root, "free_thresh", "a number", 0.196);
   const std::string mode = optionalScalar<std::string>(yamlFile, root, "mode", "a string", "trinary");
-  if (negate != 0 && negate != 1) throw FormatError(yamlFile, "'negate' must be 0 or 1");
   if (!(freeTh >= 0.0 && freeTh <= occTh && occTh <= 1.0))
     throw FormatError(yamlFile, "thresholds must satisfy 0 <= free_thresh <= occupied_thresh <= 1");
   if (mode != "trinary" && mode != "scale" && mode != "raw")

@@ -57,6 +57,27 @@ TEST(RosMap, ImageRowZeroIsTheTopOfTheMap) {
   EXPECT_DOUBLE_EQ(g.resolution(), 0.5);
 }
 
+TEST(RosMap, NegateIsZeroOneOrABoolean) {
+  TempDir dir;
+  // 2 x 1 P2: left black, right white; negated, black is free.
+  dir.write("a.pgm", "P2\n2 1\n255\n0 255\n");
+  for (const auto& [value, negated] : std::vector<std::pair<std::string, bool>>{
+           {"0", false}, {"1", true}, {"false", false}, {"true", true}, {"True", true}}) {
+    const OccupancyGrid g = readRosMap(
+        dir.write("n.yaml", "image: a.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: " + value + "\n"));
+    EXPECT_EQ(g.at(0, 0), negated ? CellState::Free : CellState::Occupied) << value;
+    EXPECT_EQ(g.at(1, 0), negated ? CellState::Occupied : CellState::Free) << value;
+  }
+  for (const char* bad : {"2", "maybe", "[1]"})
+    expectError(
+        [&] {
+          readRosMap(dir.write(
+              "n.yaml",
+              std::string("image: a.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: ") + bad + "\n"));
+        },
+        {"n.yaml:4", "'negate' must be 0, 1, true or false"});
+}
+
 TEST(RosMap, BadInputIsNamed) {
   TempDir dir;
   dir.write("a.pgm", "P2\n1 1\n255\n0\n");
