@@ -1,13 +1,14 @@
 // ompl_dqn benchmark: one OMPL Benchmark experiment over a map set, its log, database, summary and figures.
 
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -277,6 +278,28 @@ void writeQueries(const std::string& file, const std::vector<plugin::GridQuery>&
   });
 }
 
+// A .scen's optimal lengths agree with the map's to this relative tolerance (MovingAI writes 8 digits).
+constexpr double kScenTolerance = 1e-3;
+
+// One stderr line when some of the \p total scenarios of \p scen state an optimal length other than \p map's
+// (the scenario and the grid's optimum in cells, infinity when unsolvable): a sign that the .scen belongs to
+// another map. The benchmark runs on.
+void warnScenarioLengths(const std::string& scen, const std::string& map,
+                         const std::vector<std::pair<const maps::Scenario*, double>>& disagreeing,
+                         std::size_t total) {
+  if (disagreeing.empty()) return;
+  const auto& [first, optimum] = disagreeing.front();
+  std::ostringstream grid;
+  if (std::isfinite(optimum))
+    grid << std::setprecision(10) << optimum << " cells";
+  else
+    grid << "no path";
+  std::cerr << "benchmark: warning: " << disagreeing.size() << " of " << total << " scenarios of " << scen
+            << " state an optimal length more than " << shortestDecimal(100 * kScenTolerance) << " % from "
+            << map << "'s (first: line " << first->line << " states " << shortestDecimal(first->optimalLength)
+            << " cells, the map gives " << grid.str() << "): is the .scen for this map?\n";
+}
+
 constexpr long long kMaxQueryIndex = 100000000;  // --query: fewer queries than kMaxRuns
 
 // The query PREFIX_paths.png draws, as an index into the queries this run holds: --query K numbers the map
@@ -463,6 +486,8 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     } else if (vm.count("scen")) {
       const auto scen = maps::readMovingAIScenarios(vm["scen"].as<std::string>());
       const std::size_t limit = static_cast<std::size_t>(vm["scenarios"].as<long long>());
+      std::vector<std::pair<const maps::Scenario*, double>> disagreeing;  // with the grid's optimum
+      maps::GridSearch search;
       for (std::size_t i = 0; i < scen.size() && (limit == 0 || i < limit); ++i) {
         if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
           throw maps::FormatError(vm["scen"].as<std::string>(), scen[i].line, true,
@@ -470,7 +495,12 @@ int benchmarkCommand(const std::vector<std::string>& args) {
         checkEndpoints(*grid, frame, scen[i].start, scen[i].goal,
                        vm["scen"].as<std::string>() + " line " + std::to_string(scen[i].line));
         queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
+        const maps::SearchResult best = search.astar(*grid, scen[i].start, scen[i].goal);
+        const double optimum = best.solved() ? best.length : std::numeric_limits<double>::infinity();
+        if (!(std::abs(optimum - scen[i].optimalLength) <= kScenTolerance * optimum))
+          disagreeing.emplace_back(&scen[i], optimum);
       }
+      warnScenarioLengths(vm["scen"].as<std::string>(), file, disagreeing, queries.size());
     } else if (m.start && m.goal) {
       checkEndpoints(*grid, frame, *m.start, *m.goal, file);
       queries.push_back({grid, *m.start, *m.goal, name});

@@ -588,6 +588,17 @@ printf '0\trows.map\t6\t4\t0\t0\t2\t3\t9\n' >"$tmp/size.scen"
 expect 1 "scen_size_mismatch_named_by_its_file_line" -- "$bin" benchmark --map "$tmp/rows.map" \
   --scen "$tmp/size.scen" --planners GridAStar --output "$tmp/nh"
 expect_err_line "size.scen:1: scenario map size differs"
+# A .scen whose optimal lengths disagree with the map's is warned about on one line, and the benchmark runs.
+expect 0 "benchmark the matching .scen quietly" -- "$bin" benchmark --map "$tmp/rows.map" --scen "$tmp/rows.scen" \
+  --planners GridAStar --output "$tmp/scen"
+! grep -q "warning" "$tmp/err" || { echo "FAIL: a warning for a matching .scen"; cat "$tmp/err"; fails=$((fails + 1)); }
+printf 'version 1\n0\trows.map\t5\t4\t0\t0\t2\t3\t9\n\n0\trows.map\t5\t4\t0\t0\t2\t0\t2.5\n0\trows.map\t5\t4\t0\t0\t4\t0\t5\n' \
+  >"$tmp/wrong.scen"
+expect 0 "scen_lengths_disagreeing_with_the_map_warn" -- "$bin" benchmark --map "$tmp/rows.map" \
+  --scen "$tmp/wrong.scen" --planners GridAStar --output "$tmp/wrong"
+[ "$(grep -c 'warning' "$tmp/err")" = 1 ] &&
+  grep -q "warning: 2 of 3 scenarios of .*wrong.scen state an optimal length more than 0.1 % from .*rows.map's (first: line 4 states 2.5 cells, the map gives 2 cells)" "$tmp/err" ||
+  { echo "FAIL: no one-line warning for the .scen's lengths"; cat "$tmp/err"; fails=$((fails + 1)); }
 # --- end review fixes
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
