@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -276,7 +277,9 @@ void writeQueries(const std::string& file, const std::vector<plugin::GridQuery>&
       const maps::Cell s = frame.toFile(q.start), g = frame.toFile(q.goal);
       const maps::WorldPoint sm = q.grid->cellCenter(q.start), gm = q.grid->cellCenter(q.goal);
       out << q.id.value_or(k) << ',' << field(q.label) << ',' << field(q.group) << ',' << s.x << ',' << s.y
-          << ',' << g.x << ',' << g.y << ',' << sm.x << ',' << sm.y << ',' << gm.x << ',' << gm.y << ',';
+          << ',' << g.x << ',' << g.y << ',' << maps::metreText(*q.grid, sm.x) << ','
+          << maps::metreText(*q.grid, sm.y) << ',' << maps::metreText(*q.grid, gm.x) << ','
+          << maps::metreText(*q.grid, gm.y) << ',';
       if (std::isfinite(optimal[k]))
         out << optimal[k] << ',' << optimal[k] / q.grid->resolution();
       else
@@ -284,6 +287,28 @@ void writeQueries(const std::string& file, const std::vector<plugin::GridQuery>&
       out << '\n';
     }
   });
+}
+
+// A .scen's optimal lengths agree with the map's to this relative tolerance (MovingAI writes 8 digits).
+constexpr double kScenTolerance = 1e-3;
+
+// One stderr line when some of the \p total scenarios of \p scen state an optimal length other than \p map's
+// (the scenario and the grid's optimum in cells, infinity when unsolvable): a sign that the .scen belongs to
+// another map. The benchmark runs on.
+void warnScenarioLengths(const std::string& scen, const std::string& map,
+                         const std::vector<std::pair<const maps::Scenario*, double>>& disagreeing,
+                         std::size_t total) {
+  if (disagreeing.empty()) return;
+  const auto& [first, optimum] = disagreeing.front();
+  std::ostringstream grid;
+  if (std::isfinite(optimum))
+    grid << std::setprecision(10) << optimum << " cells";
+  else
+    grid << "no path";
+  std::cerr << "benchmark: warning: " << disagreeing.size() << " of " << total << " scenarios of " << scen
+            << " state an optimal length more than " << shortestDecimal(100 * kScenTolerance) << " % from "
+            << map << "'s (first: line " << first->line << " states " << shortestDecimal(first->optimalLength)
+            << " cells, the map gives " << grid.str() << "): is the .scen for this map?\n";
 }
 
 constexpr long long kMaxQueryIndex = 100000000;  // --query: fewer queries than kMaxRuns
@@ -475,14 +500,21 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     } else if (vm.count("scen")) {
       const auto scen = maps::readMovingAIScenarios(vm["scen"].as<std::string>());
       const std::size_t limit = static_cast<std::size_t>(vm["scenarios"].as<long long>());
+      std::vector<std::pair<const maps::Scenario*, double>> disagreeing;  // with the grid's optimum
+      maps::GridSearch search;
       for (std::size_t i = 0; i < scen.size() && (limit == 0 || i < limit); ++i) {
         if (scen[i].mapWidth != grid->width() || scen[i].mapHeight != grid->height())
-          throw maps::FormatError(vm["scen"].as<std::string>(), i + 2, true,
+          throw maps::FormatError(vm["scen"].as<std::string>(), scen[i].line, true,
                                   "scenario map size differs from the map's");
         checkEndpoints(*grid, frame, scen[i].start, scen[i].goal,
-                       vm["scen"].as<std::string>() + " line " + std::to_string(i + 2));
+                       vm["scen"].as<std::string>() + " line " + std::to_string(scen[i].line));
         queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
+        const maps::SearchResult best = search.astar(*grid, scen[i].start, scen[i].goal);
+        const double optimum = best.solved() ? best.length : std::numeric_limits<double>::infinity();
+        if (!(std::abs(optimum - scen[i].optimalLength) <= kScenTolerance * optimum))
+          disagreeing.emplace_back(&scen[i], optimum);
       }
+      warnScenarioLengths(vm["scen"].as<std::string>(), file, disagreeing, queries.size());
     } else if (m.start && m.goal) {
       checkEndpoints(*grid, frame, *m.start, *m.goal, file);
       queries.push_back({grid, *m.start, *m.goal, name});

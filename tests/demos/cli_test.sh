@@ -560,5 +560,57 @@ grep -q "^| DQN | " "$tmp/dqncase.md" && grep -q "^| DQN_plain | " "$tmp/dqncase
   { echo "FAIL: lower-case dqn is not the default model"; cat "$tmp/dqncase.md"; fails=$((fails + 1)); }
 # --- end issue 13 item 1
 
+# --- review fixes
+# Metres name cells exactly far from the origin: the centres info lists are points plan takes in metres.
+printf 'P5\n10 10\n255\n' >"$tmp/far.pgm"
+head -c 100 /dev/zero | tr '\0' '\376' >>"$tmp/far.pgm"
+printf 'image: far.pgm\nresolution: 0.01\norigin: [1000.0, 2000.0, 0.0]\n' >"$tmp/o1k.yaml"
+printf 'image: far.pgm\nresolution: 0.05\norigin: [523456.78, 4501234.56, 0.0]\n' >"$tmp/utm.yaml"
+for far in o1k utm; do
+  expect 0 "metres_exact_info_$far" -- "$bin" info "$tmp/$far.yaml" --cells 3
+  cp "$tmp/out" "$tmp/$far.info"
+  metres=($(grep -o '= ([-0-9.e+]*, [-0-9.e+]*) m$' "$tmp/out" | tr -d ' =()m'))
+  expect 0 "metres_exact_plan_between_listed_centres_$far" -- "$bin" plan --map "$tmp/$far.yaml" --planner GridAStar \
+    --start-m "${metres[0]}" --goal-m "${metres[2]}"
+done
+grep -q '^extent: x \[1000, 1000.1) m, y \[2000, 2000.1) m$' "$tmp/o1k.info" &&
+  grep -q '^  (9, 9) \[cells\] = (1000.095, 2000.095) m$' "$tmp/o1k.info" ||
+  { echo "FAIL: o1k metres"; cat "$tmp/o1k.info"; fails=$((fails + 1)); }
+grep -q '^origin (lower-left corner of cell (0, 0)): (523456.78, 4501234.56) m$' "$tmp/utm.info" &&
+  grep -q '^extent: x \[523456.78, 523457.28) m, y \[4501234.56, 4501235.06) m$' "$tmp/utm.info" ||
+  { echo "FAIL: UTM metres"; cat "$tmp/utm.info"; fails=$((fails + 1)); }
+expect 1 "metres_exact_outside_extent" -- "$bin" plan --map "$tmp/utm.yaml" --start-m 523457.28,4501234.6 \
+  --goal-m 523456.8,4501234.6
+expect_err_line "--start-m: (523457.28, 4501234.6) m is outside the map, which spans x \[523456.78, 523457.28) m, y \[4501234.56, 4501235.06) m"
+# A search the time limit ends says so and how to let it finish.
+awk 'BEGIN { W = 1000; H = 1000; print "type octile"; print "height " H; print "width " W; print "map"
+  for (y = 0; y < H; ++y) { s = ""
+    for (x = 0; x < W; ++x) s = s (((x == 600 && y >= 100 && y <= 900) || ((y == 100 || y == 900) && x >= 100 && x <= 600)) ? "@" : ".")
+    print s } }' >"$tmp/cup.map"
+expect 3 "plan_fallback_search_stopped_by_time_says_so" -- "$bin" plan --map "$tmp/cup.map" --planner GridGreedy \
+  --fallback search --time 0.001 --start 100,500 --goal 900,500
+expect_err_line "the time limit (--time 0.001 s) ended the search before it reached the goal; .* raise --time"
+# .scen lines are named by their line in the file, with or without the version header and blank lines.
+printf '0\trows.map\t5\t4\t0\t0\t2\t3\t9\n\n\n0\trows.map\t5\t4\t1\t1\t0\t0\t3\n' >"$tmp/noheader.scen"
+expect 1 "scen_blocked_start_named_by_its_file_line" -- "$bin" benchmark --map "$tmp/rows.map" \
+  --scen "$tmp/noheader.scen" --planners GridAStar --output "$tmp/nh"
+expect_err_line "noheader.scen line 4: the start cell (1, 1)"
+printf '0\trows.map\t6\t4\t0\t0\t2\t3\t9\n' >"$tmp/size.scen"
+expect 1 "scen_size_mismatch_named_by_its_file_line" -- "$bin" benchmark --map "$tmp/rows.map" \
+  --scen "$tmp/size.scen" --planners GridAStar --output "$tmp/nh"
+expect_err_line "size.scen:1: scenario map size differs"
+# A .scen whose optimal lengths disagree with the map's is warned about on one line, and the benchmark runs.
+expect 0 "benchmark the matching .scen quietly" -- "$bin" benchmark --map "$tmp/rows.map" --scen "$tmp/rows.scen" \
+  --planners GridAStar --output "$tmp/scen"
+! grep -q "warning" "$tmp/err" || { echo "FAIL: a warning for a matching .scen"; cat "$tmp/err"; fails=$((fails + 1)); }
+printf 'version 1\n0\trows.map\t5\t4\t0\t0\t2\t3\t9\n\n0\trows.map\t5\t4\t0\t0\t2\t0\t2.5\n0\trows.map\t5\t4\t0\t0\t4\t0\t5\n' \
+  >"$tmp/wrong.scen"
+expect 0 "scen_lengths_disagreeing_with_the_map_warn" -- "$bin" benchmark --map "$tmp/rows.map" \
+  --scen "$tmp/wrong.scen" --planners GridAStar --output "$tmp/wrong"
+[ "$(grep -c 'warning' "$tmp/err")" = 1 ] &&
+  grep -q "warning: 2 of 3 scenarios of .*wrong.scen state an optimal length more than 0.1 % from .*rows.map's (first: line 4 states 2.5 cells, the map gives 2 cells)" "$tmp/err" ||
+  { echo "FAIL: no one-line warning for the .scen's lengths"; cat "$tmp/err"; fails=$((fails + 1)); }
+# --- end review fixes
+
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -57,6 +57,27 @@ TEST(RosMap, ImageRowZeroIsTheTopOfTheMap) {
   EXPECT_DOUBLE_EQ(g.resolution(), 0.5);
 }
 
+TEST(RosMap, NegateIsZeroOneOrABoolean) {
+  TempDir dir;
+  // 2 x 1 P2: left black, right white; negated, black is free.
+  dir.write("a.pgm", "P2\n2 1\n255\n0 255\n");
+  for (const auto& [value, negated] : std::vector<std::pair<std::string, bool>>{
+           {"0", false}, {"1", true}, {"false", false}, {"true", true}, {"True", true}}) {
+    const OccupancyGrid g = readRosMap(
+        dir.write("n.yaml", "image: a.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: " + value + "\n"));
+    EXPECT_EQ(g.at(0, 0), negated ? CellState::Free : CellState::Occupied) << value;
+    EXPECT_EQ(g.at(1, 0), negated ? CellState::Occupied : CellState::Free) << value;
+  }
+  for (const char* bad : {"2", "maybe", "[1]"})
+    expectError(
+        [&] {
+          readRosMap(dir.write(
+              "n.yaml",
+              std::string("image: a.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: ") + bad + "\n"));
+        },
+        {"n.yaml:4", "'negate' must be 0, 1, true or false"});
+}
+
 TEST(RosMap, BadInputIsNamed) {
   TempDir dir;
   dir.write("a.pgm", "P2\n1 1\n255\n0\n");
@@ -136,6 +157,18 @@ TEST(MovingAI, MapAndScenariosAgreeWithDijkstra) {
   EXPECT_EQ(sc[0].start, (Cell{0, 2}));  // file row 0 is the top: y = 2
   EXPECT_EQ(sc[0].goal, (Cell{0, 0}));
   for (const Scenario& s : sc) EXPECT_NEAR(dijkstra(g, s.start, s.goal).length, s.optimalLength, 1e-9);
+}
+
+TEST(MovingAI, ScenariosKnowTheirLineWithoutAHeaderAndAfterBlankLines) {
+  TempDir dir;
+  const auto sc = readMovingAIScenarios(
+      dir.write("n.scen", "0\tt.map\t6\t3\t0\t0\t0\t2\t10\n\n\r\n0\tt.map\t6\t3\t0\t0\t4\t0\t4\n"));
+  ASSERT_EQ(sc.size(), 2u);
+  EXPECT_EQ(sc[0].line, 1u);
+  EXPECT_EQ(sc[1].line, 4u);
+  const auto versioned =
+      readMovingAIScenarios(dir.write("v.scen", "version 1\n\n0\tt.map\t6\t3\t0\t0\t4\t0\t4\n"));
+  EXPECT_EQ(versioned.at(0).line, 3u);
 }
 
 TEST(MovingAI, BadInputIsNamedWithItsLine) {
