@@ -108,7 +108,9 @@ summary=$o/MAIN.md
   echo
   echo "Made by \`$made_by\`: the shipped model \`$(shown "$model")\`"
   echo "(\`ompl_dqn inspect\` below) as \`dqn\` (default safeguards), \`dqn_plain\` (none) and \`dqn_fallback\` (the"
-  echo "search fallback), beside RRTConnect, GridGreedy, GridWindow and GridAStar (\`demos/experiments/default_model.ini\`)."
+  echo "search fallback), and the shipped fast model \`models/fast.model\` (no window prior, a cheaper step) as"
+  echo "\`dqn_fast\` and \`dqn_fast_fallback\`, beside RRTConnect, GridGreedy, GridWindow and GridAStar"
+  echo "(\`demos/experiments/default_model.ini\`)."
   echo "Map sets: geb079 (z band [0.08, 1.04) m, $geb_pairs random connected pairs), $paper_maps solvable paper worlds of"
   echo "each kind (corner to corner), and $family_maps generated maps of each family at 32 x 32 (one query each, any"
   echo "direction, at least 8 cells apart). Issue 11's T2 asks 1000 queries per family at 32² and 64²: run"

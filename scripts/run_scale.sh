@@ -4,7 +4,8 @@
 # far pair per map (--family random --density 0.15, at least side / 4 apart). Planners: GridAStar (optimal
 # A*), DQN (the shipped model with its safeguards, no fallback) and dqn_fallback (the complete mode: the
 # rollout, then weighted A* w 1.5 ordered by the model when the rollout fails or leaves the 1.5 x detour
-# bound). One run each (the grid planners are deterministic), 60 s limit. Then 10 generated 256 x 256 mazes,
+# bound), each also with its path shortened (shorten_band 1, 2), and the same for the shipped fast model
+# (dqn_fast*: models/fast.model). One run each (the grid planners are deterministic), 60 s limit. Then 10 generated 256 x 256 mazes,
 # where the rollout fails and the complete mode's weighted A* does the work. Writes out/scale/ (OUT=DIR to
 # change) and copies the summaries (PREFIX.md: success, both clocks' medians, length / optimal) and their
 # figures into results/scale/ (RESULTS=DIR). SIDES="256 1024" and MAPS=10 pass through. About a minute on 2
@@ -20,7 +21,7 @@ bash "$root/scripts/build.sh"
 cd "$root"  # relative paths in the summaries' "Made by" lines
 mkdir -p "$out" "$results"
 o=$(realpath --relative-to="$root" "$out")
-config=demos/experiments/scale.ini  # GridAStar, dqn, dqn_fallback; 60 s, one run
+config=demos/experiments/scale.ini  # GridAStar, the dqn and dqn_fast planners; 60 s, one run
 for side in $sides; do
   obstacles=$((side * side * 15 / 100))
   echo "== $side x $side, $obstacles obstacle cells: corner to corner"

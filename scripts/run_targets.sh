@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The general planner's targets (issue 11: T1 paper protocol, T2 generated families at 32^2 and 64^2, T3
-# geb079, T4 the octant balance, the complete mode's length) for the shipped model and its ablations, against
+# geb079, T4 the octant balance, the complete mode's length) for the shipped models and the ablations, against
 # GridGreedy and GridWindow (without and with its visited-cell penalty, the network's prior). Trains the
 # ablation arms of the defaults (seed 1, the same 15000 episodes) into out/ablations/:
 #   no_prior      --window-prior off
@@ -34,6 +34,8 @@ done
 train_wait
 cd "$root"  # relative names in the report
 train_models "$out" "${names[@]}"
-build/bench/ompl_dqn_targets --maps "$maps" --seed "$seed" "${models[@]}" >results/general/TARGETS.md.tmp
+# The shipped models first (default, then fast: scripts/make_fast_model.sh), then the ablation arms.
+build/bench/ompl_dqn_targets --maps "$maps" --seed "$seed" "${models[@]:0:2}" --model models/fast.model \
+  "${models[@]:2}" >results/general/TARGETS.md.tmp
 mv results/general/TARGETS.md.tmp results/general/TARGETS.md
 echo "wrote results/general/TARGETS.md"
