@@ -130,6 +130,7 @@ bool fallbackSearch(const maps::OccupancyGrid& grid, maps::Cell start, maps::Cel
     ++r.expansions;
     if (e.index == t) break;
     const maps::Cell c = grid.cellOf(e.index);
+    if (options.beforeExpanding) options.beforeExpanding(c);
     const std::size_t from = expanded.size();
     expanded.push_back(e.index);
     ranks.push_back({-1});

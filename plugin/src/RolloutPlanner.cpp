@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 #include "CheckedParam.h"
 #include "QueryEndpoints.h"
@@ -97,6 +98,10 @@ void RolloutPlanner::clear() {
 }
 
 const maps::OccupancyGrid* RolloutPlanner::cells() {
+  // The cells asked of one checker say nothing of another: a checker set since (a grid checker, or another
+  // foreign one) drops them.
+  const ob::StateValidityCheckerPtr& checker = si_->getStateValidityChecker();
+  if (lazy_ && lazyChecker_.lock() != checker) lazy_.reset();
   if (const GridStateValidityChecker* c = gridChecker(*si_)) return &c->grid();
   if (!lazy_) {
     const ob::RealVectorBounds& b = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
@@ -112,6 +117,7 @@ const maps::OccupancyGrid* RolloutPlanner::cells() {
     lazy_ =
         std::make_shared<maps::OccupancyGrid>(static_cast<int>(w), static_cast<int>(h), cellSize_,
                                               maps::WorldPoint{b.low[0], b.low[1]}, maps::CellState::Unknown);
+    lazyChecker_ = checker;
   }
   return lazy_.get();
 }
@@ -178,11 +184,17 @@ ob::PlannerStatus RolloutPlanner::solve(const ob::PlannerTerminationCondition& p
   };
   // Between cell centres GridMotionValidator accepts exactly the moves the grid allows (its no-corner-cutting
   // rule), the only moves a rollout, its fallback and the shortening make: where it checks this very grid,
-  // only the segments from the start state and to the goal state, which need not be centres, are asked.
-  const auto* exact = dynamic_cast<const GridMotionValidator*>(si_->getMotionValidator().get());
+  // only the segments from the start state and to the goal state, which need not be centres, are asked. Not
+  // for a class derived from it, whose own checks (a footprint, no-go zones) a move may fail.
+  const ob::MotionValidator* validator = si_->getMotionValidator().get();
+  const auto* exact = validator != nullptr && typeid(*validator) == typeid(GridMotionValidator)
+                          ? static_cast<const GridMotionValidator*>(validator)
+                          : nullptr;
   const bool centresValid = !lazy_ && exact != nullptr && &exact->checker().grid() == &grid;
   learning::RolloutOptions options = options_;
   options.tieFrame = tieFrame();
+  // The fallback asks the scorer (which reveals the window) only at ties: it reveals each cell's neighbours.
+  if (lazy_) options.beforeExpanding = [&](maps::Cell c) { reveal(c, 1); };
   // With a foreign checker a move between valid cell centres can still be invalid: block its cell and retry.
   for (int attempt = 0; attempt < 32; ++attempt) {
     last_ = learning::rollout(

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
-#include <ompl/base/PlannerData.h>
 #include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -12,6 +12,7 @@
 #include "ompl_dqn/maps/RandomWorld.h"
 #include "ompl_dqn/plugin/DQNPlanner.h"
 #include "ompl_dqn/plugin/GridGreedy.h"
+#include "ompl_dqn/plugin/GridMotionValidator.h"
 #include "ompl_dqn/plugin/GridSetup.h"
 
 using namespace ompl_dqn;
@@ -173,6 +174,44 @@ TEST(GridGreedy, WorksWithAForeignValidityCheckerOverCircles) {
   EXPECT_TRUE(ss.getSolutionPath().check());
 }
 
+TEST(GridGreedy, ACheckerSetBetweenSolvesIsAskedAfreshNotItsPredecessorsCells) {
+  // Solved once with a foreign checker that finds everything free, the planner holds that checker's cells
+  // (20 x 20 of 0.5 m). A checker set since, without clear(), is asked again: one with a wall gets a path
+  // round the wall, and the grid's own of another shape (40 x 40 of 0.25 m, the goal's cell outside the
+  // first one's) is planned on.
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 10.0);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([](const ob::State*) { return true; });
+  ss.getSpaceInformation()->setStateValidityCheckingResolution(0.001);
+  ob::ScopedState<> a(space), b(space);
+  a[0] = 1.1;
+  a[1] = 5.1;
+  b[0] = 9.6;
+  b[1] = 5.1;
+  ss.setStartAndGoalStates(a, b);
+  auto planner = std::make_shared<plugin::GridGreedy>(ss.getSpaceInformation());
+  planner->setCellSize(0.5);
+  planner->setFallback("search");
+  ss.setPlanner(planner);
+  ASSERT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto wall = [](const ob::State* s) {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    return !(v->values[0] >= 4.5 && v->values[0] < 5.5 && v->values[1] < 9.0);
+  };
+  ss.setStateValidityChecker(wall);
+  ss.getProblemDefinition()->clearSolutionPaths();
+  ASSERT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(ss.getSolutionPath().check());
+  for (const ob::State* st : ss.getSolutionPath().getStates()) EXPECT_TRUE(wall(st));
+  auto grid = std::make_shared<maps::OccupancyGrid>(40, 40, 0.25);
+  const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
+  si->setStateValidityChecker(std::make_shared<plugin::GridStateValidityChecker>(si, grid));
+  ss.getProblemDefinition()->clearSolutionPaths();
+  ASSERT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(ss.getSolutionPath().check());
+}
+
 TEST(GridGreedy, AForeignSpaceTooLargeForCellSizeIsRefusedBeforeAllocating) {
   for (const double side : {20000.0, 1e9}) {  // 20 km at 0.1 m: 4e10 cells; 1e9 m overflowed int
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -245,24 +284,33 @@ TEST(DQNPlanner, LoadsTheModelOnceAndRejectsBadOnes) {
 TEST(GridGreedy, AsksTheGridMotionValidatorOnlyForTheSegmentsOffCellCentres) {
   // On the grid's own exact motion validator, the moves between cell centres are the grid's allowed moves:
   // of the path (0, 3) -> (8, 3) round a wall, only the segment from the start state and the one to the goal
-  // state are checked. With another validator (OMPL's discrete one) every segment is, and the path is the same.
+  // state are checked. With another validator (OMPL's discrete one, or a class derived from the grid's, which
+  // may add checks of its own) every segment is, and the path is the same.
+  struct Derived : plugin::GridMotionValidator {
+    using GridMotionValidator::GridMotionValidator;
+  };
   auto grid = std::make_shared<maps::OccupancyGrid>(10, 8);
   for (int y = 1; y <= 5; ++y) grid->set(4, y, maps::CellState::Occupied);
-  for (const bool own : {true, false}) {
+  for (const int kind : {0, 1, 2}) {
+    const bool own = kind == 0;
     auto ss = plugin::makeGridSetup(grid, maps::Cell{0, 3}, maps::Cell{8, 3});
     const ob::SpaceInformationPtr& si = ss->getSpaceInformation();
-    if (!own) {
+    if (kind == 1) {
       si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
       si->setStateValidityCheckingResolution(0.001);
     }
+    if (kind == 2)
+      si->setMotionValidator(std::make_shared<Derived>(
+          si,
+          std::dynamic_pointer_cast<const plugin::GridStateValidityChecker>(si->getStateValidityChecker())));
     ss->setPlanner(std::make_shared<plugin::GridGreedy>(si));
     ss->setup();
-    ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << own;
+    ASSERT_EQ(ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION) << kind;
     const std::size_t segments = ss->getSolutionPath().getStateCount() - 1;
     ASSERT_GT(segments, 2u);
-    const unsigned checked = si->getMotionValidator()->getValidMotionCount() +
-                             si->getMotionValidator()->getInvalidMotionCount();
-    EXPECT_EQ(checked, own ? 2u : segments) << own;
-    EXPECT_TRUE(ss->getSolutionPath().check()) << own;
+    const unsigned checked =
+        si->getMotionValidator()->getValidMotionCount() + si->getMotionValidator()->getInvalidMotionCount();
+    EXPECT_EQ(checked, own ? 2u : segments) << kind;
+    EXPECT_TRUE(ss->getSolutionPath().check()) << kind;
   }
 }

@@ -45,6 +45,10 @@ struct RolloutOptions {
   /// lower action of the scorer's frame first (asked only when a tie occurs), so that the safeguards' choices
   /// are as equivariant as the scores.
   FrameFn tieFrame;
+  /// \brief Called with each cell the fallback expands, before its moves are tried, for a grid whose cells
+  /// are found out as they are needed (RolloutPlanner's cells asked of a foreign validity checker): the
+  /// cell's 8 neighbours must be known when it returns. Empty: the grid is known.
+  std::function<void(maps::Cell)> beforeExpanding;
 };
 
 /// \brief What a rollout did.

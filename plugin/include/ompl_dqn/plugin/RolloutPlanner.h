@@ -108,6 +108,8 @@ class RolloutPlanner : public ompl::base::Planner {
   maps::GridSearch search_;    // the shortening's buffers, reused from solve to solve
   learning::RolloutWorkspace workspace_;       // the rollout's and its fallback's, the same
   std::shared_ptr<maps::OccupancyGrid> lazy_;  // cells asked of a foreign validity checker (Unknown: not yet)
+  std::weak_ptr<const ompl::base::StateValidityChecker>
+      lazyChecker_;  // the checker lazy_'s cells were asked of
   std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;
   learning::RolloutResult last_;
 };
