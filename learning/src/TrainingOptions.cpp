@@ -351,6 +351,11 @@ std::vector<TrainingOption> makeTable() {
   t.push_back(integer("prior-radius", "prior_radius", FIELD(encoder.priorRadius), 0, 32, kEnvironment,
                       "radius of the window prior's search, at most --radius (0: the window's): a smaller "
                       "search is a cheaper step (1: the moves' own octile distances and visited penalties)"));
+  // Recorded only when set, so that the runs before --prior-radius keep their fingerprints (and resume).
+  t.back().describe = [](const TrainerConfig& c) {
+    return c.encoder.priorRadius > 0 ? Pairs{{"prior_radius", std::to_string(c.encoder.priorRadius)}}
+                                     : Pairs{};
+  };
   {
     TrainingOption o = custom("hidden", kLearner,
                               "hidden layer sizes: 1 to " + std::to_string(kMaxHiddenLayers) +

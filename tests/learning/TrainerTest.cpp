@@ -255,8 +255,8 @@ TEST(TrainingOptions, DescribeConfigIsDerivedFromTheTableWithTheModelsKeys) {
   EXPECT_EQ(m.at("visit_cap"), "1");
   EXPECT_EQ(d.front().first, "seed");
   EXPECT_EQ(d.back().first, "eval_obstacles");
-  EXPECT_EQ(d.size(), 64u);
-  EXPECT_EQ(m.at("prior_radius"), "0");
+  EXPECT_EQ(d.size(), 63u);
+  EXPECT_EQ(m.count("prior_radius"), 0u);  // recorded only when set
 }
 
 TEST(TrainingOptions, NegativeValuesForUnsignedOptionsAreRefusedNotWrapped) {
