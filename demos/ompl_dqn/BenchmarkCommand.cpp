@@ -12,6 +12,7 @@
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "Cli.h"
@@ -153,6 +154,7 @@ struct Experiment {
   std::vector<std::string> planners;
   std::map<std::string, std::string> types;
   std::map<std::string, std::string> models;  // "": the default model
+  std::set<std::string> shipped;              // the planners whose model is a shipped model's name
   std::map<std::string, std::map<std::string, std::string>> parameters;
 };
 
@@ -168,16 +170,14 @@ void addExperimentPlanner(const std::string& file, const std::string& name, cons
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
   const std::string lower = lowerCase(name);
   if (lower.rfind("dqn", 0) == 0) {
-    // model:FILE relative to the experiment file, or a shipped model's name (model:fast).
+    // model:FILE relative to the experiment file, or a shipped model's name (model:fast; a file of that name
+    // beside the experiment file wins), resolved once the command line's --model had its say.
     const std::string given = params.count("model") ? params["model"] : "";
     const std::filesystem::path model(given);
     std::error_code ec;
-    const bool shipped =
-        std::find(kShippedModels.begin(), kShippedModels.end(), given) != kShippedModels.end() &&
-        !std::filesystem::exists(base / model, ec);
-    x.models[name] = shipped                                ? modelArgument(given)
-                     : model.empty() || model.is_absolute() ? given
-                                                            : (base / model).string();
+    const bool shipped = isShippedModelName(given) && !std::filesystem::is_regular_file(base / model, ec);
+    if (shipped) x.shipped.insert(name);
+    x.models[name] = shipped || model.empty() || model.is_absolute() ? given : (base / model).string();
     params.erase("model");
   } else {
     // TYPE or TYPE_SUFFIX: a second instance of a type under its own name (gridwindow_penalty = ...).
@@ -511,7 +511,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
         queries.push_back({grid, scen[i].start, scen[i].goal, "scen " + std::to_string(i)});
         const maps::SearchResult best = search.astar(*grid, scen[i].start, scen[i].goal);
         const double optimum = best.solved() ? best.length : std::numeric_limits<double>::infinity();
-        if (!(std::abs(optimum - scen[i].optimalLength) <= kScenTolerance * optimum))
+        // A scenario between unconnected cells disagrees whatever length it states.
+        if (!std::isfinite(optimum) ||
+            !(std::abs(optimum - scen[i].optimalLength) <= kScenTolerance * optimum))
           disagreeing.emplace_back(&scen[i], optimum);
       }
       warnScenarioLengths(vm["scen"].as<std::string>(), file, disagreeing, queries.size());
@@ -563,6 +565,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
     config.models = experiment->models;
     config.parameters = experiment->parameters;
   }
+  std::set<std::string> overridden;  // experiment-file planners whose model --model replaced
   if (vm.count("model"))
     for (const std::string& m : vm["model"].as<std::vector<std::string>>()) {
       const auto eq = m.find('=');
@@ -572,6 +575,7 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       if (experiment &&
           experiment->models.count(name)) {  // overrides the experiment file's model of that name
         config.models[name] = modelArgument(m.substr(eq + 1));
+        overridden.insert(name);
         continue;
       }
       if (!config.models.emplace(name, modelArgument(m.substr(eq + 1))).second)
@@ -592,6 +596,9 @@ int benchmarkCommand(const std::vector<std::string>& args) {
       config.planners.begin(), config.planners.end(),
       [](const std::string& p) { return p == kDefaultDqn || p == std::string(kDefaultDqn) + "_plain"; });
   if (defaultDqn && !config.models.count(kDefaultDqn)) config.models[kDefaultDqn] = "";
+  if (experiment)
+    for (const std::string& name : experiment->shipped)
+      if (!overridden.count(name)) config.models[name] = shippedModelFile(config.models[name]);
   for (auto& [name, file] : config.models)
     if (file.empty()) {
       file = defaultModelFile();

@@ -132,6 +132,12 @@ maps::Cell parseCell(const std::string& option, const std::string& text) {
   return {x, y};
 }
 
+std::string heightText(double v) {
+  std::ostringstream out;
+  out << std::setprecision(10) << v;
+  return out.str();
+}
+
 std::string shortestDecimal(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -165,11 +171,13 @@ std::string centreText(const maps::OccupancyGrid& grid, const maps::Cell& c) {
 
 po::options_description queryOptions() {
   po::options_description o("Query (cells or metres)");
-  o.add_options()("start", po::value<std::string>(),
-                  "start cell X,Y in the map file's own numbering (MovingAI .map/.scen and images: x = column, "
-                  "y = row from the top; other maps: y up from the bottom row); with --goal")(
+  o.add_options()(
+      "start", po::value<std::string>(),
+      "start cell X,Y in the map file's own numbering (MovingAI .map/.scen and images: x = column, "
+      "y = row from the top; other maps: y up from the bottom row); with --goal")(
       "goal", po::value<std::string>(), "goal cell X,Y, numbered as --start")(
-      "start-m", po::value<std::string>(), "instead of --start: the start point X,Y in metres, the map's frame")(
+      "start-m", po::value<std::string>(),
+      "instead of --start: the start point X,Y in metres, the map's frame")(
       "goal-m", po::value<std::string>(), "instead of --goal: the goal point X,Y in metres");
   return o;
 }
@@ -238,7 +246,7 @@ void checkEndpoints(const maps::OccupancyGrid& grid, const maps::CellFrame& fram
 void reportProjection(const std::string& file, const maps::LoadedMap& map) {
   if (!map.band) return;
   const maps::ZBandUsed& b = *map.band;
-  const auto z = [&](double v) { return maps::metreText(map.grid, v); };
+  const auto z = [](double v) { return heightText(v); };
   std::ostringstream m;
   if (b.floorDetected)
     m << file << ": floor found at z = " << z(b.floorTop) << " m; z band [" << z(b.zmin) << ", " << z(b.zmax)
@@ -250,7 +258,8 @@ void reportProjection(const std::string& file, const maps::LoadedMap& map) {
   std::cerr << m.str() << "\n";
   if (b.known > 0 && static_cast<double>(b.free) < 0.05 * static_cast<double>(b.known))
     std::cerr << file << ": warning: only " << b.free << " of the " << b.known
-              << " observed cells are free in this band: the floor or the ceiling may fill it (try --zmin/--zmax)\n";
+              << " observed cells are free in this band: the floor or the ceiling may fill it (try "
+                 "--zmin/--zmax)\n";
   else if (b.known == 0)
     std::cerr << file << ": warning: no observed cell in this band\n";
 }

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "ompl_dqn/maps/CellFrame.h"
-#include "ompl_dqn/maps/OccupancyGrid.h"
 #include "ompl_dqn/maps/MapFile.h"
+#include "ompl_dqn/maps/OccupancyGrid.h"
 #include "ompl_dqn/maps/OctoMapProjection.h"
 
 namespace ompl_dqn::cli {
@@ -53,9 +53,9 @@ po::options_description queryOptions();
 
 /// \brief The query the options give, checked for form when read: cells (in the file's numbering) or metres.
 struct QueryOption {
-  bool cells{false}, metres{false};      ///< Which pair was given (neither: the map's or a drawn query).
-  maps::Cell startCell{}, goalCell{};    ///< --start/--goal as typed.
-  maps::WorldPoint startM{}, goalM{};    ///< --start-m/--goal-m.
+  bool cells{false}, metres{false};    ///< Which pair was given (neither: the map's or a drawn query).
+  maps::Cell startCell{}, goalCell{};  ///< --start/--goal as typed.
+  maps::WorldPoint startM{}, goalM{};  ///< --start-m/--goal-m.
 
   /// \brief The query on \p grid as grid cells (none when no option was given). A point in metres outside
   /// the map is a std::runtime_error naming the option and the map's extent (exit 1).
@@ -79,13 +79,17 @@ std::vector<std::string> splitCommaList(const std::string& text);
 void checkEndpoints(const maps::OccupancyGrid& grid, const maps::CellFrame& frame, const maps::Cell& start,
                     const maps::Cell& goal, const std::string& where);
 
-/// \brief Prints on stderr the z band an OctoMap \p map of \p file was projected with (and whether it came from
-/// a detected floor), and a warning when less than 5 % of its observed cells are free; nothing for other
+/// \brief Prints on stderr the z band an OctoMap \p map of \p file was projected with (and whether it came
+/// from a detected floor), and a warning when less than 5 % of its observed cells are free; nothing for other
 /// formats.
 void reportProjection(const std::string& file, const maps::LoadedMap& map);
 
 /// \brief The shortest decimal that reads back as \p v (0.05, not 0.050000000000000003).
 std::string shortestDecimal(double v);
+/// \brief A height in metres (a z band's ends, a floor's top) to 10 significant digits: heights are not on
+/// the grid's lattice (a typed band, a floor plus --robot-height), so maps::metreText's decimals do not fit
+/// them, and their sums' binary noise (0.1 + 1.234) is not worth printing.
+std::string heightText(double v);
 
 /// \brief \p text in its shortest round-trip decimal form when it is a number written with more digits
 /// than needed ("0.050000000000000003" -> "0.05"); anything else unchanged.

@@ -49,19 +49,25 @@ std::vector<std::string> defaultModelCandidates() {
   return shippedModelCandidates("default");
 }
 
-std::string modelArgument(const std::string& arg) {
+bool isShippedModelName(const std::string& name) {
+  return std::find(kShippedModels.begin(), kShippedModels.end(), name) != kShippedModels.end();
+}
+
+std::string shippedModelFile(const std::string& name) {
+  if (name == "default") return defaultModelFile();
+  const std::vector<std::string> places = shippedModelCandidates(name);
   std::error_code ec;
-  if (std::find(kShippedModels.begin(), kShippedModels.end(), arg) == kShippedModels.end() ||
-      fs::exists(arg, ec))
-    return arg;
-  if (arg == "default") return defaultModelFile();
-  const std::vector<std::string> places = shippedModelCandidates(arg);
   for (const std::string& p : places)
     if (fs::is_regular_file(p, ec)) return p;
   std::string looked;
   for (const std::string& p : places) looked += (looked.empty() ? "" : ", ") + p;
-  throw std::runtime_error("no shipped model '" + arg + "': looked in " + looked +
-                           "; make it with scripts/make_" + arg + "_model.sh or give --model FILE");
+  throw std::runtime_error("no shipped model '" + name + "': looked in " + looked +
+                           "; make it with scripts/make_" + name + "_model.sh or give --model FILE");
+}
+
+std::string modelArgument(const std::string& arg) {
+  std::error_code ec;
+  return isShippedModelName(arg) && !fs::is_regular_file(arg, ec) ? shippedModelFile(arg) : arg;
 }
 
 std::string defaultModelFile() {

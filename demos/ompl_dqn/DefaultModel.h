@@ -17,9 +17,16 @@ inline const std::array<std::string, 2> kShippedModels{"default", "fast"};
 /// models/NAME.model.
 std::vector<std::string> shippedModelCandidates(const std::string& name);
 
-/// A --model argument as a file: the argument itself when it is a file or not the name of a shipped model
-/// (kShippedModels), else that shipped model (for "default", defaultModelFile()). Throws
-/// std::runtime_error naming the places it looked when the shipped model is in none of them.
+/// Whether \p name is one of kShippedModels.
+bool isShippedModelName(const std::string& name);
+
+/// The file of the shipped model \p name (one of kShippedModels; for "default", defaultModelFile()): the
+/// first of shippedModelCandidates(name) that is a file. Throws std::runtime_error naming the places it
+/// looked.
+std::string shippedModelFile(const std::string& name);
+
+/// A --model argument as a file: the argument itself when it is a regular file or not the name of a shipped
+/// model, else shippedModelFile(arg).
 std::string modelArgument(const std::string& arg);
 
 /// The places defaultModelFile() looks, in order: $OMPL_DQN_MODEL when it is set (and then nowhere else),

@@ -78,9 +78,9 @@ int infoCommand(const std::vector<std::string>& args) {
             << " occupied, " << g.count(maps::CellState::Unknown) << " unknown\n";
   if (m.band) {
     const maps::ZBandUsed& b = *m.band;
-    std::cout << "z band: [" << metres(b.zmin) << ", " << metres(b.zmax) << ") m";
+    std::cout << "z band: [" << heightText(b.zmin) << ", " << heightText(b.zmax) << ") m";
     if (b.floorDetected)
-      std::cout << " (from the floor found at z = " << metres(b.floorTop) << " m, + --robot-height)";
+      std::cout << " (from the floor found at z = " << heightText(b.floorTop) << " m, + --robot-height)";
     else if (std::isinf(b.zmin) && std::isinf(b.zmax))
       std::cout << " (no floor found: the whole height)";
     else

@@ -205,6 +205,18 @@ expect 0 "benchmark_with_the_shipped_fast_model_by_name" -- "$bin" benchmark --r
   GridAStar --model quick=fast --time 0.5 --output "$tmp/bmfast"
 grep -q "^| quick | 2 | 100.0 % " "$tmp/bmfast.md" ||
   { echo "FAIL: the fast model did not run as planner quick"; cat "$tmp/bmfast.md"; fails=$((fails + 1)); }
+# In an experiment file: model:fast; replaced by --model, the shipped model is not looked for (the moved
+# program has none).
+printf '[planner]\ndqn_quick = model:fast,fallback:search\n' >"$tmp/fast.ini"
+expect 0 "experiment_file_names_the_shipped_fast_model" -- "$bin" benchmark --config "$tmp/fast.ini" --random 40 \
+  --maps 2 --time 0.5 --output "$tmp/bmfastini"
+grep -q "^| dqn_quick | 2 | 100.0 % " "$tmp/bmfastini.md" ||
+  { echo "FAIL: model:fast did not run"; cat "$tmp/bmfastini.md"; fails=$((fails + 1)); }
+expect 0 "experiment_file_shipped_model_replaced_on_the_command_line" -- "$tmp/moved/bin/ompl_dqn" benchmark \
+  --config "$tmp/fast.ini" --model dqn_quick="$tmp/m.model" --random 40 --maps 2 --time 0.5 --output "$tmp/bmfastini2"
+expect 1 "experiment_file_shipped_model_missing" -- "$tmp/moved/bin/ompl_dqn" benchmark --config "$tmp/fast.ini" \
+  --random 40 --maps 2 --time 0.5 --output "$tmp/bmfastini3"
+expect_err_line "no shipped model 'fast': looked in "
 mkdir -p "$tmp/moved/share/ompl_dqn/models"
 cp "$source_model" "$tmp/moved/share/ompl_dqn/models/default.model"
 expect 0 "default_model_installed_beside_the_program" -- "$tmp/moved/bin/ompl_dqn" plan --random 40 --seed 3
@@ -610,6 +622,13 @@ expect 0 "scen_lengths_disagreeing_with_the_map_warn" -- "$bin" benchmark --map 
 [ "$(grep -c 'warning' "$tmp/err")" = 1 ] &&
   grep -q "warning: 2 of 3 scenarios of .*wrong.scen state an optimal length more than 0.1 % from .*rows.map's (first: line 4 states 2.5 cells, the map gives 2 cells)" "$tmp/err" ||
   { echo "FAIL: no one-line warning for the .scen's lengths"; cat "$tmp/err"; fails=$((fails + 1)); }
+# A scenario between unconnected cells disagrees whatever it states (the map gives no path).
+printf 'type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n' >"$tmp/split.map"
+printf 'version 1\n0\tsplit.map\t5\t3\t0\t0\t4\t0\t4\n' >"$tmp/split.scen"
+expect 0 "scen_between_unconnected_cells_warns" -- "$bin" benchmark --map "$tmp/split.map" \
+  --scen "$tmp/split.scen" --planners GridAStar --output "$tmp/split"
+grep -q "warning: 1 of 1 scenarios of .*split.scen .*(first: line 2 states 4 cells, the map gives no path)" "$tmp/err" ||
+  { echo "FAIL: no warning for a scenario the map cannot connect"; cat "$tmp/err"; fails=$((fails + 1)); }
 # --- end review fixes
 
 if [ "$fails" -ne 0 ]; then echo "$fails CLI checks failed"; exit 1; fi
