@@ -263,7 +263,10 @@ TEST(MapFamilies, RendersOnePngOfEachFamilyForInspection) {
     const Query q = drawQuery(g, rng, 40.0);
     options.start = q.start;
     options.goal = q.goal;
-    const std::string file = "map_family_" + mapFamilyName(f) + ".png";
+    // Beside the binary itself, wherever the test is run from (never into the working directory).
+    const std::string file = (std::filesystem::read_symlink("/proc/self/exe").parent_path() /
+                              ("map_family_" + mapFamilyName(f) + ".png"))
+                                 .string();
     renderPng(g, file, options);
     std::ifstream in(file, std::ios::binary);
     char signature[4] = {};
