@@ -151,6 +151,12 @@ int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent
   const Offset U = invertSymmetry(s, 1, 0), V = invertSymmetry(s, 0, 1);
   const std::ptrdiff_t stride = U.x + static_cast<std::ptrdiff_t>(U.y) * w;
   const maps::CellState* cells = grid.cells().data();
+  // The visited channel's values by visit count, each visitValue()'s own quotient (a window's cells cost a
+  // lookup, not a division each).
+  const int cap = config_.visitCap;
+  float visitValues[kMaxVisitCap + 1];
+  for (int n = 0; n <= cap; ++n) visitValues[n] = visitValue(static_cast<std::uint16_t>(n), cap);
+  const auto visitOf = [&](std::uint16_t n) { return visitValues[std::min<int>(n, cap)]; };
   for (int v = -r; v <= r; ++v) {
     const int x0 = agent.x - r * U.x + v * V.x, y0 = agent.y - r * U.y + v * V.y;
     const int k0 = (v + r) * side;
@@ -158,15 +164,15 @@ int ObservationEncoder::encode(const maps::OccupancyGrid& grid, maps::Cell agent
       std::ptrdiff_t i = static_cast<std::ptrdiff_t>(grid.index(x0, y0));
       for (int k = k0; k < k0 + side; ++k, i += stride) {
         occ[k] = cells[i] == maps::CellState::Free ? 0.0f : 1.0f;
-        if (config_.visitedChannel)
-          vis[k] = visitValue(visits[static_cast<std::size_t>(i)], config_.visitCap);
+        if (config_.visitedChannel) vis[k] = visitOf(visits[static_cast<std::size_t>(i)]);
       }
       continue;
     }
     for (int u = 0; u < side; ++u) {
       const int x = x0 + u * U.x, y = y0 + u * U.y;
       occ[k0 + u] = occupied(grid, x, y);
-      if (config_.visitedChannel) vis[k0 + u] = visited(grid, visits, x, y, config_.visitCap);
+      if (config_.visitedChannel)
+        vis[k0 + u] = grid.inBounds(x, y) ? visitOf(visits[grid.index(x, y)]) : 0.0f;
     }
   }
   float* tail = out + side * side * (config_.visitedChannel ? 2 : 1);
